@@ -1,0 +1,1 @@
+"""Geometry: meshes in, ray hits out. Only :mod:`sensorsim.geometry.scene` touches the native core."""

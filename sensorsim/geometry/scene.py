@@ -1,0 +1,195 @@
+"""The native-backed Scene: the only module that imports ``sensorsim._core``."""
+
+from __future__ import annotations
+
+import os
+import time
+from typing import Any, Iterable, Sequence
+
+import numpy as np
+
+from sensorsim.errors import InvalidInputError, NativeCoreMissingError
+from sensorsim.geometry import validation
+from sensorsim.geometry.hits import OUTPUTS, RayHits
+
+
+def _core():
+    try:
+        from sensorsim import _core
+    except ImportError as error:  # a source checkout without a build, or a broken wheel
+        raise NativeCoreMissingError(
+            "the native ray caster sensorsim._core is not built; install the package with "
+            f"`pip install .` (needs a C++17 compiler) ({error})"
+        ) from None
+    return _core
+
+
+def default_threads() -> int:
+    """Cores this process may use (affinity-aware)."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except (AttributeError, OSError):
+        return max(1, os.cpu_count() or 1)
+
+
+def _threads(threads: Any) -> int:
+    if threads is None:
+        return default_threads()
+    if isinstance(threads, bool) or not isinstance(threads, (int, np.integer)) or threads < 1:
+        raise InvalidInputError("threads", f"must be a positive integer, got {threads!r}")
+    return int(threads)
+
+
+class Scene:
+    """Triangle meshes with a BVH, cast against in batches.
+
+    ``Scene(vertices, faces)`` builds one geometry (id 0): vertices (N, 3) real, faces (M, 3)
+    integer indices into them. Triangles with a NaN or infinite vertex, or of zero area, are left
+    out (they never hit) and counted in :attr:`stats`. Coordinates are stored relative to an
+    anchor chosen in double (the centre of the scene's bounds), so a scene a million metres from
+    the origin keeps its precision.
+    """
+
+    def __init__(self, vertices: Any, faces: Any, *, threads: int | None = None):
+        self._build([validation.mesh_arrays(vertices, faces)], threads)
+
+    @classmethod
+    def from_meshes(cls, meshes: Iterable[Any], *, threads: int | None = None) -> "Scene":
+        """One geometry per mesh, ids in the order given.
+
+        meshes : iterable of ``(vertices, faces)`` pairs or objects with ``vertices`` and
+        ``faces`` attributes (``trimesh.Trimesh``).
+        """
+        arrays = []
+        for index, mesh in enumerate(meshes):
+            if hasattr(mesh, "vertices") and hasattr(mesh, "faces"):
+                pair = (mesh.vertices, mesh.faces)
+            else:
+                try:
+                    pair = tuple(mesh)
+                except TypeError:
+                    pair = ()
+                if len(pair) != 2:
+                    raise InvalidInputError(f"meshes[{index}]", "must be a (vertices, faces) pair or a mesh")
+            try:
+                arrays.append(validation.mesh_arrays(*pair))
+            except InvalidInputError as error:
+                raise InvalidInputError(f"meshes[{index}].{error.field}", error.message) from None
+        scene = cls.__new__(cls)
+        scene._build(arrays, threads)
+        return scene
+
+    @classmethod
+    def from_file(cls, path: Any, *, threads: int | None = None) -> "Scene":
+        """Load any mesh or scene file trimesh reads; each mesh in it becomes one geometry id."""
+        from sensorsim.geometry.loading import load_meshes
+
+        meshes = load_meshes(path)
+        scene = cls.from_meshes([(m.vertices, m.faces) for m in meshes], threads=threads)
+        scene.geometry_names = [m.name for m in meshes]
+        return scene
+
+    def _build(self, arrays: Sequence[tuple[np.ndarray, np.ndarray]], threads: Any) -> None:
+        core = _core()
+        nthreads = _threads(threads)
+        offsets = np.zeros(len(arrays) + 1, dtype=np.int64)
+        vertex_offset = 0
+        faces_all = []
+        for index, (vertices, faces) in enumerate(arrays):
+            faces_all.append(faces.astype(np.int64) + vertex_offset)
+            vertex_offset += vertices.shape[0]
+            offsets[index + 1] = offsets[index] + faces.shape[0]
+        if vertex_offset >= 2**31 or offsets[-1] >= 2**31:
+            raise InvalidInputError("faces", "at most 2**31 - 1 vertices and triangles are supported")
+        vertices = (
+            np.concatenate([v for v, _ in arrays]) if arrays else np.zeros((0, 3), np.float64)
+        )
+        faces = (
+            np.ascontiguousarray(np.concatenate(faces_all), dtype=np.int32)
+            if arrays
+            else np.zeros((0, 3), np.int32)
+        )
+        geometry_of_face = np.repeat(np.arange(len(arrays), dtype=np.int32), np.diff(offsets))
+        start = time.perf_counter()
+        self._native = core.Scene(vertices, faces, geometry_of_face, nthreads)
+        build_seconds = time.perf_counter() - start
+        self._face_offsets = offsets[:-1].astype(np.int32)
+        self.geometry_count = len(arrays)
+        self.geometry_names: list[str] | None = None
+        self._stats = dict(self._native.stats())
+        self._stats["geometries"] = len(arrays)
+        self._stats["build_seconds"] = build_seconds
+        self._stats["bytes_per_triangle"] = (
+            self._stats["bytes"] / self._stats["triangles_kept"] if self._stats["triangles_kept"] else 0.0
+        )
+
+    @property
+    def stats(self) -> dict:
+        """Triangles kept and left out (and why), nodes, bytes, build seconds, anchor."""
+        return dict(self._stats)
+
+    @property
+    def anchor(self) -> np.ndarray:
+        """(3,) float64: the origin of the local frame the scene is stored in."""
+        return np.array(self._stats["anchor"], dtype=np.float64)
+
+    def cast_rays(
+        self,
+        origins: Any,
+        directions: Any,
+        t_min: float = 0.0,
+        t_max: float = np.inf,
+        *,
+        outputs: Sequence[str] | None = None,
+        threads: int | None = None,
+    ) -> RayHits:
+        """Closest hit of every ray.
+
+        origins, directions : S + (3,) float (any leading shape S; float32 or float64, any strides).
+        t_min, t_max : the accepted interval ``t_min <= t <= t_max``, in units of |direction|.
+        outputs : names from ``OUTPUTS`` to compute (default all); ``t_hit`` always is.
+        threads : worker threads (default: every core this process may use).
+        Returns :class:`RayHits` whose arrays have leading shape S.
+        """
+        o, d, shape = validation.ray_arrays(origins, directions)
+        low, high = validation.ray_interval(t_min, t_max)
+        wanted = validation.outputs(outputs, OUTPUTS)
+        n = o.shape[0]
+        t_hit = np.empty(n, dtype=np.float32)
+        prim = np.empty(n, dtype=np.int32) if "primitive_ids" in wanted else None
+        geom = np.empty(n, dtype=np.int32) if "geometry_ids" in wanted else None
+        uvs = np.empty((n, 2), dtype=np.float32) if "primitive_uvs" in wanted else None
+        normals = np.empty((n, 3), dtype=np.float32) if "primitive_normals" in wanted else None
+        if geom is None and prim is not None and self.geometry_count > 1:
+            geom_scratch = np.empty(n, dtype=np.int32)  # needed to make ids local to their geometry
+        else:
+            geom_scratch = geom
+        self._native.cast(o, d, low, high, t_hit, prim, geom_scratch, uvs, normals, _threads(threads))
+        if prim is not None and self.geometry_count > 1:
+            hit = prim >= 0
+            prim[hit] -= self._face_offsets[geom_scratch[hit]]
+
+        def shaped(array):
+            return None if array is None else array.reshape(shape + array.shape[1:])
+
+        return RayHits(shaped(t_hit), shaped(prim), shaped(geom), shaped(uvs), shaped(normals))
+
+    def test_occlusions(
+        self,
+        origins: Any,
+        directions: Any,
+        t_min: float = 0.0,
+        t_max: float = np.inf,
+        *,
+        threads: int | None = None,
+    ) -> np.ndarray:
+        """S bool: True where the ray hits anything with ``t_min <= t <= t_max`` (any hit, early exit)."""
+        o, d, shape = validation.ray_arrays(origins, directions)
+        low, high = validation.ray_interval(t_min, t_max)
+        occluded = np.empty(o.shape[0], dtype=np.bool_)
+        self._native.occluded(o, d, low, high, occluded, _threads(threads))
+        return occluded.reshape(shape)
+
+    def __repr__(self) -> str:
+        s = self._stats
+        return f"Scene(triangles={s['triangles_kept']}, geometries={s['geometries']}, nodes={s['nodes']})"
