@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.18)
+project(sensorsim_core LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(Python 3.10 COMPONENTS Interpreter Development.Module REQUIRED)
+execute_process(
+  COMMAND "${Python_EXECUTABLE}" -m nanobind --cmake_dir
+  OUTPUT_STRIP_TRAILING_WHITESPACE OUTPUT_VARIABLE nanobind_ROOT)
+find_package(nanobind CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+
+nanobind_add_module(_core NB_STATIC
+  src/bindings/core_module.cpp
+  src/core/scene.cpp
+  src/core/bvh_build.cpp)
+target_link_libraries(_core PRIVATE Threads::Threads)
+# Numerics are part of the contract: IEEE semantics (NaN, inf, signed zero) and no fused
+# multiply-add contraction, so that the watertight test's shared-edge values are bit-identical
+# at every call site and results do not change with the instruction set. Never -ffast-math.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(_core PRIVATE -O3 -ffp-contract=off -fno-fast-math -Wall -Wextra)
+endif()
+
+if(SKBUILD)
+  install(TARGETS _core LIBRARY DESTINATION sensorsim)
+else()
+  # Development build (cmake -S . -B build/dev): put the module beside the package sources.
+  set_target_properties(_core PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/sensorsim")
+endif()

@@ -1,0 +1,56 @@
+// ray.h — a ray in the scene's local float32 frame, set up once per cast.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+namespace sensorsim {
+
+/// A ray prepared for traversal. Invariants (established by make_ray, relied on everywhere):
+/// o and d finite; d of unit length (computed in double, rounded once); no component of o or
+/// d is -0.0 (canonicalised to +0.0, so that +0 and -0 rays give identical results);
+/// inv[i] = 1 / d[i], or +inf where d[i] == 0; 0 <= t_min <= t_max <= FLT_MAX (so a parallel
+/// ray's t = +-inf or NaN can never be accepted).
+struct Ray {
+    float o[3];
+    float d[3];
+    float inv[3];
+    float abs_o[3];  ///< |o|, for the error bounds of the record test
+    float t_min;
+    float t_max;
+};
+
+/// Builds a Ray from a caller's ray given in double in the local frame (origin already minus
+/// the anchor). Returns false — the ray misses everything — when o or d has a NaN or infinity,
+/// d has zero length, or the interval is empty after scaling to unit direction.
+/// t_scale receives |d|: a hit at unit-direction distance s is at s / |d| in the caller's units.
+inline bool make_ray(const double o[3], const double d[3], double t_min, double t_max, Ray& ray,
+                     double& t_scale) {
+    for (int i = 0; i < 3; ++i)
+        if (!std::isfinite(o[i]) || !std::isfinite(d[i])) return false;
+    // Scale by the largest component first so that the squared norm can neither overflow
+    // nor underflow (directions of 1e-200 or 1e200 are legal).
+    const double m = std::fmax(std::fabs(d[0]), std::fmax(std::fabs(d[1]), std::fabs(d[2])));
+    if (!(m > 0.0)) return false;
+    const double s0 = d[0] / m, s1 = d[1] / m, s2 = d[2] / m;
+    const double n = std::sqrt(s0 * s0 + s1 * s1 + s2 * s2);
+    const double len = m * n;  // |d|; may overflow to inf only for |d| > 1.8e308, i.e. never here
+    const double unit[3] = {s0 / n, s1 / n, s2 / n};
+    for (int i = 0; i < 3; ++i) {
+        ray.o[i] = static_cast<float>(o[i]) + 0.0f;  // + 0.0f turns -0.0 into +0.0
+        ray.d[i] = static_cast<float>(unit[i]) + 0.0f;
+        ray.inv[i] = ray.d[i] == 0.0f ? std::numeric_limits<float>::infinity() : 1.0f / ray.d[i];
+        ray.abs_o[i] = std::fabs(ray.o[i]);
+        if (!std::isfinite(ray.o[i])) return false;  // a local origin beyond float range
+    }
+    constexpr double kFar = std::numeric_limits<float>::max();
+    const double lo = t_min * len, hi = std::fmin(t_max * len, kFar);
+    if (!(lo <= hi)) return false;
+    ray.t_min = static_cast<float>(lo);
+    ray.t_max = static_cast<float>(hi);
+    t_scale = len;
+    return true;
+}
+
+}  // namespace sensorsim

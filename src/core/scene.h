@@ -1,0 +1,74 @@
+// scene.h — the native scene: triangle records in leaf order, the BVH over them, and the
+// side arrays the watertight fallback reads. Built once, then read-only (casts from many
+// threads at once are safe).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "bvh.h"
+#include "tri_record.h"
+#include "vec.h"
+
+namespace sensorsim {
+
+/// What the build kept and left out, and what the scene costs.
+struct SceneStats {
+    size_t triangles_in = 0;
+    size_t triangles_kept = 0;
+    size_t left_out_nonfinite = 0;  ///< a vertex had a NaN or an infinity
+    size_t left_out_zero_area = 0;  ///< exactly zero area, or singular in float (see make_record)
+    size_t nodes = 0, leaves = 0, max_depth = 0;
+    size_t bytes_records = 0, bytes_nodes = 0, bytes_fallback = 0;
+    Vec3d anchor{0.0, 0.0, 0.0};
+};
+
+/// Output arrays of a closest-hit cast; any pointer may be null (that output is not computed).
+/// Miss values: t = +inf, ids = -1, uv = 0, normal = 0.
+struct HitOutputs {
+    float* t = nullptr;          // (n)
+    int32_t* prim = nullptr;     // (n) global primitive id
+    int32_t* geom = nullptr;     // (n)
+    float* uv = nullptr;         // (n, 2)
+    float* normal = nullptr;     // (n, 3)
+};
+
+class Scene {
+public:
+    /// vertices (nv, 3) double; faces (nf, 3) int32, every index in [0, nv) (checked by the
+    /// caller); geometry (nf) int32 geometry id of each face. The anchor is the centre of the
+    /// bounds of the finite vertices, in double; everything is stored relative to it in float.
+    Scene(const double* vertices, size_t nv, const int32_t* faces, size_t nf, const int32_t* geometry, int threads);
+
+    /// Closest hit for n rays (origins, directions: (n, 3) of T in world coordinates) with
+    /// t_min <= t <= t_max in units of |direction|. Deterministic at any thread count.
+    template <typename T>
+    void cast(const T* origins, const T* directions, size_t n, double t_min, double t_max, const HitOutputs& out,
+              int threads) const;
+
+    /// Any hit within [t_min, t_max] for n rays; writes 1 or 0 per ray.
+    template <typename T>
+    void occluded(const T* origins, const T* directions, size_t n, double t_min, double t_max, uint8_t* out,
+                  int threads) const;
+
+    const SceneStats& stats() const { return stats_; }
+
+private:
+    struct Hit {
+        float t;
+        uint32_t record;  // index into records_, valid when t is finite
+        float lam, mu;
+    };
+
+    template <bool AnyHit>
+    bool trace(const Ray& ray, Hit& hit) const;
+
+    std::vector<TriRecord> records_;  // leaf order
+    std::vector<BvhNode> nodes_;
+    std::vector<Vec3f> vertices_;     // local float frame, for the watertight fallback
+    std::vector<int32_t> faces_;      // (nf, 3) as given, for the watertight fallback
+    SceneStats stats_;
+};
+
+}  // namespace sensorsim
