@@ -14,7 +14,7 @@ execute_process(
 find_package(nanobind CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 
-nanobind_add_module(_core NB_STATIC
+nanobind_add_module(_core NB_STATIC NOSTRIP
   src/bindings/core_module.cpp
   src/core/scene.cpp
   src/core/bvh_build.cpp)

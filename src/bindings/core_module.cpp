@@ -81,6 +81,9 @@ NB_MODULE(_core, m) {
             d["bytes_fallback"] = st.bytes_fallback;
             d["bytes"] = st.bytes_records + st.bytes_nodes + st.bytes_fallback;
             d["anchor"] = nb::make_tuple(st.anchor.x, st.anchor.y, st.anchor.z);
+            d["seconds_records"] = st.seconds_records;
+            d["seconds_bvh"] = st.seconds_bvh;
+            d["seconds_permute"] = st.seconds_permute;
             d["kernel"] = "anchored-record+watertight-fallback";
             return d;
         });

@@ -1,4 +1,4 @@
-// bvh.h — the traversal BVH: plain data, a flat array of 32-byte nodes.
+// bvh.h — the traversal BVH: plain data, a flat array of 4-wide nodes.
 #pragma once
 
 #include <cstdint>
@@ -8,24 +8,27 @@
 
 namespace sensorsim {
 
-/// A node of the flattened binary BVH, 32 bytes; two siblings share one 64-byte cache line.
-/// Internal node: count == 0, children at first and first + 1 (always an even index).
-/// Leaf: records [first, first + count) in the scene's leaf-ordered record array.
-struct alignas(32) BvhNode {
-    float lo[3];     // 12 B  bounds, local float frame
-    uint32_t first;  //  4 B
-    float hi[3];     // 12 B
-    uint32_t count;  //  4 B
+/// A 4-wide node, 128 bytes (two cache lines), its children's boxes stored by axis so that one
+/// SIMD slab test covers all four (see traverse in scene.cpp).
+/// Child j: count[j] == 0 -> child[j] is the index of an inner node (or the slot is empty:
+/// an empty slot has lo = +inf, hi = -inf and can never be entered); count[j] > 0 -> a leaf,
+/// records [child[j], child[j] + count[j]) of the scene's leaf-ordered record array.
+struct alignas(64) WideNode {
+    float lo_x[4], hi_x[4];  // 32 B
+    float lo_y[4], hi_y[4];  // 32 B
+    float lo_z[4], hi_z[4];  // 32 B
+    uint32_t child[4];       // 16 B
+    uint32_t count[4];       // 16 B
 };
-static_assert(sizeof(BvhNode) == 32, "a BVH node is 32 bytes");
+static_assert(sizeof(WideNode) == 128, "a wide BVH node is 128 bytes");
 
-/// The built hierarchy. nodes[0] is the root (nodes[1] is padding so that sibling pairs start
-/// at even indices); order[i] is the input index of the primitive placed at leaf position i.
+/// The built hierarchy. nodes[0] is the root; order[i] is the input index of the primitive
+/// placed at leaf position i (records are permuted into this order after the build).
 struct Bvh {
-    std::vector<BvhNode> nodes;
+    std::vector<WideNode> nodes;
     std::vector<uint32_t> order;
     uint32_t leaves = 0;
-    uint32_t max_depth = 0;
+    uint32_t max_depth = 0;  ///< of the binary build tree
 };
 
 /// Binned SAH build parameters. Costs are relative: a leaf of n primitives costs
@@ -34,15 +37,17 @@ struct Bvh {
 struct BuildOptions {
     int bins = 16;
     uint32_t max_leaf = 8;
-    float traversal_cost = 1.0f;
+    // 2: measured on a 2M-triangle terrain, as fast as 1 with leaves of 3.2 instead of 2.0
+    // triangles on average (fewer nodes: 87 instead of 93 bytes per triangle in all).
+    float traversal_cost = 2.0f;
     float intersect_cost = 1.0f;
     int threads = 1;
 };
 
-/// Builds a BVH over n primitives given only their bounds and centroids (the builder never
-/// sees triangles). Deterministic: the same input gives the same tree at any thread count.
-/// Depth is bounded (past depth 48 splits are by index, balanced), so a traversal stack of 128
-/// entries can never overflow. Requires finite, non-empty bounds.
-Bvh build_bvh(const std::vector<Bounds3f>& bounds, const std::vector<Vec3f>& centers, const BuildOptions& options);
+/// Builds a BVH over n >= 1 primitives given only their bounds (finite, non-empty; the builder
+/// never sees triangles). Deterministic: the same input gives the same tree at any thread count.
+/// The binary build tree's depth is bounded (past depth 48 splits are by index, balanced), so
+/// the wide tree is at most 80 levels deep and a traversal stack of 256 entries cannot overflow.
+Bvh build_bvh(const std::vector<Bounds3f>& bounds, const BuildOptions& options);
 
 }  // namespace sensorsim

@@ -1,70 +1,107 @@
-// bvh_build.cpp — binned SAH builder.
+// bvh_build.cpp — binned SAH builder, then a collapse of the binary tree into 4-wide nodes.
 //
 // I. Wald, "On fast Construction of SAH-based Bounding Volume Hierarchies", IEEE Symposium
 // on Interactive Ray Tracing 2007: centroids binned into a few equal-width bins per axis, the
-// surface area heuristic evaluated only at bin boundaries.
+// surface area heuristic evaluated only at bin boundaries. The primitive references themselves
+// (bounds + id, 32 bytes) are partitioned in place, so every pass reads memory in order.
 //
-// The builder writes into a sparse node array whose layout is fixed by primitive counts alone
-// (a node of n primitives owns 2n - 2 slots for its descendants), so subtrees can be built on
+// The binary tree goes into a sparse array whose layout is fixed by primitive counts alone (a
+// node of n primitives owns 2n - 2 slots for its descendants), so subtrees are built on
 // different threads with no allocation or locking, and the tree is the same whatever the
-// thread count. A final pass compacts it depth-first into the traversal array.
+// thread count. The collapse then pulls, for each wide node, the up to four descendants that
+// cover the binary tree best: repeatedly open the inner child of largest surface area
+// (as in Embree's and tinybvh's wide BVHs).
 #include <algorithm>
 #include <atomic>
 #include <cstring>
 #include <thread>
+#include <type_traits>
 
 #include "bvh.h"
 
 namespace sensorsim {
 namespace {
 
-constexpr int kMaxBins = 32;
+constexpr int kMaxBins = 16;
 constexpr uint32_t kBinnedDepthLimit = 48;  // deeper nodes split by index (balanced)
-constexpr uint32_t kParallelMinPrims = 32768;
+constexpr uint32_t kParallelMinPrims = 16384;
 
-struct Bin {
-    Bounds3f box;
-    uint32_t count = 0;
+/// A primitive reference: its bounds and its input index, 32 bytes.
+struct PrimRef {
+    Vec3f lo;
+    uint32_t id;
+    Vec3f hi;
+    uint32_t pad;
+    /// Twice the centroid (the factor 1/2 is irrelevant to binning and costs a multiply).
+    float center2(int a) const { return lo[a] + hi[a]; }
 };
+static_assert(sizeof(PrimRef) == 32, "a primitive reference is 32 bytes");
+
+// A bin is plain data with no initialisers, so an array of them on the stack costs nothing
+// until the bins actually used are reset.
+struct Bin {
+    Vec3f lo, hi;
+    uint32_t count;
+    void reset() {
+        const Bounds3f empty;
+        lo = empty.lo;
+        hi = empty.hi;
+        count = 0;
+    }
+    void add(const PrimRef& p) {
+        lo = {std::min(lo.x, p.lo.x), std::min(lo.y, p.lo.y), std::min(lo.z, p.lo.z)};
+        hi = {std::max(hi.x, p.hi.x), std::max(hi.y, p.hi.y), std::max(hi.z, p.hi.z)};
+        ++count;
+    }
+    Bounds3f box() const {
+        Bounds3f b;
+        b.lo = lo;
+        b.hi = hi;
+        return b;
+    }
+};
+static_assert(std::is_trivially_default_constructible<Bin>::value, "bins live uninitialised on the stack");
 
 struct BuildNode {
     Bounds3f box;
-    uint32_t begin = 0, count = 0;  // primitive range in the index array
+    uint32_t begin = 0, count = 0;  // primitive range
     uint32_t children = 0;          // slot of the left child (the right one follows it)
     bool leaf = true;
 };
 
 class Builder {
 public:
-    Builder(const std::vector<Bounds3f>& bounds, const std::vector<Vec3f>& centers, const BuildOptions& options)
-        : bounds_(bounds), centers_(centers), opt_(options), index_(bounds.size()), nodes_(2 * bounds.size()) {
+    Builder(const std::vector<Bounds3f>& bounds, const BuildOptions& options)
+        : opt_(options), refs_(bounds.size()), nodes_(2 * bounds.size()) {
         opt_.bins = std::clamp(opt_.bins, 2, kMaxBins);
         opt_.max_leaf = std::max<uint32_t>(opt_.max_leaf, 1);
-        for (size_t i = 0; i < index_.size(); ++i) index_[i] = static_cast<uint32_t>(i);
+        for (size_t i = 0; i < bounds.size(); ++i)
+            refs_[i] = {bounds[i].lo, static_cast<uint32_t>(i), bounds[i].hi, 0};
         spare_threads_ = std::max(opt_.threads, 1) - 1;
     }
 
     Bvh run() {
-        build(0, 0, static_cast<uint32_t>(index_.size()), 2, 0);
+        build(0, 0, static_cast<uint32_t>(refs_.size()), 2, 0);
         Bvh bvh;
-        bvh.nodes.reserve(2 * leaves_.load() + 2);
-        bvh.nodes.push_back({});
-        bvh.nodes.push_back({});  // padding: sibling pairs start at even indices
-        flatten(0, 0, bvh.nodes);
-        bvh.order = std::move(index_);
+        bvh.nodes.reserve(leaves_.load() / 2 + 1);
+        collapse(0, bvh.nodes);
+        bvh.order.resize(refs_.size());
+        for (size_t i = 0; i < refs_.size(); ++i) bvh.order[i] = refs_[i].id;
         bvh.leaves = leaves_.load();
         bvh.max_depth = max_depth_.load();
         return bvh;
     }
 
 private:
-    // Builds the node in `slot` over index_[begin, end); its descendants go to slots from `region`.
+    // Builds the node in `slot` over refs_[begin, end); its descendants go to slots from `region`.
     void build(uint32_t slot, uint32_t begin, uint32_t end, uint32_t region, uint32_t depth) {
         const uint32_t n = end - begin;
         Bounds3f box, cbox;
         for (uint32_t i = begin; i < end; ++i) {
-            box.extend(bounds_[index_[i]]);
-            cbox.extend(centers_[index_[i]]);
+            const PrimRef& p = refs_[i];
+            box.lo = {std::min(box.lo.x, p.lo.x), std::min(box.lo.y, p.lo.y), std::min(box.lo.z, p.lo.z)};
+            box.hi = {std::max(box.hi.x, p.hi.x), std::max(box.hi.y, p.hi.y), std::max(box.hi.z, p.hi.z)};
+            cbox.extend(Vec3f{p.center2(0), p.center2(1), p.center2(2)});
         }
         BuildNode& node = nodes_[slot];
         node.box = box;
@@ -116,31 +153,28 @@ private:
     }
 
     // Chooses the cheapest SAH split over all axes; returns false when a leaf is cheaper (or no
-    // split separates the centroids). On true, index_[begin, mid) and [mid, end) are the sides.
+    // split separates the centroids). On true, refs_[begin, mid) and [mid, end) are the sides.
     bool sah_split(uint32_t begin, uint32_t end, const Bounds3f& box, const Bounds3f& cbox, uint32_t& mid) {
-        const int bins = opt_.bins;
-        Bin bin[3][kMaxBins];
+        const uint32_t n = end - begin;
+        // Fewer bins for small nodes: their setup would cost more than the binning itself.
+        const int bins = std::min<int>(opt_.bins, std::max<int>(2, static_cast<int>(n)));
+        Bin bin[3][kMaxBins];  // only the first `bins` of each axis are used (and reset here)
         float scale[3];
         bool usable[3];
         for (int a = 0; a < 3; ++a) {
             const float extent = cbox.hi[a] - cbox.lo[a];
             usable[a] = extent > 0.0f;
             scale[a] = usable[a] ? static_cast<float>(bins) / extent : 0.0f;
+            for (int b = 0; b < bins; ++b) bin[a][b].reset();
         }
         if (!usable[0] && !usable[1] && !usable[2]) return false;
         for (uint32_t i = begin; i < end; ++i) {
-            const uint32_t p = index_[i];
-            const Vec3f c = centers_[p];
-            for (int a = 0; a < 3; ++a) {
-                if (!usable[a]) continue;
-                Bin& b = bin[a][bin_of(c[a], cbox.lo[a], scale[a], bins)];
-                b.box.extend(bounds_[p]);
-                ++b.count;
-            }
+            const PrimRef& p = refs_[i];
+            for (int a = 0; a < 3; ++a)
+                if (usable[a]) bin[a][bin_of(p.center2(a), cbox.lo[a], scale[a], bins)].add(p);
         }
         // Costs are kept multiplied by the parent's area, so a flat parent (area 0) needs no division.
         const float area = box.half_area();
-        const uint32_t n = end - begin;
         float best_cost = opt_.intersect_cost * static_cast<float>(n) * area;  // the leaf
         int best_axis = -1, best_split = 0;
         for (int a = 0; a < 3; ++a) {
@@ -149,14 +183,14 @@ private:
             Bounds3f acc;
             uint32_t count = 0;
             for (int b = bins - 1; b > 0; --b) {
-                acc.extend(bin[a][b].box);
+                acc.extend(bin[a][b].box());
                 count += bin[a][b].count;
                 right_cost[b] = acc.half_area() * static_cast<float>(count);
             }
             acc = Bounds3f{};
             count = 0;
             for (int b = 1; b < bins; ++b) {
-                acc.extend(bin[a][b - 1].box);
+                acc.extend(bin[a][b - 1].box());
                 count += bin[a][b - 1].count;
                 if (count == 0 || count == n) continue;
                 const float cost = opt_.traversal_cost * area +
@@ -171,52 +205,88 @@ private:
         if (best_axis < 0) return false;
         const int a = best_axis;
         const float lo = cbox.lo[a], s = scale[a];
-        uint32_t* first = index_.data() + begin;
-        uint32_t* m = std::partition(first, index_.data() + end, [&](uint32_t p) {
-            return bin_of(centers_[p][a], lo, s, bins) < best_split;
+        PrimRef* m = std::partition(refs_.data() + begin, refs_.data() + end, [&](const PrimRef& p) {
+            return bin_of(p.center2(a), lo, s, bins) < best_split;
         });
-        mid = static_cast<uint32_t>(m - index_.data());
+        mid = static_cast<uint32_t>(m - refs_.data());
         return true;
     }
 
-    // Balanced split at the median centroid of the widest axis (deterministic: ties by index).
+    // Balanced split at the median centroid of the widest axis (deterministic: ties by id).
     uint32_t index_split(uint32_t begin, uint32_t end, const Bounds3f& cbox) {
         const Vec3f e = cbox.extent();
         const int a = (e.x >= e.y && e.x >= e.z) ? 0 : (e.y >= e.z ? 1 : 2);
         const uint32_t mid = begin + (end - begin) / 2;
-        std::nth_element(index_.data() + begin, index_.data() + mid, index_.data() + end, [&](uint32_t p, uint32_t q) {
-            const float cp = centers_[p][a], cq = centers_[q][a];
-            return cp < cq || (cp == cq && p < q);
-        });
+        std::nth_element(refs_.data() + begin, refs_.data() + mid, refs_.data() + end,
+                         [&](const PrimRef& p, const PrimRef& q) {
+                             const float cp = p.center2(a), cq = q.center2(a);
+                             return cp < cq || (cp == cq && p.id < q.id);
+                         });
         return mid;
     }
 
-    // Depth-first copy of the sparse tree into `out`, sibling pairs adjacent.
-    void flatten(uint32_t slot, uint32_t out_index, std::vector<BvhNode>& out) const {
-        const BuildNode& b = nodes_[slot];
-        BvhNode node;
-        std::memcpy(node.lo, &b.box.lo, sizeof node.lo);
-        std::memcpy(node.hi, &b.box.hi, sizeof node.hi);
-        if (b.leaf) {
-            node.first = b.begin;
-            node.count = b.count;
-            out[out_index] = node;
-            return;
+    // Emits the wide node standing for the binary subtree at `slot`; returns its index.
+    uint32_t collapse(uint32_t slot, std::vector<WideNode>& out) const {
+        uint32_t kids[4];
+        int n = 0;
+        const BuildNode& root = nodes_[slot];
+        if (root.leaf) {
+            kids[n++] = slot;  // a whole scene in one leaf: a root with a single child
+        } else {
+            kids[n++] = root.children;
+            kids[n++] = root.children + 1;
+            while (n < 4) {
+                int open = -1;
+                float open_area = -1.0f;
+                for (int j = 0; j < n; ++j) {
+                    const BuildNode& k = nodes_[kids[j]];
+                    if (!k.leaf && k.box.half_area() > open_area) {
+                        open = j;
+                        open_area = k.box.half_area();
+                    }
+                }
+                if (open < 0) break;
+                const uint32_t c = nodes_[kids[open]].children;
+                kids[open] = c;
+                kids[n++] = c + 1;
+            }
         }
-        const uint32_t pair = static_cast<uint32_t>(out.size());
-        node.first = pair;
-        node.count = 0;
-        out[out_index] = node;
-        out.push_back({});
-        out.push_back({});
-        flatten(b.children, pair, out);
-        flatten(b.children + 1, pair + 1, out);
+        const uint32_t index = static_cast<uint32_t>(out.size());
+        out.push_back(empty_node());
+        for (int j = 0; j < n; ++j) {
+            const BuildNode& k = nodes_[kids[j]];
+            const uint32_t child = k.leaf ? k.begin : collapse(kids[j], out);
+            WideNode& w = out[index];  // re-fetched: collapse() may have grown `out`
+            w.lo_x[j] = k.box.lo.x;
+            w.lo_y[j] = k.box.lo.y;
+            w.lo_z[j] = k.box.lo.z;
+            w.hi_x[j] = k.box.hi.x;
+            w.hi_y[j] = k.box.hi.y;
+            w.hi_z[j] = k.box.hi.z;
+            w.child[j] = child;
+            w.count[j] = k.leaf ? k.count : 0;
+        }
+        return index;
     }
 
-    const std::vector<Bounds3f>& bounds_;
-    const std::vector<Vec3f>& centers_;
+    static WideNode empty_node() {
+        WideNode w;
+        const Bounds3f empty;
+        for (int j = 0; j < 4; ++j) {
+            w.lo_x[j] = empty.lo.x;
+            w.lo_y[j] = empty.lo.y;
+            w.lo_z[j] = empty.lo.z;
+            w.hi_x[j] = empty.hi.x;
+            w.hi_y[j] = empty.hi.y;
+            w.hi_z[j] = empty.hi.z;
+            w.child[j] = 0;
+            w.count[j] = 0;
+        }
+        return w;
+    }
+
     BuildOptions opt_;
-    std::vector<uint32_t> index_;
+    std::vector<PrimRef> refs_;
     std::vector<BuildNode> nodes_;
     std::atomic<int> spare_threads_{0};
     std::atomic<uint32_t> leaves_{0};
@@ -225,8 +295,8 @@ private:
 
 }  // namespace
 
-Bvh build_bvh(const std::vector<Bounds3f>& bounds, const std::vector<Vec3f>& centers, const BuildOptions& options) {
-    Builder builder(bounds, centers, options);
+Bvh build_bvh(const std::vector<Bounds3f>& bounds, const BuildOptions& options) {
+    Builder builder(bounds, options);
     return builder.run();
 }
 

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -12,38 +13,79 @@
 #include "ray.h"
 #include "watertight.h"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace sensorsim {
 namespace {
 
 constexpr size_t kBuildChunk = 4096;
 constexpr size_t kCastChunk = 256;       // consecutive rays stay together: scan order is coherent
 constexpr size_t kSerialBelow = 2048;    // fewer rays than this: not worth starting threads
-constexpr int kStackSize = 128;          // > the BVH's depth bound (bvh.h)
+constexpr int kStackSize = 256;          // > 3 pending children x the wide tree's depth bound (bvh.h)
 
-/// Robust slab test (T. Ize, "Robust BVH Ray Traversal", JCGT 2(2), 2013): near and far planes
-/// chosen by the sign of the direction; a NaN from 0 * inf (a ray lying in a slab plane) drops
-/// out of the min/max instead of poisoning it; the far distance is padded by 1 + 2 gamma(3) so
-/// rounding can never cull a box the ray touches. Returns the entry distance in t_enter.
-inline bool slab(const BvhNode& n, const Ray& r, const bool neg[3], float t_far, float& t_enter) {
-    float tn = r.t_min;
-    float tf_box = std::numeric_limits<float>::infinity();
-    for (int a = 0; a < 3; ++a) {
-        const float near_plane = neg[a] ? n.hi[a] : n.lo[a];
-        const float far_plane = neg[a] ? n.lo[a] : n.hi[a];
-        const float t0 = (near_plane - r.o[a]) * r.inv[a];
-        const float t1 = (far_plane - r.o[a]) * r.inv[a];
-        tn = t0 > tn ? t0 : tn;          // NaN compares false: dropped
-        tf_box = t1 < tf_box ? t1 : tf_box;
-    }
+/// Robust slab test of the four child boxes of a wide node (T. Ize, "Robust BVH Ray
+/// Traversal", JCGT 2(2), 2013): near and far planes chosen by the sign of the direction; a NaN
+/// from 0 * inf (a ray lying in a slab plane) drops out of the max/min instead of poisoning it
+/// (max(a, b) = a > b ? a : b keeps b when a is NaN, exactly as SSE's maxps does); the far
+/// distance is padded by 1 + 2 gamma(3) so rounding never culls a box the ray touches.
+/// Writes each child's entry distance; returns a bit mask of the children entered.
+struct NodeRay {
+    bool neg[3];
+    float o[3], inv[3], t_min;
+};
+
+#if defined(__SSE2__)
+inline int slab4(const WideNode& n, const NodeRay& r, float t_far, float t_enter[4]) {
     constexpr float kPad = 1.0f + 2.0f * gamma_f(3);
-    const float tf = std::min(tf_box * kPad, t_far);
-    t_enter = tn;
-    return tn <= tf;
+    const float* lo[3] = {n.lo_x, n.lo_y, n.lo_z};
+    const float* hi[3] = {n.hi_x, n.hi_y, n.hi_z};
+    __m128 tn = _mm_set1_ps(r.t_min);
+    __m128 tf = _mm_set1_ps(std::numeric_limits<float>::infinity());
+    for (int a = 0; a < 3; ++a) {
+        const __m128 near_plane = _mm_load_ps(r.neg[a] ? hi[a] : lo[a]);
+        const __m128 far_plane = _mm_load_ps(r.neg[a] ? lo[a] : hi[a]);
+        const __m128 o = _mm_set1_ps(r.o[a]), inv = _mm_set1_ps(r.inv[a]);
+        tn = _mm_max_ps(_mm_mul_ps(_mm_sub_ps(near_plane, o), inv), tn);
+        tf = _mm_min_ps(_mm_mul_ps(_mm_sub_ps(far_plane, o), inv), tf);
+    }
+    tf = _mm_min_ps(_mm_mul_ps(tf, _mm_set1_ps(kPad)), _mm_set1_ps(t_far));
+    _mm_storeu_ps(t_enter, tn);
+    return _mm_movemask_ps(_mm_cmple_ps(tn, tf));
 }
+#else
+inline int slab4(const WideNode& n, const NodeRay& r, float t_far, float t_enter[4]) {
+    constexpr float kPad = 1.0f + 2.0f * gamma_f(3);
+    const float* lo[3] = {n.lo_x, n.lo_y, n.lo_z};
+    const float* hi[3] = {n.hi_x, n.hi_y, n.hi_z};
+    int mask = 0;
+    for (int j = 0; j < 4; ++j) {
+        float tn = r.t_min, tf = std::numeric_limits<float>::infinity();
+        for (int a = 0; a < 3; ++a) {
+            const float t0 = ((r.neg[a] ? hi[a] : lo[a])[j] - r.o[a]) * r.inv[a];
+            const float t1 = ((r.neg[a] ? lo[a] : hi[a])[j] - r.o[a]) * r.inv[a];
+            tn = t0 > tn ? t0 : tn;  // NaN compares false: dropped
+            tf = t1 < tf ? t1 : tf;
+        }
+        tf = std::min(tf * kPad, t_far);
+        t_enter[j] = tn;
+        if (tn <= tf) mask |= 1 << j;
+    }
+    return mask;
+}
+#endif
 
 }  // namespace
 
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+}  // namespace
+
 Scene::Scene(const double* vertices, size_t nv, const int32_t* faces, size_t nf, const int32_t* geometry, int threads) {
+    auto clock = std::chrono::steady_clock::now();
     stats_.triangles_in = nf;
     // Anchor: centre of the finite vertices' bounds, in double.
     double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
@@ -95,7 +137,6 @@ Scene::Scene(const double* vertices, size_t nv, const int32_t* faces, size_t nf,
 
     if (!kept.empty()) {
         std::vector<Bounds3f> bounds(kept.size());
-        std::vector<Vec3f> centers(kept.size());
         parallel_for(kept.size(), threads, kBuildChunk, [&](size_t b, size_t e) {
             for (size_t i = b; i < e; ++i) {
                 const int32_t* f = faces + 3 * static_cast<size_t>(kept[i]);
@@ -104,33 +145,42 @@ Scene::Scene(const double* vertices, size_t nv, const int32_t* faces, size_t nf,
                 box.extend(vertices_[f[1]]);
                 box.extend(vertices_[f[2]]);
                 bounds[i] = box;
-                centers[i] = {0.5f * box.lo.x + 0.5f * box.hi.x, 0.5f * box.lo.y + 0.5f * box.hi.y,
-                              0.5f * box.lo.z + 0.5f * box.hi.z};
             }
         });
+        stats_.seconds_records = seconds_since(clock);
+        clock = std::chrono::steady_clock::now();
         BuildOptions options;
         options.threads = threads;
-        Bvh bvh = build_bvh(bounds, centers, options);
+        Bvh bvh = build_bvh(bounds, options);
+        stats_.seconds_bvh = seconds_since(clock);
+        clock = std::chrono::steady_clock::now();
         nodes_ = std::move(bvh.nodes);
         records_.resize(kept.size());
         parallel_for(kept.size(), threads, kBuildChunk, [&](size_t b, size_t e) {
             for (size_t i = b; i < e; ++i) records_[i] = records[kept[bvh.order[i]]];
         });
+        stats_.seconds_permute = seconds_since(clock);
         stats_.leaves = bvh.leaves;
         stats_.max_depth = bvh.max_depth;
     }
     stats_.nodes = nodes_.size();
     stats_.bytes_records = records_.size() * sizeof(TriRecord);
-    stats_.bytes_nodes = nodes_.size() * sizeof(BvhNode);
+    stats_.bytes_nodes = nodes_.size() * sizeof(WideNode);
     stats_.bytes_fallback = vertices_.size() * sizeof(Vec3f) + faces_.size() * sizeof(int32_t);
 }
 
 template <bool AnyHit>
 bool Scene::trace(const Ray& ray, Hit& hit) const {
     if (nodes_.empty()) return false;
-    const BvhNode* nodes = nodes_.data();
+    const WideNode* nodes = nodes_.data();
     const TriRecord* recs = records_.data();
-    const bool neg[3] = {ray.inv[0] < 0.0f, ray.inv[1] < 0.0f, ray.inv[2] < 0.0f};
+    NodeRay nr;
+    for (int a = 0; a < 3; ++a) {
+        nr.neg[a] = ray.inv[a] < 0.0f;
+        nr.o[a] = ray.o[a];
+        nr.inv[a] = ray.inv[a];
+    }
+    nr.t_min = ray.t_min;
 
     float best = ray.t_max;
     uint32_t best_prim = std::numeric_limits<uint32_t>::max();
@@ -138,70 +188,66 @@ bool Scene::trace(const Ray& ray, Hit& hit) const {
     bool shear_ready = false;
     RayShear shear{};
 
-    struct Entry {
-        uint32_t node;
-        float t_enter;
-    };
-    Entry stack[kStackSize];
+    // The stack holds children not yet visited: an inner node (count 0) or a leaf, packed as
+    // child | count << 32, with its entry distance beside it (two plain arrays: no struct
+    // copies, so stores forward to the loads that follow).
+    uint64_t stack_ref[kStackSize];
+    float stack_t[kStackSize];
     int sp = 0;
-    float t_root;
-    if (!slab(nodes[0], ray, neg, best, t_root)) return false;
-    uint32_t cur = 0;
-    for (;;) {
-        const BvhNode& n = nodes[cur];
-        if (n.count == 0) {
-            const uint32_t l = n.first;
-            float tl, tr;
-            const bool hl = slab(nodes[l], ray, neg, best, tl);
-            const bool hr = slab(nodes[l + 1], ray, neg, best, tr);
-            if (hl && hr) {
-                if (tr < tl) {
-                    stack[sp++] = {l, tl};
-                    cur = l + 1;
-                } else {
-                    stack[sp++] = {l + 1, tr};
-                    cur = l;
+    stack_ref[sp] = 0;
+    stack_t[sp++] = ray.t_min;
+    while (sp > 0) {
+        --sp;
+        if (stack_t[sp] > best) continue;  // inclusive: a tie at `best` may still win on id
+        const uint64_t ref = stack_ref[sp];
+        const uint32_t child = static_cast<uint32_t>(ref), count = static_cast<uint32_t>(ref >> 32);
+        if (count == 0) {
+            const WideNode& n = nodes[child];
+            float t_enter[4];
+            int mask = slab4(n, nr, best, t_enter);
+            // Push the entered children, then order the pushed ones far to near (insertion
+            // sort of at most four), so the nearest is popped first.
+            const int base = sp;
+            while (mask) {
+                const int j = __builtin_ctz(static_cast<unsigned>(mask));
+                mask &= mask - 1;
+                const uint64_t r = static_cast<uint64_t>(n.child[j]) | (static_cast<uint64_t>(n.count[j]) << 32);
+                const float t = t_enter[j];
+                int p = sp++;
+                while (p > base && stack_t[p - 1] < t) {
+                    stack_ref[p] = stack_ref[p - 1];
+                    stack_t[p] = stack_t[p - 1];
+                    --p;
                 }
-                continue;
+                stack_ref[p] = r;
+                stack_t[p] = t;
             }
-            if (hl || hr) {
-                cur = hl ? l : l + 1;
-                continue;
-            }
-        } else {
-            const uint32_t end = n.first + n.count;
-            for (uint32_t i = n.first; i < end; ++i) {
-                const TriRecord& r = recs[i];
-                float t, lam, mu;
-                Verdict v = intersect_record(r, ray, best, t, lam, mu);
-                if (v == Verdict::Ambiguous) {
-                    if (!shear_ready) {
-                        shear = make_shear(ray);
-                        shear_ready = true;
-                    }
-                    const int32_t* f = faces_.data() + 3 * static_cast<size_t>(r.prim);
-                    v = intersect_watertight(vertices_[f[0]], vertices_[f[1]], vertices_[f[2]], ray, shear, best, t,
-                                             lam, mu);
-                }
-                if (v == Verdict::Hit && (t < best || r.prim < best_prim)) {
-                    best = t;
-                    best_prim = r.prim;
-                    hit = {t, i, lam, mu};
-                    found = true;
-                    if (AnyHit) return true;
-                }
-            }
+            continue;
         }
-        // Pop the next node still in reach (inclusive: a tie at `best` may still win on id).
-        for (;;) {
-            if (sp == 0) return found;
-            const Entry e = stack[--sp];
-            if (e.t_enter <= best) {
-                cur = e.node;
-                break;
+        const uint32_t end = child + count;
+        for (uint32_t i = child; i < end; ++i) {
+            const TriRecord& r = recs[i];
+            float t, lam, mu;
+            Verdict v = intersect_record(r, ray, best, t, lam, mu);
+            if (v == Verdict::Ambiguous) {
+                if (!shear_ready) {
+                    shear = make_shear(ray);
+                    shear_ready = true;
+                }
+                const int32_t* f = faces_.data() + 3 * static_cast<size_t>(r.prim);
+                v = intersect_watertight(vertices_[f[0]], vertices_[f[1]], vertices_[f[2]], ray, shear, best, t, lam,
+                                         mu);
+            }
+            if (v == Verdict::Hit && (t < best || r.prim < best_prim)) {
+                best = t;
+                best_prim = r.prim;
+                hit = {t, i, lam, mu};
+                found = true;
+                if (AnyHit) return true;
             }
         }
     }
+    return found;
 }
 
 template <typename T>

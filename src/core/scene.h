@@ -22,6 +22,7 @@ struct SceneStats {
     size_t nodes = 0, leaves = 0, max_depth = 0;
     size_t bytes_records = 0, bytes_nodes = 0, bytes_fallback = 0;
     Vec3d anchor{0.0, 0.0, 0.0};
+    double seconds_records = 0, seconds_bvh = 0, seconds_permute = 0;  ///< build phases
 };
 
 /// Output arrays of a closest-hit cast; any pointer may be null (that output is not computed).
@@ -65,7 +66,7 @@ private:
     bool trace(const Ray& ray, Hit& hit) const;
 
     std::vector<TriRecord> records_;  // leaf order
-    std::vector<BvhNode> nodes_;
+    std::vector<WideNode> nodes_;
     std::vector<Vec3f> vertices_;     // local float frame, for the watertight fallback
     std::vector<int32_t> faces_;      // (nf, 3) as given, for the watertight fallback
     SceneStats stats_;
