@@ -190,64 +190,79 @@ bool Scene::trace(const Ray& ray, Hit& hit) const {
 
     // The stack holds children not yet visited: an inner node (count 0) or a leaf, packed as
     // child | count << 32, with its entry distance beside it (two plain arrays: no struct
-    // copies, so stores forward to the loads that follow).
+    // copies, so stores forward to the loads that follow). The nearest entered child is taken
+    // at once, without a trip through the stack.
     uint64_t stack_ref[kStackSize];
     float stack_t[kStackSize];
     int sp = 0;
-    stack_ref[sp] = 0;
-    stack_t[sp++] = ray.t_min;
-    while (sp > 0) {
-        --sp;
-        if (stack_t[sp] > best) continue;  // inclusive: a tie at `best` may still win on id
-        const uint64_t ref = stack_ref[sp];
-        const uint32_t child = static_cast<uint32_t>(ref), count = static_cast<uint32_t>(ref >> 32);
+    uint64_t ref = 0;  // the root
+    for (;;) {
+        uint32_t child = static_cast<uint32_t>(ref), count = static_cast<uint32_t>(ref >> 32);
         if (count == 0) {
             const WideNode& n = nodes[child];
             float t_enter[4];
             int mask = slab4(n, nr, best, t_enter);
-            // Push the entered children, then order the pushed ones far to near (insertion
-            // sort of at most four), so the nearest is popped first.
-            const int base = sp;
-            while (mask) {
-                const int j = __builtin_ctz(static_cast<unsigned>(mask));
+            if (mask != 0) {
+                int j = __builtin_ctz(static_cast<unsigned>(mask));
                 mask &= mask - 1;
-                const uint64_t r = static_cast<uint64_t>(n.child[j]) | (static_cast<uint64_t>(n.count[j]) << 32);
-                const float t = t_enter[j];
-                int p = sp++;
-                while (p > base && stack_t[p - 1] < t) {
-                    stack_ref[p] = stack_ref[p - 1];
-                    stack_t[p] = stack_t[p - 1];
-                    --p;
+                uint64_t near_ref = static_cast<uint64_t>(n.child[j]) | (static_cast<uint64_t>(n.count[j]) << 32);
+                float near_t = t_enter[j];
+                // Other entered children go on the stack, ordered far to near among themselves
+                // (insertion sort of at most three); whichever is nearest overall is kept.
+                const int base = sp;
+                while (mask) {
+                    j = __builtin_ctz(static_cast<unsigned>(mask));
+                    mask &= mask - 1;
+                    uint64_t r = static_cast<uint64_t>(n.child[j]) | (static_cast<uint64_t>(n.count[j]) << 32);
+                    float t = t_enter[j];
+                    if (t < near_t) {
+                        std::swap(r, near_ref);
+                        std::swap(t, near_t);
+                    }
+                    int p = sp++;
+                    while (p > base && stack_t[p - 1] < t) {
+                        stack_ref[p] = stack_ref[p - 1];
+                        stack_t[p] = stack_t[p - 1];
+                        --p;
+                    }
+                    stack_ref[p] = r;
+                    stack_t[p] = t;
                 }
-                stack_ref[p] = r;
-                stack_t[p] = t;
+                ref = near_ref;
+                continue;
             }
-            continue;
-        }
-        const uint32_t end = child + count;
-        for (uint32_t i = child; i < end; ++i) {
-            const TriRecord& r = recs[i];
-            float t, lam, mu;
-            Verdict v = intersect_record(r, ray, best, t, lam, mu);
-            if (v == Verdict::Ambiguous) {
-                if (!shear_ready) {
-                    shear = make_shear(ray);
-                    shear_ready = true;
+        } else {
+            const uint32_t end = child + count;
+            for (uint32_t i = child; i < end; ++i) {
+                const TriRecord& r = recs[i];
+                float t, lam, mu;
+                Verdict v = intersect_record(r, ray, best, t, lam, mu);
+                if (v == Verdict::Ambiguous) {
+                    if (!shear_ready) {
+                        shear = make_shear(ray);
+                        shear_ready = true;
+                    }
+                    const int32_t* f = faces_.data() + 3 * static_cast<size_t>(r.prim);
+                    v = intersect_watertight(vertices_[f[0]], vertices_[f[1]], vertices_[f[2]], ray, shear, best, t, lam,
+                                             mu);
                 }
-                const int32_t* f = faces_.data() + 3 * static_cast<size_t>(r.prim);
-                v = intersect_watertight(vertices_[f[0]], vertices_[f[1]], vertices_[f[2]], ray, shear, best, t, lam,
-                                         mu);
-            }
-            if (v == Verdict::Hit && (t < best || r.prim < best_prim)) {
-                best = t;
-                best_prim = r.prim;
-                hit = {t, i, lam, mu};
-                found = true;
-                if (AnyHit) return true;
+                if (v == Verdict::Hit && (t < best || r.prim < best_prim)) {
+                    best = t;
+                    best_prim = r.prim;
+                    hit = {t, i, lam, mu};
+                    found = true;
+                    if (AnyHit) return true;
+                }
             }
         }
+        // Pop the next child still in reach (inclusive: a tie at `best` may still win on id).
+        for (;;) {
+            if (sp == 0) return found;
+            --sp;
+            if (stack_t[sp] <= best) break;
+        }
+        ref = stack_ref[sp];
     }
-    return found;
 }
 
 template <typename T>
