@@ -14,8 +14,14 @@
 #include <algorithm>
 #include <atomic>
 #include <cstring>
+#include <memory>
 #include <thread>
+#include <limits>
 #include <type_traits>
+
+#if defined(__SSE2__)
+#include <xmmintrin.h>
+#endif
 
 #include "bvh.h"
 
@@ -25,9 +31,11 @@ namespace {
 constexpr int kMaxBins = 16;
 constexpr uint32_t kBinnedDepthLimit = 48;  // deeper nodes split by index (balanced)
 constexpr uint32_t kParallelMinPrims = 16384;
+constexpr uint32_t kAllAxesBelow = 4096;  // nodes this small are binned on all three axes
 
-/// A primitive reference: its bounds and its input index, 32 bytes.
-struct PrimRef {
+/// A primitive reference: its bounds and its input index, 32 bytes, laid out so that lo and
+/// hi each fill one 16-byte SIMD register (the id and the padding ride along, ignored).
+struct alignas(16) PrimRef {
     Vec3f lo;
     uint32_t id;
     Vec3f hi;
@@ -38,21 +46,49 @@ struct PrimRef {
 static_assert(sizeof(PrimRef) == 32, "a primitive reference is 32 bytes");
 
 // A bin is plain data with no initialisers, so an array of them on the stack costs nothing
-// until the bins actually used are reset.
-struct Bin {
-    Vec3f lo, hi;
+// until the bins actually used are reset. Its bounds are four floats wide (the fourth lane is
+// junk) so that adding a primitive is two SIMD min/max operations.
+struct alignas(16) Bin {
+    float lo[4], hi[4];
     uint32_t count;
     void reset() {
-        const Bounds3f empty;
-        lo = empty.lo;
-        hi = empty.hi;
+        for (int i = 0; i < 4; ++i) {
+            lo[i] = std::numeric_limits<float>::infinity();
+            hi[i] = -std::numeric_limits<float>::infinity();
+        }
         count = 0;
     }
     void add(const PrimRef& p) {
-        lo = {std::min(lo.x, p.lo.x), std::min(lo.y, p.lo.y), std::min(lo.z, p.lo.z)};
-        hi = {std::max(hi.x, p.hi.x), std::max(hi.y, p.hi.y), std::max(hi.z, p.hi.z)};
+#if defined(__SSE2__)
+        const float* pl = &p.lo.x;
+        const float* ph = &p.hi.x;
+        _mm_store_ps(lo, _mm_min_ps(_mm_load_ps(lo), _mm_load_ps(pl)));
+        _mm_store_ps(hi, _mm_max_ps(_mm_load_ps(hi), _mm_load_ps(ph)));
+#else
+        for (int i = 0; i < 3; ++i) {
+            lo[i] = std::min(lo[i], p.lo[i]);
+            hi[i] = std::max(hi[i], p.hi[i]);
+        }
+#endif
         ++count;
     }
+    Bounds3f box() const {
+        Bounds3f b;
+        b.lo = {lo[0], lo[1], lo[2]};
+        b.hi = {hi[0], hi[1], hi[2]};
+        return b;
+    }
+};
+static_assert(std::is_trivially_default_constructible<Bin>::value, "bins live uninitialised on the stack");
+
+// A node of the binary build tree. Plain data without initialisers: the sparse array of 2n
+// slots is allocated uninitialised, and only the slots a build writes are ever touched (read
+// only after build() wrote them), so most of its pages are never faulted in.
+struct BuildNode {
+    Vec3f lo, hi;
+    uint32_t begin, count;  // primitive range
+    uint32_t children;      // slot of the left child (the right one follows it)
+    bool leaf;
     Bounds3f box() const {
         Bounds3f b;
         b.lo = lo;
@@ -60,19 +96,12 @@ struct Bin {
         return b;
     }
 };
-static_assert(std::is_trivially_default_constructible<Bin>::value, "bins live uninitialised on the stack");
-
-struct BuildNode {
-    Bounds3f box;
-    uint32_t begin = 0, count = 0;  // primitive range
-    uint32_t children = 0;          // slot of the left child (the right one follows it)
-    bool leaf = true;
-};
+static_assert(std::is_trivially_default_constructible<BuildNode>::value, "build nodes are allocated uninitialised");
 
 class Builder {
 public:
     Builder(const std::vector<Bounds3f>& bounds, const BuildOptions& options)
-        : opt_(options), refs_(bounds.size()), nodes_(2 * bounds.size()) {
+        : opt_(options), refs_(bounds.size()), nodes_(new BuildNode[2 * bounds.size()]) {
         opt_.bins = std::clamp(opt_.bins, 2, kMaxBins);
         opt_.max_leaf = std::max<uint32_t>(opt_.max_leaf, 1);
         for (size_t i = 0; i < bounds.size(); ++i)
@@ -104,7 +133,8 @@ private:
             cbox.extend(Vec3f{p.center2(0), p.center2(1), p.center2(2)});
         }
         BuildNode& node = nodes_[slot];
-        node.box = box;
+        node.lo = box.lo;
+        node.hi = box.hi;
         node.begin = begin;
         node.count = n;
         node.leaf = true;
@@ -161,9 +191,14 @@ private:
         Bin bin[3][kMaxBins];  // only the first `bins` of each axis are used (and reset here)
         float scale[3];
         bool usable[3];
+        // Large nodes are binned along the widest centroid axis only (as pbrt-v4 does): a third
+        // of the binning work where it is most of the build; small nodes try all three axes.
+        const Vec3f ce = cbox.extent();
+        const int widest = (ce.x >= ce.y && ce.x >= ce.z) ? 0 : (ce.y >= ce.z ? 1 : 2);
+        const bool all_axes = n <= kAllAxesBelow;
         for (int a = 0; a < 3; ++a) {
             const float extent = cbox.hi[a] - cbox.lo[a];
-            usable[a] = extent > 0.0f;
+            usable[a] = extent > 0.0f && (all_axes || a == widest);
             scale[a] = usable[a] ? static_cast<float>(bins) / extent : 0.0f;
             for (int b = 0; b < bins; ++b) bin[a][b].reset();
         }
@@ -240,9 +275,9 @@ private:
                 float open_area = -1.0f;
                 for (int j = 0; j < n; ++j) {
                     const BuildNode& k = nodes_[kids[j]];
-                    if (!k.leaf && k.box.half_area() > open_area) {
+                    if (!k.leaf && k.box().half_area() > open_area) {
                         open = j;
-                        open_area = k.box.half_area();
+                        open_area = k.box().half_area();
                     }
                 }
                 if (open < 0) break;
@@ -257,12 +292,12 @@ private:
             const BuildNode& k = nodes_[kids[j]];
             const uint32_t child = k.leaf ? k.begin : collapse(kids[j], out);
             WideNode& w = out[index];  // re-fetched: collapse() may have grown `out`
-            w.lo_x[j] = k.box.lo.x;
-            w.lo_y[j] = k.box.lo.y;
-            w.lo_z[j] = k.box.lo.z;
-            w.hi_x[j] = k.box.hi.x;
-            w.hi_y[j] = k.box.hi.y;
-            w.hi_z[j] = k.box.hi.z;
+            w.lo_x[j] = k.lo.x;
+            w.lo_y[j] = k.lo.y;
+            w.lo_z[j] = k.lo.z;
+            w.hi_x[j] = k.hi.x;
+            w.hi_y[j] = k.hi.y;
+            w.hi_z[j] = k.hi.z;
             w.child[j] = child;
             w.count[j] = k.leaf ? k.count : 0;
         }
@@ -287,7 +322,7 @@ private:
 
     BuildOptions opt_;
     std::vector<PrimRef> refs_;
-    std::vector<BuildNode> nodes_;
+    std::unique_ptr<BuildNode[]> nodes_;
     std::atomic<int> spare_threads_{0};
     std::atomic<uint32_t> leaves_{0};
     std::atomic<uint32_t> max_depth_{0};
