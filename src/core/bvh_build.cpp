@@ -1,4 +1,4 @@
-// bvh_build.cpp — binned SAH builder, then a collapse of the binary tree into 4-wide nodes.
+// bvh_build.cpp — binned SAH builder, then a collapse of the binary tree into wide nodes.
 //
 // I. Wald, "On fast Construction of SAH-based Bounding Volume Hierarchies", IEEE Symposium
 // on Interactive Ray Tracing 2007: centroids binned into a few equal-width bins per axis, the
@@ -8,7 +8,7 @@
 // The binary tree goes into a sparse array whose layout is fixed by primitive counts alone (a
 // node of n primitives owns 2n - 2 slots for its descendants), so subtrees are built on
 // different threads with no allocation or locking, and the tree is the same whatever the
-// thread count. The collapse then pulls, for each wide node, the up to four descendants that
+// thread count. The collapse then pulls, for each wide node, the up to kWidth descendants that
 // cover the binary tree best: repeatedly open the inner child of largest surface area
 // (as in Embree's and tinybvh's wide BVHs).
 #include <algorithm>
@@ -112,7 +112,7 @@ public:
     Bvh run() {
         build(0, 0, static_cast<uint32_t>(refs_.size()), 2, 0);
         Bvh bvh;
-        bvh.nodes.reserve(leaves_.load() / 2 + 1);
+        bvh.nodes.reserve(leaves_.load() / (kWidth - 1) + 1);
         collapse(0, bvh.nodes);
         bvh.order.resize(refs_.size());
         for (size_t i = 0; i < refs_.size(); ++i) bvh.order[i] = refs_[i].id;
@@ -262,7 +262,7 @@ private:
 
     // Emits the wide node standing for the binary subtree at `slot`; returns its index.
     uint32_t collapse(uint32_t slot, std::vector<WideNode>& out) const {
-        uint32_t kids[4];
+        uint32_t kids[kWidth];
         int n = 0;
         const BuildNode& root = nodes_[slot];
         if (root.leaf) {
@@ -270,7 +270,7 @@ private:
         } else {
             kids[n++] = root.children;
             kids[n++] = root.children + 1;
-            while (n < 4) {
+            while (n < kWidth) {
                 int open = -1;
                 float open_area = -1.0f;
                 for (int j = 0; j < n; ++j) {
@@ -307,7 +307,7 @@ private:
     static WideNode empty_node() {
         WideNode w;
         const Bounds3f empty;
-        for (int j = 0; j < 4; ++j) {
+        for (int j = 0; j < kWidth; ++j) {
             w.lo_x[j] = empty.lo.x;
             w.lo_y[j] = empty.lo.y;
             w.lo_z[j] = empty.lo.z;

@@ -23,9 +23,9 @@ namespace {
 constexpr size_t kBuildChunk = 4096;
 constexpr size_t kCastChunk = 256;       // consecutive rays stay together: scan order is coherent
 constexpr size_t kSerialBelow = 2048;    // fewer rays than this: not worth starting threads
-constexpr int kStackSize = 256;          // > 3 pending children x the wide tree's depth bound (bvh.h)
+constexpr int kStackSize = 256;          // > (kWidth - 1) pending children x the tree's depth bound (bvh.h)
 
-/// Robust slab test of the four child boxes of a wide node (T. Ize, "Robust BVH Ray
+/// Robust slab test of the child boxes of a wide node (T. Ize, "Robust BVH Ray
 /// Traversal", JCGT 2(2), 2013): near and far planes chosen by the sign of the direction; a NaN
 /// from 0 * inf (a ray lying in a slab plane) drops out of the max/min instead of poisoning it
 /// (max(a, b) = a > b ? a : b keeps b when a is NaN, exactly as SSE's maxps does); the far
@@ -37,30 +37,34 @@ struct NodeRay {
 };
 
 #if defined(__SSE2__)
-inline int slab4(const WideNode& n, const NodeRay& r, float t_far, float t_enter[4]) {
-    constexpr float kPad = 1.0f + 2.0f * gamma_f(3);
-    const float* lo[3] = {n.lo_x, n.lo_y, n.lo_z};
-    const float* hi[3] = {n.hi_x, n.hi_y, n.hi_z};
-    __m128 tn = _mm_set1_ps(r.t_min);
-    __m128 tf = _mm_set1_ps(std::numeric_limits<float>::infinity());
-    for (int a = 0; a < 3; ++a) {
-        const __m128 near_plane = _mm_load_ps(r.neg[a] ? hi[a] : lo[a]);
-        const __m128 far_plane = _mm_load_ps(r.neg[a] ? lo[a] : hi[a]);
-        const __m128 o = _mm_set1_ps(r.o[a]), inv = _mm_set1_ps(r.inv[a]);
-        tn = _mm_max_ps(_mm_mul_ps(_mm_sub_ps(near_plane, o), inv), tn);
-        tf = _mm_min_ps(_mm_mul_ps(_mm_sub_ps(far_plane, o), inv), tf);
-    }
-    tf = _mm_min_ps(_mm_mul_ps(tf, _mm_set1_ps(kPad)), _mm_set1_ps(t_far));
-    _mm_storeu_ps(t_enter, tn);
-    return _mm_movemask_ps(_mm_cmple_ps(tn, tf));
-}
-#else
-inline int slab4(const WideNode& n, const NodeRay& r, float t_far, float t_enter[4]) {
+inline int slab_test(const WideNode& n, const NodeRay& r, float t_far, float t_enter[kWidth]) {
     constexpr float kPad = 1.0f + 2.0f * gamma_f(3);
     const float* lo[3] = {n.lo_x, n.lo_y, n.lo_z};
     const float* hi[3] = {n.hi_x, n.hi_y, n.hi_z};
     int mask = 0;
-    for (int j = 0; j < 4; ++j) {
+    for (int g = 0; g < kWidth; g += 4) {
+        __m128 tn = _mm_set1_ps(r.t_min);
+        __m128 tf = _mm_set1_ps(std::numeric_limits<float>::infinity());
+        for (int a = 0; a < 3; ++a) {
+            const __m128 near_plane = _mm_load_ps((r.neg[a] ? hi[a] : lo[a]) + g);
+            const __m128 far_plane = _mm_load_ps((r.neg[a] ? lo[a] : hi[a]) + g);
+            const __m128 o = _mm_set1_ps(r.o[a]), inv = _mm_set1_ps(r.inv[a]);
+            tn = _mm_max_ps(_mm_mul_ps(_mm_sub_ps(near_plane, o), inv), tn);
+            tf = _mm_min_ps(_mm_mul_ps(_mm_sub_ps(far_plane, o), inv), tf);
+        }
+        tf = _mm_min_ps(_mm_mul_ps(tf, _mm_set1_ps(kPad)), _mm_set1_ps(t_far));
+        _mm_storeu_ps(t_enter + g, tn);
+        mask |= _mm_movemask_ps(_mm_cmple_ps(tn, tf)) << g;
+    }
+    return mask;
+}
+#else
+inline int slab_test(const WideNode& n, const NodeRay& r, float t_far, float t_enter[kWidth]) {
+    constexpr float kPad = 1.0f + 2.0f * gamma_f(3);
+    const float* lo[3] = {n.lo_x, n.lo_y, n.lo_z};
+    const float* hi[3] = {n.hi_x, n.hi_y, n.hi_z};
+    int mask = 0;
+    for (int j = 0; j < kWidth; ++j) {
         float tn = r.t_min, tf = std::numeric_limits<float>::infinity();
         for (int a = 0; a < 3; ++a) {
             const float t0 = ((r.neg[a] ? hi[a] : lo[a])[j] - r.o[a]) * r.inv[a];
@@ -200,15 +204,15 @@ bool Scene::trace(const Ray& ray, Hit& hit) const {
         uint32_t child = static_cast<uint32_t>(ref), count = static_cast<uint32_t>(ref >> 32);
         if (count == 0) {
             const WideNode& n = nodes[child];
-            float t_enter[4];
-            int mask = slab4(n, nr, best, t_enter);
+            float t_enter[kWidth];
+            int mask = slab_test(n, nr, best, t_enter);
             if (mask != 0) {
                 int j = __builtin_ctz(static_cast<unsigned>(mask));
                 mask &= mask - 1;
                 uint64_t near_ref = static_cast<uint64_t>(n.child[j]) | (static_cast<uint64_t>(n.count[j]) << 32);
                 float near_t = t_enter[j];
                 // Other entered children go on the stack, ordered far to near among themselves
-                // (insertion sort of at most three); whichever is nearest overall is kept.
+                // (insertion sort of at most kWidth - 1); whichever is nearest overall is kept.
                 const int base = sp;
                 while (mask) {
                     j = __builtin_ctz(static_cast<unsigned>(mask));
