@@ -1,0 +1,273 @@
+"""The ray casters the speed benchmark compares, behind one small interface.
+
+Each engine takes NumPy arrays in and gives NumPy arrays out, and everything in between (dtype
+conversions, tensor wrapping, splitting over threads, mapping the miss values to ``inf`` and
+``-1``) is part of what is timed:
+
+- ``build(vertices (N,3) float64, faces (M,3) int32, threads)`` -> a scene ready to cast (a lazy
+  build is forced by casting one ray);
+- ``cast(scene, origins (R,3) float32, directions (R,3) float32, threads)`` ->
+  ``(t_hit (R,) float32, inf on a miss; primitive_ids (R,) int32, -1 on a miss)``.
+
+Engines that cannot be imported are reported with a reason instead of raising.
+"""
+
+from __future__ import annotations
+
+import gc
+import json
+import os
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+import numpy as np
+
+INSTALL_HINT = "not installed (pip install 'sensorsim[bench]')"
+#: Rays per embreex call: small enough that N Python threads pulling chunks stay balanced when
+#: one part of a sweep is all sky and another all ground, large enough to hide the call overhead.
+EMBREEX_CHUNK = 16_384
+
+_PROBE_RAY = (np.zeros((1, 3), np.float32), np.array([[0.0, 0.0, 1.0]], np.float32))
+
+
+class Engine:
+    name = ""
+    #: What "build s" covers for this engine, for the table's notes.
+    build_note = ""
+
+    def build(self, vertices: np.ndarray, faces: np.ndarray, threads: int):
+        raise NotImplementedError
+
+    def cast(self, scene, origins: np.ndarray, directions: np.ndarray, threads: int):
+        raise NotImplementedError
+
+    def reported_bytes_per_triangle(self, scene) -> float | None:
+        """The engine's own count of its memory per triangle, if it keeps one."""
+        return None
+
+    def close(self) -> None:
+        """Release worker threads and the like."""
+
+
+class SensorsimEngine(Engine):
+    name = "sensorsim"
+    build_note = "sensorsim.Scene(v, f, threads=N), validation and conversions included"
+
+    def __init__(self) -> None:
+        from sensorsim.geometry.scene import _core
+
+        _core()  # raises NativeCoreMissingError when the extension is not built
+        from sensorsim import Scene
+
+        self._scene_class = Scene
+
+    def build(self, vertices, faces, threads):
+        return self._scene_class(vertices, faces, threads=threads)
+
+    def cast(self, scene, origins, directions, threads):
+        # Only the two outputs every engine returns here; sensorsim skips the others entirely.
+        hits = scene.cast_rays(origins, directions, outputs=("primitive_ids",), threads=threads)
+        return hits.t_hit, hits.primitive_ids
+
+    def reported_bytes_per_triangle(self, scene):
+        return float(scene.stats["bytes_per_triangle"])
+
+
+class Open3DEngine(Engine):
+    name = "open3d"
+    build_note = "RaycastingScene(nthreads=N) + add_triangles + first cast of 1 ray (the build is lazy)"
+
+    def __init__(self) -> None:
+        import open3d
+
+        self._o3d = open3d
+
+    def build(self, vertices, faces, threads):
+        o3d = self._o3d
+        scene = o3d.t.geometry.RaycastingScene(nthreads=threads)
+        scene.add_triangles(
+            o3d.core.Tensor.from_numpy(np.ascontiguousarray(vertices, dtype=np.float32)),
+            o3d.core.Tensor.from_numpy(np.ascontiguousarray(faces, dtype=np.uint32)),
+        )
+        self.cast(scene, *_PROBE_RAY, threads)
+        return scene
+
+    def cast(self, scene, origins, directions, threads):
+        rays = np.empty((origins.shape[0], 6), dtype=np.float32)
+        rays[:, :3] = origins
+        rays[:, 3:] = directions
+        result = scene.cast_rays(self._o3d.core.Tensor.from_numpy(rays), nthreads=threads)
+        t_hit = result["t_hit"].numpy()
+        # INVALID_ID is 2**32 - 1: as int32 that is exactly the -1 the others use.
+        primitive_ids = result["primitive_ids"].numpy().view(np.int32)
+        return t_hit, primitive_ids
+
+
+class EmbreexEngine(Engine):
+    name = "embreex"
+    build_note = (
+        "EmbreeScene() + TriangleMesh + first run of 1 ray (the commit is lazy); "
+        "Embree's own thread count, embreex has no device config"
+    )
+
+    def __init__(self) -> None:
+        from embreex import mesh_construction, rtcore_scene
+
+        self._rtcore_scene = rtcore_scene
+        self._mesh_construction = mesh_construction
+        self._pool: ThreadPoolExecutor | None = None
+        self._pool_threads = 0
+
+    def build(self, vertices, faces, threads):
+        scene = self._rtcore_scene.EmbreeScene()
+        self._mesh_construction.TriangleMesh(
+            scene,
+            np.ascontiguousarray(vertices, dtype=np.float32),
+            np.ascontiguousarray(faces, dtype=np.int32),
+        )
+        scene.run(*_PROBE_RAY, output=1)
+        return scene
+
+    def _executor(self, threads: int) -> ThreadPoolExecutor:
+        if self._pool is None or self._pool_threads != threads:
+            self.close()
+            self._pool = ThreadPoolExecutor(max_workers=threads, thread_name_prefix="embreex")
+            self._pool_threads = threads
+        return self._pool
+
+    def cast(self, scene, origins, directions, threads):
+        n = origins.shape[0]
+        if threads == 1 or n <= EMBREEX_CHUNK:
+            parts = [scene.run(origins, directions, output=1)]
+        else:
+            # run() loops over its rays on one thread with the GIL released: N Python threads
+            # pulling chunks give the N-thread figure.
+            starts = range(0, n, EMBREEX_CHUNK)
+
+            def one(start: int):
+                stop = min(start + EMBREEX_CHUNK, n)
+                return scene.run(origins[start:stop], directions[start:stop], output=1)
+
+            parts = list(self._executor(threads).map(one, starts))
+        t_hit = np.concatenate([p["tfar"] for p in parts]) if len(parts) > 1 else parts[0]["tfar"]
+        primitive_ids = np.concatenate([p["primID"] for p in parts]) if len(parts) > 1 else parts[0]["primID"]
+        t_hit = np.asarray(t_hit, dtype=np.float32)
+        t_hit[primitive_ids < 0] = np.inf  # embreex leaves tfar at its 1e37 start value on a miss
+        return t_hit, np.asarray(primitive_ids, dtype=np.int32)
+
+    def close(self) -> None:
+        if self._pool is not None:
+            self._pool.shutdown(wait=True)
+            self._pool = None
+
+
+ENGINE_CLASSES = {"sensorsim": SensorsimEngine, "open3d": Open3DEngine, "embreex": EmbreexEngine}
+ANCHORS = ("open3d", "embreex")
+
+
+def load_engine(name: str) -> tuple[Engine | None, str]:
+    """``(engine, "ok")`` or ``(None, why it is unavailable)``."""
+    try:
+        return ENGINE_CLASSES[name](), "ok"
+    except ImportError as error:
+        if name == "sensorsim":
+            return None, f"not available ({error})"
+        if isinstance(error, ModuleNotFoundError) and (error.name or "").split(".")[0] == name:
+            return None, INSTALL_HINT
+        first_line = str(error).splitlines()[0] if str(error) else type(error).__name__
+        return None, f"not importable ({first_line})"
+    except OSError as error:  # a shared library the anchor needs is missing
+        return None, f"not importable ({error})"
+
+
+# --- memory: RSS growth around one build, measured in a fresh interpreter ------------------------
+
+def resident_bytes() -> int | None:
+    """This process's resident set size from /proc/self/statm, or None where there is none."""
+    try:
+        with open("/proc/self/statm") as statm:
+            return int(statm.read().split()[1]) * os.sysconf("SC_PAGE_SIZE")
+    except (OSError, ValueError, IndexError, AttributeError):
+        return None
+
+
+def _release_free_heap() -> None:
+    """Hand memory that is free but still cached by glibc's malloc back to the system.
+
+    Without it, the growth counts scratch a build freed but the allocator kept (per-thread arenas
+    keep a lot), and a build that reuses heap freed before it is under-counted. Not glibc: no-op.
+    """
+    try:
+        import ctypes
+
+        ctypes.CDLL("libc.so.6").malloc_trim(0)
+    except (OSError, AttributeError):
+        pass
+
+
+def measure_build_rss(engine: str, scene: str, triangles_target: int, seed: int, threads: int) -> dict:
+    """Build ``scene`` with ``engine`` in a child interpreter; report its RSS growth.
+
+    A child starts with a clean heap, so freed memory of earlier builds cannot hide this one's.
+    Before measuring it imports the engine and builds a small warm-up scene, so code pages and
+    thread stacks touched on first use are not counted, and both readings follow a
+    ``malloc_trim``, so what is counted is what the scene holds.
+    Returns ``{"rss_bytes", "rss_bytes_untrimmed", "triangles", "reported_bytes_per_triangle"}``
+    or ``{"error": str}``; the untrimmed figure also counts build scratch the allocator kept, and
+    the engine's own figure lets the caller check that the child ran the same build it did.
+    """
+    package_root = str(Path(__file__).resolve().parents[2])
+    env = dict(os.environ)
+    env["PYTHONPATH"] = package_root + (os.pathsep + env["PYTHONPATH"] if env.get("PYTHONPATH") else "")
+    code = "import sys; from sensorsim.bench.engines import _rss_child; _rss_child(sys.argv[1:])"
+    args = [engine, scene, str(triangles_target), str(seed), str(threads)]
+    try:
+        done = subprocess.run(
+            [sys.executable, "-c", code, *args], env=env, capture_output=True, text=True, timeout=900
+        )
+    except (OSError, subprocess.SubprocessError) as error:
+        return {"error": str(error)}
+    lines = [line for line in done.stdout.splitlines() if line.startswith("{")]
+    if done.returncode != 0 or not lines:
+        tail = (done.stderr.strip().splitlines() or ["no output"])[-1]
+        return {"error": f"exit {done.returncode}: {tail}"}
+    return json.loads(lines[-1])
+
+
+def _rss_child(argv: list[str]) -> None:
+    from sensorsim.scenes import SCENES
+
+    engine_name, scene_name, target, seed, threads = argv
+    engine, status = load_engine(engine_name)
+    if engine is None:
+        print(json.dumps({"error": status}))
+        return
+    warm = SCENES["terrain"](2_000, 0)
+    warm_scene = engine.build(warm.vertices, warm.faces, int(threads))
+    engine.cast(warm_scene, *_PROBE_RAY, int(threads))
+    del warm_scene, warm
+    mesh = SCENES[scene_name](int(target), int(seed))
+    gc.collect()
+    _release_free_heap()
+    before = resident_bytes()
+    scene = engine.build(mesh.vertices, mesh.faces, int(threads))
+    gc.collect()
+    untrimmed = resident_bytes()
+    _release_free_heap()
+    after = resident_bytes()
+    if before is None or after is None or untrimmed is None:
+        print(json.dumps({"error": "no /proc/self/statm here"}))
+        return
+    print(
+        json.dumps(
+            {
+                "rss_bytes": after - before,
+                "rss_bytes_untrimmed": untrimmed - before,
+                "triangles": int(mesh.faces.shape[0]),
+                "reported_bytes_per_triangle": engine.reported_bytes_per_triangle(scene),
+            }
+        )
+    )
+    del scene

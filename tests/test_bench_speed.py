@@ -1,0 +1,82 @@
+"""Smoke tests of ``sensorsim bench speed --quick``: the program runs and prints its tables.
+
+No timing assertions: the figures depend on the machine and its load.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+
+import pytest
+
+from sensorsim.bench import engines
+from sensorsim.cli import main
+
+FOUND_ANCHORS = [name for name in engines.ANCHORS if importlib.util.find_spec(name) is not None]
+
+
+def _core_built() -> bool:
+    return engines.load_engine("sensorsim")[0] is not None
+
+
+def _anchor_arguments() -> list[str]:
+    return ["--anchors", ",".join(FOUND_ANCHORS or list(engines.ANCHORS))]
+
+
+@pytest.fixture(scope="module")
+def quick_run(tmp_path_factory):
+    if not _core_built() and not FOUND_ANCHORS:
+        pytest.skip("neither sensorsim._core nor any anchor is available")
+    out = tmp_path_factory.mktemp("bench") / "speed.json"
+    return out
+
+
+def test_quick_run_prints_both_tables_and_writes_json(quick_run, capsys):
+    arguments = ["bench", "speed", "--quick", "--repeat", "1", *_anchor_arguments(), "--json", str(quick_run)]
+    code = main(arguments)
+    printed = capsys.readouterr().out
+    assert code == 0
+    assert "Build time and memory" in printed and "End-to-end throughput" in printed
+    for scene in ("street", "terrain"):
+        assert scene in printed
+    for workload in ("lidar", "camera", "random"):
+        assert workload in printed
+    document = json.loads(quick_run.read_text())
+    assert document["quick"] is True and document["threads"] == 2
+    assert len(document["cast"]) == 6
+    for row in document["cast"]:
+        for name, entry in row["engines"].items():
+            assert "error" not in entry, (name, entry)
+            assert entry["mrays_s"] > 0
+            if "hit_agreement" in entry:
+                # Same scene, same rays: engines must nearly always agree on hit or miss.
+                assert entry["hit_agreement"] > 0.99, (row["scene"], row["workload"], name)
+    for row in document["build"]:
+        assert "error" not in row, row
+        assert row["build_s"] > 0
+
+
+def test_a_missing_anchor_is_reported_not_raised(monkeypatch, capsys):
+    if not _core_built() and "open3d" not in FOUND_ANCHORS:
+        pytest.skip("needs one engine besides the one pretended missing")
+
+    class Missing:
+        def __init__(self):
+            raise ModuleNotFoundError("No module named 'embreex'", name="embreex")
+
+    monkeypatch.setitem(engines.ENGINE_CLASSES, "embreex", Missing)
+    code = main(
+        ["bench", "speed", "--quick", "--repeat", "1", "--no-rss", "--scenes", "street",
+         "--workloads", "random", "--anchors", "open3d,embreex"]
+    )
+    printed = capsys.readouterr().out
+    assert code == 0
+    assert "embreex: not installed (pip install 'sensorsim[bench]')" in printed
+
+
+def test_unknown_names_are_rejected_by_the_parser(capsys):
+    with pytest.raises(SystemExit) as exit_info:
+        main(["bench", "speed", "--scenes", "street,moon"])
+    assert exit_info.value.code == 2
+    assert "moon" in capsys.readouterr().err
