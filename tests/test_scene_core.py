@@ -512,3 +512,67 @@ def test_triangles_degenerate_in_the_stored_float32_frame_are_left_out():
     needle = np.array([[0, 0, 0], [1, 0, 0], [0, 1e-40, 0]], dtype=np.float64)
     stats = Scene(needle, [[0, 1, 2]]).stats
     assert (stats["triangles_kept"], stats["left_out_zero_area"]) == (0, 1)
+
+
+def test_packets_of_coherent_rays_give_the_same_bits_as_single_rays():
+    # A LiDAR sweep is traced in packets of four (neighbouring beams, one origin); the same
+    # rays shuffled are not coherent and go one by one. The contract is bit-identical results.
+    from sensorsim.bench.rays import lidar_sweep
+    from sensorsim.scenes import street
+
+    mesh = street(triangles_target=20_000, seed=3)
+    scene = Scene(mesh.vertices, mesh.faces)
+    o, d = lidar_sweep(mesh.sensor_origin, channels=32, columns=512)
+    together = scene.cast_rays(o, d)
+    order = np.random.default_rng(0).permutation(len(o))
+    alone = scene.cast_rays(o[order], d[order])
+    inverse = np.argsort(order)
+    assert np.isfinite(together.t_hit).mean() > 0.5  # the case exercises hits
+    for name in ("t_hit", "primitive_ids", "geometry_ids", "primitive_uvs", "primitive_normals"):
+        a, b = getattr(together, name), getattr(alone, name)[inverse]
+        assert np.array_equal(a.view(np.uint8), b.view(np.uint8)), name
+
+
+def _tessellated_cube(cells: int):
+    """Closed cube [-1, 1]^3, each face a cells x cells grid of two triangles a cell (shared vertices)."""
+    import trimesh
+
+    g = np.linspace(-1.0, 1.0, cells + 1)
+    u, v = np.meshgrid(g, g, indexing="ij")
+    idx = np.arange((cells + 1) ** 2).reshape(cells + 1, cells + 1)
+    a, b, c, d = idx[:-1, :-1].ravel(), idx[1:, :-1].ravel(), idx[1:, 1:].ravel(), idx[:-1, 1:].ravel()
+    flip = ((np.arange(cells)[:, None] + np.arange(cells)[None, :]) % 2).ravel().astype(bool)  # alternate diagonals
+    tris = np.concatenate([np.where(flip[:, None], np.stack([a, b, c], 1), np.stack([a, b, d], 1)),
+                           np.where(flip[:, None], np.stack([a, c, d], 1), np.stack([b, c, d], 1))])
+    vertices, faces = [], []
+    for axis in range(3):
+        for side in (-1.0, 1.0):
+            p = np.zeros(((cells + 1) ** 2, 3))
+            p[:, axis] = side
+            p[:, (axis + 1) % 3] = u.ravel()
+            p[:, (axis + 2) % 3] = v.ravel()
+            faces.append(tris + sum(len(x) for x in vertices))
+            vertices.append(p)
+    mesh = trimesh.Trimesh(np.concatenate(vertices), np.concatenate(faces), process=False)
+    mesh.merge_vertices()
+    assert mesh.is_watertight
+    return mesh
+
+
+@pytest.mark.parametrize("shuffle", [False, True], ids=["packets", "single-rays"])
+def test_no_leaks_through_vertices_and_edges_of_a_dense_grid(shuffle):
+    # Rays from inside the cube aimed exactly at every grid vertex and every edge midpoint of
+    # one face, in scan order (neighbours 0.45 degrees apart: traced as packets) or shuffled
+    # (traced one by one). Every ray must hit.
+    mesh = _tessellated_cube(128)
+    scene = Scene(mesh.vertices, mesh.faces)
+    g = np.linspace(-1.0, 1.0, 257)  # vertices at even indices, edge midpoints at odd ones
+    y, z = np.meshgrid(g, g, indexing="ij")
+    targets = np.column_stack([np.ones(y.size), y.ravel(), z.ravel()])
+    origin = np.array([-0.1, 0.05, 0.02])
+    d = targets - origin
+    if shuffle:
+        d = d[np.random.default_rng(1).permutation(len(d))]
+    hits = scene.cast_rays(np.broadcast_to(origin, d.shape), d)
+    leaks = np.flatnonzero(~np.isfinite(hits.t_hit))
+    assert leaks.size == 0, f"{leaks.size} of {len(d)} rays leaked, e.g. directions {d[leaks[:3]]}"

@@ -11,6 +11,7 @@
 #include "float_error.h"
 #include "parallel_for.h"
 #include "ray.h"
+#include "packet.h"
 #include "watertight.h"
 
 #if defined(__SSE2__)
@@ -269,43 +270,208 @@ bool Scene::trace(const Ray& ray, Hit& hit) const {
     }
 }
 
+#if defined(__SSE2__)
+void Scene::trace4(const Ray rays[4], Hit hits[4], bool found[4]) const {
+    for (int l = 0; l < 4; ++l) found[l] = false;
+    if (nodes_.empty()) return;
+    const WideNode* nodes = nodes_.data();
+    const TriRecord* recs = records_.data();
+    const Packet4 p = make_packet(rays);
+
+    alignas(16) float best[4] = {rays[0].t_max, rays[1].t_max, rays[2].t_max, rays[3].t_max};
+    uint32_t best_prim[4] = {~0u, ~0u, ~0u, ~0u};
+    __m128 best4 = _mm_load_ps(best);
+    float best_max = std::max(std::max(best[0], best[1]), std::max(best[2], best[3]));
+    bool shear_ready[4] = {false, false, false, false};
+    RayShear shear[4];
+    constexpr float kPad = 1.0f + 2.0f * gamma_f(3);
+    const __m128 inf = _mm_set1_ps(std::numeric_limits<float>::infinity());
+
+    // Same stack discipline as trace(): entry distance = the nearest lane's entry.
+    uint64_t stack_ref[kStackSize];
+    float stack_t[kStackSize];
+    int sp = 0;
+    uint64_t ref = 0;
+    for (;;) {
+        const uint32_t child = static_cast<uint32_t>(ref), count = static_cast<uint32_t>(ref >> 32);
+        if (count == 0) {
+            const WideNode& n = nodes[child];
+            const float* lo[3] = {n.lo_x, n.lo_y, n.lo_z};
+            const float* hi[3] = {n.hi_x, n.hi_y, n.hi_z};
+            uint64_t entered_ref[kWidth];
+            float entered_t[kWidth];
+            int k = 0;
+            for (int j = 0; j < kWidth; ++j) {
+                __m128 tn = p.t_min, tf = inf;
+                for (int a = 0; a < 3; ++a) {
+                    const __m128 near_plane = _mm_set1_ps((p.neg[a] ? hi[a] : lo[a])[j]);
+                    const __m128 far_plane = _mm_set1_ps((p.neg[a] ? lo[a] : hi[a])[j]);
+                    tn = _mm_max_ps(_mm_mul_ps(_mm_sub_ps(near_plane, p.o[a]), p.inv[a]), tn);
+                    tf = _mm_min_ps(_mm_mul_ps(_mm_sub_ps(far_plane, p.o[a]), p.inv[a]), tf);
+                }
+                tf = _mm_min_ps(_mm_mul_ps(tf, _mm_set1_ps(kPad)), best4);
+                const __m128 in = _mm_cmple_ps(tn, tf);
+                if (_mm_movemask_ps(in) == 0) continue;
+                // the nearest entry among the lanes that enter
+                alignas(16) float tl[4];
+                _mm_store_ps(tl, _mm_or_ps(_mm_and_ps(in, tn), _mm_andnot_ps(in, inf)));
+                const float t_enter = std::min(std::min(tl[0], tl[1]), std::min(tl[2], tl[3]));
+                const uint64_t r = static_cast<uint64_t>(n.child[j]) | (static_cast<uint64_t>(n.count[j]) << 32);
+                int q = k++;
+                while (q > 0 && entered_t[q - 1] < t_enter) {  // far to near
+                    entered_ref[q] = entered_ref[q - 1];
+                    entered_t[q] = entered_t[q - 1];
+                    --q;
+                }
+                entered_ref[q] = r;
+                entered_t[q] = t_enter;
+            }
+            if (k > 0) {
+                for (int q = 0; q < k - 1; ++q) {
+                    stack_ref[sp] = entered_ref[q];
+                    stack_t[sp++] = entered_t[q];
+                }
+                ref = entered_ref[k - 1];
+                continue;
+            }
+        } else {
+            const uint32_t end = child + count;
+            for (uint32_t i = child; i < end; ++i) {
+                const TriRecord& r = recs[i];
+                __m128 t4, lam4, mu4;
+                int hit, ambiguous;
+                intersect_record4(r, p, best4, t4, lam4, mu4, hit, ambiguous);
+                if ((hit | ambiguous) == 0) continue;
+                alignas(16) float t[4], lam[4], mu[4];
+                _mm_store_ps(t, t4);
+                _mm_store_ps(lam, lam4);
+                _mm_store_ps(mu, mu4);
+                bool changed = false;
+                for (int l = 0; l < 4; ++l) {
+                    const int bit = 1 << l;
+                    if (!((hit | ambiguous) & bit)) continue;
+                    float tt = t[l], ll = lam[l], mm = mu[l];
+                    if (ambiguous & bit) {
+                        if (!shear_ready[l]) {
+                            shear[l] = make_shear(rays[l]);
+                            shear_ready[l] = true;
+                        }
+                        const int32_t* f = faces_.data() + 3 * static_cast<size_t>(r.prim);
+                        if (intersect_watertight(vertices_[f[0]], vertices_[f[1]], vertices_[f[2]], rays[l], shear[l],
+                                                 best[l], tt, ll, mm) != Verdict::Hit)
+                            continue;
+                    }
+                    if (tt < best[l] || r.prim < best_prim[l]) {
+                        best[l] = tt;
+                        best_prim[l] = r.prim;
+                        hits[l] = {tt, i, ll, mm};
+                        found[l] = true;
+                        changed = true;
+                    }
+                }
+                if (changed) {
+                    best4 = _mm_load_ps(best);
+                    best_max = std::max(std::max(best[0], best[1]), std::max(best[2], best[3]));
+                }
+            }
+        }
+        for (;;) {
+            if (sp == 0) return;
+            --sp;
+            if (stack_t[sp] <= best_max) break;
+        }
+        ref = stack_ref[sp];
+    }
+}
+#endif
+
+namespace {
+
+/// Reads ray i of a caller's arrays into the local frame and prepares it (see make_ray).
+template <typename T>
+inline bool load_ray(const T* origins, const T* directions, size_t i, Vec3d anchor, double t_min, double t_max,
+                     Ray& ray, double& scale) {
+    const double o[3] = {static_cast<double>(origins[3 * i]) - anchor.x,
+                         static_cast<double>(origins[3 * i + 1]) - anchor.y,
+                         static_cast<double>(origins[3 * i + 2]) - anchor.z};
+    const double d[3] = {static_cast<double>(directions[3 * i]), static_cast<double>(directions[3 * i + 1]),
+                         static_cast<double>(directions[3 * i + 2])};
+    return make_ray(o, d, t_min, t_max, ray, scale);
+}
+
+/// Four rays are worth a packet when they leave within kPacketSpread of each other in nearly
+/// the same direction (a LiDAR sweep or a camera frame) and share direction signs (one set of
+/// near planes). Anything else is traced ray by ray: same results, no wasted lanes.
+constexpr float kPacketSpread = 0.5f;    // metres between origins
+constexpr float kPacketCosine = 0.999f;  // about 2.6 degrees between directions
+inline bool coherent(const Ray r[4]) {
+    for (int l = 1; l < 4; ++l) {
+        float dot = 0.0f;
+        for (int a = 0; a < 3; ++a) {
+            if ((r[l].inv[a] < 0.0f) != (r[0].inv[a] < 0.0f)) return false;
+            if (std::fabs(r[l].o[a] - r[0].o[a]) > kPacketSpread) return false;
+            dot += r[l].d[a] * r[0].d[a];
+        }
+        if (!(dot >= kPacketCosine)) return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+void Scene::write_hit(size_t i, bool found, const Hit& hit, double scale, const HitOutputs& out) const {
+    if (!found) {
+        if (out.t) out.t[i] = std::numeric_limits<float>::infinity();
+        if (out.prim) out.prim[i] = -1;
+        if (out.geom) out.geom[i] = -1;
+        if (out.uv) out.uv[2 * i] = out.uv[2 * i + 1] = 0.0f;
+        if (out.normal) out.normal[3 * i] = out.normal[3 * i + 1] = out.normal[3 * i + 2] = 0.0f;
+        return;
+    }
+    const TriRecord& r = records_[hit.record];
+    if (out.t) out.t[i] = static_cast<float>(static_cast<double>(hit.t) / scale);
+    if (out.prim) out.prim[i] = static_cast<int32_t>(r.prim);
+    if (out.geom) out.geom[i] = static_cast<int32_t>(r.geom);
+    if (out.uv) {
+        out.uv[2 * i] = hit.lam + 0.0f;  // + 0.0f: no -0.0 in results
+        out.uv[2 * i + 1] = hit.mu + 0.0f;
+    }
+    if (out.normal) {
+        const Vec3f nrm = record_normal(r);
+        out.normal[3 * i] = nrm.x;
+        out.normal[3 * i + 1] = nrm.y;
+        out.normal[3 * i + 2] = nrm.z;
+    }
+}
+
 template <typename T>
 void Scene::cast(const T* origins, const T* directions, size_t n, double t_min, double t_max, const HitOutputs& out,
                  int threads) const {
     const Vec3d anchor = stats_.anchor;
     parallel_for(n, n < kSerialBelow ? 1 : threads, kCastChunk, [&](size_t b, size_t e) {
-        for (size_t i = b; i < e; ++i) {
-            const double o[3] = {static_cast<double>(origins[3 * i]) - anchor.x,
-                                 static_cast<double>(origins[3 * i + 1]) - anchor.y,
-                                 static_cast<double>(origins[3 * i + 2]) - anchor.z};
-            const double d[3] = {static_cast<double>(directions[3 * i]), static_cast<double>(directions[3 * i + 1]),
-                                 static_cast<double>(directions[3 * i + 2])};
+        size_t i = b;
+#if defined(__SSE2__)
+        for (; i + 4 <= e; i += 4) {
+            Ray rays[4];
+            double scale[4] = {1.0, 1.0, 1.0, 1.0};
+            bool valid[4];
+            for (int l = 0; l < 4; ++l) valid[l] = load_ray(origins, directions, i + l, anchor, t_min, t_max, rays[l], scale[l]);
+            Hit hits[4] = {};
+            bool found[4] = {false, false, false, false};
+            if (valid[0] && valid[1] && valid[2] && valid[3] && coherent(rays)) {
+                trace4(rays, hits, found);
+            } else {
+                for (int l = 0; l < 4; ++l) found[l] = valid[l] && trace<false>(rays[l], hits[l]);
+            }
+            for (int l = 0; l < 4; ++l) write_hit(i + l, found[l], hits[l], scale[l], out);
+        }
+#endif
+        for (; i < e; ++i) {
             Ray ray;
             double scale = 1.0;
             Hit hit{};
-            const bool found = make_ray(o, d, t_min, t_max, ray, scale) && trace<false>(ray, hit);
-            if (!found) {
-                if (out.t) out.t[i] = std::numeric_limits<float>::infinity();
-                if (out.prim) out.prim[i] = -1;
-                if (out.geom) out.geom[i] = -1;
-                if (out.uv) out.uv[2 * i] = out.uv[2 * i + 1] = 0.0f;
-                if (out.normal) out.normal[3 * i] = out.normal[3 * i + 1] = out.normal[3 * i + 2] = 0.0f;
-                continue;
-            }
-            const TriRecord& r = records_[hit.record];
-            if (out.t) out.t[i] = static_cast<float>(static_cast<double>(hit.t) / scale);
-            if (out.prim) out.prim[i] = static_cast<int32_t>(r.prim);
-            if (out.geom) out.geom[i] = static_cast<int32_t>(r.geom);
-            if (out.uv) {
-                out.uv[2 * i] = hit.lam + 0.0f;  // + 0.0f: no -0.0 in results
-                out.uv[2 * i + 1] = hit.mu + 0.0f;
-            }
-            if (out.normal) {
-                const Vec3f nrm = record_normal(r);
-                out.normal[3 * i] = nrm.x;
-                out.normal[3 * i + 1] = nrm.y;
-                out.normal[3 * i + 2] = nrm.z;
-            }
+            const bool found = load_ray(origins, directions, i, anchor, t_min, t_max, ray, scale) && trace<false>(ray, hit);
+            write_hit(i, found, hit, scale, out);
         }
     });
 }
@@ -316,15 +482,10 @@ void Scene::occluded(const T* origins, const T* directions, size_t n, double t_m
     const Vec3d anchor = stats_.anchor;
     parallel_for(n, n < kSerialBelow ? 1 : threads, kCastChunk, [&](size_t b, size_t e) {
         for (size_t i = b; i < e; ++i) {
-            const double o[3] = {static_cast<double>(origins[3 * i]) - anchor.x,
-                                 static_cast<double>(origins[3 * i + 1]) - anchor.y,
-                                 static_cast<double>(origins[3 * i + 2]) - anchor.z};
-            const double d[3] = {static_cast<double>(directions[3 * i]), static_cast<double>(directions[3 * i + 1]),
-                                 static_cast<double>(directions[3 * i + 2])};
             Ray ray;
             double scale = 1.0;
             Hit hit{};
-            out[i] = (make_ray(o, d, t_min, t_max, ray, scale) && trace<true>(ray, hit)) ? 1 : 0;
+            out[i] = (load_ray(origins, directions, i, anchor, t_min, t_max, ray, scale) && trace<true>(ray, hit)) ? 1 : 0;
         }
     });
 }

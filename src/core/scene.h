@@ -65,6 +65,13 @@ private:
     template <bool AnyHit>
     bool trace(const Ray& ray, Hit& hit) const;
 
+    /// Closest hits of four rays that share direction signs, traced as one packet (SSE2).
+    /// found[l] says whether ray l hit; the results equal trace<false> ray by ray.
+    void trace4(const Ray rays[4], Hit hits[4], bool found[4]) const;
+
+    /// Writes ray i's results (or its miss values) into the requested outputs.
+    void write_hit(size_t i, bool found, const Hit& hit, double scale, const HitOutputs& out) const;
+
     std::vector<TriRecord> records_;  // leaf order
     std::vector<WideNode> nodes_;
     std::vector<Vec3f> vertices_;     // local float frame, for the watertight fallback
