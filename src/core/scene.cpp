@@ -87,6 +87,18 @@ namespace {
 double seconds_since(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
+/// Starts loading an entered child (an inner node's two cache lines, or a leaf's records), so
+/// that the cache misses of siblings overlap instead of queueing one after the other.
+inline void prefetch(const WideNode* nodes, const TriRecord* recs, uint32_t child, uint32_t count) {
+#if defined(__SSE2__)
+    const char* p = count == 0 ? reinterpret_cast<const char*>(nodes + child) : reinterpret_cast<const char*>(recs + child);
+    const size_t bytes = count == 0 ? sizeof(WideNode) : count * sizeof(TriRecord);
+    for (size_t off = 0; off < bytes; off += 64) _mm_prefetch(p + off, _MM_HINT_T0);
+#else
+    (void)nodes, (void)recs, (void)child, (void)count;
+#endif
+}
+
 }  // namespace
 
 Scene::Scene(const double* vertices, size_t nv, const int32_t* faces, size_t nf, const int32_t* geometry, int threads) {
@@ -212,6 +224,7 @@ bool Scene::trace(const Ray& ray, Hit& hit) const {
                 mask &= mask - 1;
                 uint64_t near_ref = static_cast<uint64_t>(n.child[j]) | (static_cast<uint64_t>(n.count[j]) << 32);
                 float near_t = t_enter[j];
+                prefetch(nodes, recs, n.child[j], n.count[j]);
                 // Other entered children go on the stack, ordered far to near among themselves
                 // (insertion sort of at most kWidth - 1); whichever is nearest overall is kept.
                 const int base = sp;
@@ -220,6 +233,7 @@ bool Scene::trace(const Ray& ray, Hit& hit) const {
                     mask &= mask - 1;
                     uint64_t r = static_cast<uint64_t>(n.child[j]) | (static_cast<uint64_t>(n.count[j]) << 32);
                     float t = t_enter[j];
+                    prefetch(nodes, recs, n.child[j], n.count[j]);
                     if (t < near_t) {
                         std::swap(r, near_ref);
                         std::swap(t, near_t);
@@ -317,6 +331,7 @@ void Scene::trace4(const Ray rays[4], Hit hits[4], bool found[4]) const {
                 _mm_store_ps(tl, _mm_or_ps(_mm_and_ps(in, tn), _mm_andnot_ps(in, inf)));
                 const float t_enter = std::min(std::min(tl[0], tl[1]), std::min(tl[2], tl[3]));
                 const uint64_t r = static_cast<uint64_t>(n.child[j]) | (static_cast<uint64_t>(n.count[j]) << 32);
+                prefetch(nodes, recs, n.child[j], n.count[j]);
                 int q = k++;
                 while (q > 0 && entered_t[q - 1] < t_enter) {  // far to near
                     entered_ref[q] = entered_ref[q - 1];
