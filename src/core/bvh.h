@@ -40,9 +40,10 @@ struct Bvh {
 struct BuildOptions {
     int bins = 16;
     uint32_t max_leaf = 8;
-    // 2: measured on a 2M-triangle terrain, as fast as 1 with leaves of 3.2 instead of 2.0
-    // triangles on average (fewer nodes: 87 instead of 93 bytes per triangle in all).
-    float traversal_cost = 2.0f;
+    // 4: with leaf records prefetched, as fast as 2 on the 2M-triangle terrain and the street
+    // (within the machine's noise, 1 thread, interleaved runs), with leaves of 6.6 instead of
+    // 3.2 triangles on average: 74 instead of 87 bytes per triangle in all.
+    float traversal_cost = 4.0f;
     float intersect_cost = 1.0f;
     int threads = 1;
 };
