@@ -28,6 +28,8 @@ endif()
 
 if(SKBUILD)
   install(TARGETS _core LIBRARY DESTINATION sensorsim)
+  # The sensor presets ship inside the package (sensorsim/configs/sensors in the wheel).
+  install(DIRECTORY configs/ DESTINATION sensorsim/configs FILES_MATCHING PATTERN "*.yaml")
 else()
   # Development build (cmake -S . -B build/dev): put the module beside the package sources.
   set_target_properties(_core PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/sensorsim")

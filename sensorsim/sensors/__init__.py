@@ -1,0 +1,46 @@
+"""The sensor layer: configs and presets, poses and trajectories, and the rays of one scan.
+
+NumPy and pydantic only: it makes rays (:func:`make_beams` -> :class:`BeamSet`) and never casts them.
+
+    from sensorsim.sensors import load_sensor, make_beams, Pose
+    beams = make_beams(load_sensor("velodyne_vlp16"), Pose([0, 0, 1.8]))
+    hits = scene.cast_rays(beams.origins, beams.directions)
+"""
+
+from sensorsim.sensors.beams import BeamSet
+from sensorsim.sensors.config import (
+    MAX_RAYS_PER_SCAN,
+    ChannelConfig,
+    DepthCameraConfig,
+    PatternLidarConfig,
+    RasterPattern,
+    RosettePattern,
+    SensorConfig,
+    SpinningLidarConfig,
+    list_presets,
+    load_sensor,
+    presets_dir,
+    validate_sensor,
+)
+from sensorsim.sensors.pose import Pose, PoseArray, Trajectory
+from sensorsim.sensors.sensor_models import make_beams
+
+__all__ = [
+    "BeamSet",
+    "ChannelConfig",
+    "DepthCameraConfig",
+    "MAX_RAYS_PER_SCAN",
+    "PatternLidarConfig",
+    "Pose",
+    "PoseArray",
+    "RasterPattern",
+    "RosettePattern",
+    "SensorConfig",
+    "SpinningLidarConfig",
+    "Trajectory",
+    "list_presets",
+    "load_sensor",
+    "make_beams",
+    "presets_dir",
+    "validate_sensor",
+]

@@ -1,0 +1,538 @@
+"""Sensor configs: typed models of what a sensor is, loaded from presets, YAML files or mappings.
+
+Three kinds, told apart by the ``type`` key:
+
+- ``spinning_lidar`` (:class:`SpinningLidarConfig`): a head of channels spinning about the body z axis;
+- ``pattern_lidar`` (:class:`PatternLidarConfig`): a non-spinning scan pattern, either the rosette of
+  two rotating prisms (Livox) or a plain raster (solid-state);
+- ``depth_camera`` (:class:`DepthCameraConfig`): a pinhole camera that measures z-depth.
+
+Every model forbids unknown keys, carries its unit in each field name (``range_max_m``,
+``rotation_hz``, ``fov_deg``), rejects NaN and infinity, and is strict about types: a quoted
+number in YAML (``"10"``) is an error, not a silent conversion. Configs are frozen.
+
+:func:`load_sensor` is the one entry point for callers (CLI, jobs, HTTP). It never lets a pydantic
+traceback out: every problem becomes one :class:`~sensorsim.errors.InvalidInputError` whose
+``field`` is the key path in the YAML (``channels[3].elevation_deg``, ``pattern.fov_deg``) and
+whose message says what is wrong and with which value.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Annotated, Any, Literal, Union
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, TypeAdapter, ValidationError, field_validator, model_validator
+
+from sensorsim.errors import InvalidInputError
+
+#: Most rays one scan may have, checked when a config is validated. A BeamSet holds about 90 bytes
+#: per ray (three float64 vectors, time, ring, column), so this cap (2**24, a 4096 x 4096 depth
+#: image) keeps one scan's rays under about 1.5 GB. Read at validation time, so it may be changed.
+MAX_RAYS_PER_SCAN = 1 << 24
+
+#: Largest channel (row) count: ring numbers are uint16, as in the Velodyne point layout.
+MAX_RINGS = 65535
+
+
+class _Problem(ValueError):
+    """Raised inside a model validator to name a key below that model (``key`` is relative)."""
+
+    def __init__(self, key: str, message: str):
+        self.key = key
+        self.message = message
+        super().__init__(f"{key}: {message}")
+
+
+class _Model(BaseModel):
+    model_config = ConfigDict(extra="forbid", strict=True, allow_inf_nan=False, frozen=True)
+
+
+def _check_ray_count(count: int, key: str, what: str) -> None:
+    if count > MAX_RAYS_PER_SCAN:
+        raise _Problem(key, f"{what} = {count} rays per scan, more than MAX_RAYS_PER_SCAN ({MAX_RAYS_PER_SCAN})")
+
+
+# ---------------------------------------------------------------- shared range fields
+
+
+class _RangeFields(_Model):
+    """Range gate, quantisation and the default random effects of a LiDAR (applied by the measurement stage)."""
+
+    range_min_m: float = Field(ge=0.0, description="shortest range the sensor reports, metres")
+    range_max_m: float = Field(gt=0.0, description="longest range the sensor reports, metres")
+    range_resolution_m: float = Field(
+        default=0.0, ge=0.0, description="quantisation step of reported ranges, metres; 0 reports them unquantised"
+    )
+    range_noise_sigma_m: float = Field(default=0.0, ge=0.0, description="Gaussian range noise, 1 sigma, metres")
+    dropout_probability: float = Field(default=0.0, ge=0.0, le=1.0, description="chance that a return is lost")
+
+    @field_validator("range_max_m")
+    @classmethod
+    def _max_above_min(cls, value: float, info) -> float:
+        low = info.data.get("range_min_m")
+        if low is not None and not value > low:
+            raise ValueError(f"must be greater than range_min_m ({low!r}), got {value!r}")
+        return value
+
+
+# ---------------------------------------------------------------- spinning LiDAR
+
+
+class ChannelConfig(_Model):
+    """One laser/receiver pair of a spinning head."""
+
+    elevation_deg: float = Field(ge=-90.0, le=90.0, description="angle above the body xy plane, degrees")
+    azimuth_offset_deg: float = Field(
+        default=0.0,
+        ge=-180.0,
+        le=180.0,
+        description="added to the head angle, counter-clockwise seen from above (toward +y), whatever the spin",
+    )
+    firing_offset_us: float | None = Field(
+        default=None, ge=0.0, description="delay after the column's start at which this channel fires, microseconds"
+    )
+
+
+class SpinningLidarConfig(_RangeFields):
+    """A multi-channel LiDAR spinning about the body +z axis (Velodyne, Ouster, Hesai).
+
+    ``channels`` is a list with one entry per channel, in the order the vendor numbers them (laser
+    id); ``ring`` numbers are assigned by elevation, 0 = lowest, whatever that order. One rotation
+    is ``columns_per_rotation`` columns (or ``360 / azimuth_resolution_deg``, which must come out a
+    whole number); column ``c`` starts at ``c / (columns_per_rotation * rotation_hz)`` seconds and
+    each channel fires ``firing_offset_us`` after that (0 when not given). The head angle at a
+    beam's firing time is ``start_azimuth_deg`` turned by ``rotation_hz`` in ``spin_direction``;
+    azimuth 0 is body +x, and angles are counter-clockwise seen from above (REP 103).
+    """
+
+    type: Literal["spinning_lidar"]
+    name: str = Field(default="custom", min_length=1)
+    source: str | None = None
+    channels: list[ChannelConfig] = Field(min_length=1, max_length=MAX_RINGS)
+    columns_per_rotation: int | None = Field(default=None, ge=1)
+    azimuth_resolution_deg: float | None = Field(default=None, gt=0.0, le=360.0)
+    rotation_hz: float = Field(gt=0.0)
+    spin_direction: Literal["clockwise", "counterclockwise"] = "clockwise"
+    start_azimuth_deg: float = Field(default=0.0, ge=-360.0, le=360.0)
+
+    @model_validator(mode="after")
+    def _check(self) -> "SpinningLidarConfig":
+        if self.columns_per_rotation is None and self.azimuth_resolution_deg is None:
+            raise _Problem("columns_per_rotation", "give columns_per_rotation or azimuth_resolution_deg")
+        if self.columns_per_rotation is not None and self.azimuth_resolution_deg is not None:
+            raise _Problem(
+                "azimuth_resolution_deg",
+                f"give columns_per_rotation ({self.columns_per_rotation}) or azimuth_resolution_deg "
+                f"({self.azimuth_resolution_deg!r}), not both",
+            )
+        if self.azimuth_resolution_deg is not None:
+            columns = 360.0 / self.azimuth_resolution_deg
+            if abs(columns - round(columns)) > 1e-6 * columns:
+                raise _Problem(
+                    "azimuth_resolution_deg",
+                    f"360 / {self.azimuth_resolution_deg!r} = {columns:.6g} is not a whole number of columns; "
+                    "give columns_per_rotation instead",
+                )
+        key = "columns_per_rotation" if self.columns_per_rotation is not None else "azimuth_resolution_deg"
+        _check_ray_count(self.ray_count, key, f"{len(self.channels)} channels x {self.columns} columns")
+        period_us = 1e6 * self.column_period_s
+        for index, channel in enumerate(self.channels):
+            if channel.firing_offset_us is not None and not channel.firing_offset_us < period_us:
+                raise _Problem(
+                    f"channels[{index}].firing_offset_us",
+                    f"{channel.firing_offset_us!r} us is not shorter than one column period "
+                    f"({period_us:.6g} us at {self.columns} columns and {self.rotation_hz!r} Hz)",
+                )
+        return self
+
+    @property
+    def columns(self) -> int:
+        """Columns (firing cycles) per rotation."""
+        if self.columns_per_rotation is not None:
+            return self.columns_per_rotation
+        return int(round(360.0 / self.azimuth_resolution_deg))
+
+    @property
+    def column_period_s(self) -> float:
+        return 1.0 / (self.columns * self.rotation_hz)
+
+    @property
+    def scan_duration_s(self) -> float:
+        """One rotation."""
+        return 1.0 / self.rotation_hz
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        """(rows, columns) of the range image: one row per channel."""
+        return (len(self.channels), self.columns)
+
+    @property
+    def ray_count(self) -> int:
+        return len(self.channels) * self.columns
+
+
+# ---------------------------------------------------------------- pattern LiDAR
+
+
+class RosettePattern(_Model):
+    """Two wedge prisms rotating in front of one beam (a Risley pair), as in Livox's Mid series.
+
+    Each prism deflects the beam by ``fov_deg / 4`` toward its own rotating angle
+    ``2 pi f_i t + phase_i``; to first order the two deflections add as vectors, so the beam
+    sweeps a rosette that fills a cone of full angle ``fov_deg`` around body +x. Frequencies of
+    opposite sign are counter-rotating prisms; their angles run on absolute time, so scans that
+    follow one another continue the pattern rather than repeat it.
+    """
+
+    kind: Literal["rosette"]
+    rotor_frequencies_hz: list[float] = Field(min_length=2, max_length=2)
+    rotor_phases_deg: list[float] = Field(default=[0.0, 0.0], min_length=2, max_length=2)
+    points_per_second: float = Field(gt=0.0)
+    fov_deg: float = Field(gt=0.0, lt=180.0, description="full angle of the circular field of view")
+
+    @field_validator("rotor_frequencies_hz")
+    @classmethod
+    def _frequencies(cls, value: list[float]) -> list[float]:
+        if any(f == 0.0 for f in value):
+            raise ValueError(f"both prisms must rotate (non-zero frequencies), got {value!r}")
+        if value[0] == value[1]:
+            raise ValueError(f"prisms turning together at one rate trace a single point, got {value!r}")
+        return value
+
+
+class RasterPattern(_Model):
+    """A solid-state raster: ``rows`` x ``columns`` beams at the centres of an even angular grid.
+
+    Row 0 is the top (elevation ``+v_fov_deg/2`` side), column 0 the left (``+y``, azimuth
+    ``+h_fov_deg/2`` side). Beams fire row by row, left to right, evenly over ``scan_duration_s``
+    (0: all at once, as a flash LiDAR).
+    """
+
+    kind: Literal["raster"]
+    h_fov_deg: float = Field(gt=0.0, le=360.0)
+    v_fov_deg: float = Field(gt=0.0, le=180.0)
+    rows: int = Field(ge=1, le=MAX_RINGS)
+    columns: int = Field(ge=1)
+
+
+class PatternLidarConfig(_RangeFields):
+    """A LiDAR that scans a fixed or non-repetitive pattern around body +x instead of spinning."""
+
+    type: Literal["pattern_lidar"]
+    name: str = Field(default="custom", min_length=1)
+    source: str | None = None
+    pattern: Annotated[Union[RosettePattern, RasterPattern], Field(discriminator="kind")]
+    scan_duration_s: float = Field(ge=0.0, description="time one scan (one frame) takes")
+
+    @model_validator(mode="after")
+    def _check(self) -> "PatternLidarConfig":
+        pattern = self.pattern
+        if isinstance(pattern, RosettePattern):
+            if not self.scan_duration_s > 0.0:
+                raise _Problem("scan_duration_s", f"a rosette scan needs a positive duration, got {self.scan_duration_s!r}")
+            count = pattern.points_per_second * self.scan_duration_s
+            if round(count) < 1:
+                raise _Problem(
+                    "pattern.points_per_second",
+                    f"{pattern.points_per_second!r} points/s over {self.scan_duration_s!r} s is less than one point",
+                )
+            _check_ray_count(
+                int(round(count)),
+                "pattern.points_per_second",
+                f"{pattern.points_per_second!r} points/s x {self.scan_duration_s!r} s",
+            )
+        else:
+            _check_ray_count(self.ray_count, "pattern.columns", f"{pattern.rows} rows x {pattern.columns} columns")
+        return self
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        """(rows, columns): a raster's grid, or (1, points) for a rosette."""
+        if isinstance(self.pattern, RosettePattern):
+            return (1, int(round(self.pattern.points_per_second * self.scan_duration_s)))
+        return (self.pattern.rows, self.pattern.columns)
+
+    @property
+    def ray_count(self) -> int:
+        rows, columns = self.shape
+        return rows * columns
+
+
+# ---------------------------------------------------------------- depth camera
+
+
+class DepthCameraConfig(_Model):
+    """A pinhole depth camera looking along body +x (image u to the right = -y, v down = -z).
+
+    Intrinsics are either all four of ``fx_px, fy_px, cx_px, cy_px`` (pixel centres at integer
+    coordinates, as OpenCV and ROS CameraInfo have them) or ``hfov_deg`` (edge to edge of the image),
+    with ``vfov_deg`` for non-square pixels (square pixels when left out) and the principal point
+    at the image centre, ``((width - 1) / 2, (height - 1) / 2)``.
+
+    Depth is z-depth, the distance along the optical axis. The optional axial noise has standard
+    deviation ``axial_noise_c0_m + axial_noise_c1 * z + axial_noise_c2_per_m * z**2``.
+    """
+
+    type: Literal["depth_camera"]
+    name: str = Field(default="custom", min_length=1)
+    source: str | None = None
+    width_px: int = Field(ge=1, le=MAX_RINGS)
+    height_px: int = Field(ge=1, le=MAX_RINGS)
+    fx_px: float | None = Field(default=None, gt=0.0)
+    fy_px: float | None = Field(default=None, gt=0.0)
+    cx_px: float | None = None
+    cy_px: float | None = None
+    hfov_deg: float | None = Field(default=None, gt=0.0, lt=180.0)
+    vfov_deg: float | None = Field(default=None, gt=0.0, lt=180.0)
+    depth_min_m: float = Field(ge=0.0)
+    depth_max_m: float = Field(gt=0.0)
+    axial_noise_c0_m: float = Field(default=0.0, ge=0.0)
+    axial_noise_c1: float = Field(default=0.0, ge=0.0)
+    axial_noise_c2_per_m: float = Field(default=0.0, ge=0.0)
+    dropout_probability: float = Field(default=0.0, ge=0.0, le=1.0)
+
+    @field_validator("depth_max_m")
+    @classmethod
+    def _max_above_min(cls, value: float, info) -> float:
+        low = info.data.get("depth_min_m")
+        if low is not None and not value > low:
+            raise ValueError(f"must be greater than depth_min_m ({low!r}), got {value!r}")
+        return value
+
+    @model_validator(mode="after")
+    def _check(self) -> "DepthCameraConfig":
+        pinhole = {"fx_px": self.fx_px, "fy_px": self.fy_px, "cx_px": self.cx_px, "cy_px": self.cy_px}
+        given = [key for key, value in pinhole.items() if value is not None]
+        if self.hfov_deg is not None and given:
+            raise _Problem("hfov_deg", f"give hfov_deg or fx_px/fy_px/cx_px/cy_px, not both (also given: {', '.join(given)})")
+        if self.hfov_deg is None:
+            if self.vfov_deg is not None:
+                raise _Problem("vfov_deg", "vfov_deg needs hfov_deg")
+            if not given:
+                raise _Problem("fx_px", "give fx_px, fy_px, cx_px and cy_px, or hfov_deg")
+            missing = [key for key, value in pinhole.items() if value is None]
+            if missing:
+                raise _Problem(missing[0], f"fx_px, fy_px, cx_px and cy_px go together; {', '.join(missing)} missing")
+        _check_ray_count(self.ray_count, "width_px", f"{self.width_px} x {self.height_px} pixels")
+        return self
+
+    @property
+    def intrinsics(self) -> tuple[float, float, float, float]:
+        """(fx, fy, cx, cy) in pixels, whichever way they were given."""
+        if self.hfov_deg is None:
+            return (self.fx_px, self.fy_px, self.cx_px, self.cy_px)
+        fx = 0.5 * self.width_px / math.tan(math.radians(self.hfov_deg) / 2.0)
+        fy = fx if self.vfov_deg is None else 0.5 * self.height_px / math.tan(math.radians(self.vfov_deg) / 2.0)
+        return (fx, fy, 0.5 * (self.width_px - 1), 0.5 * (self.height_px - 1))
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        """(rows, columns) = (height, width)."""
+        return (self.height_px, self.width_px)
+
+    @property
+    def ray_count(self) -> int:
+        return self.width_px * self.height_px
+
+
+# ---------------------------------------------------------------- loading
+
+SensorConfig = Annotated[Union[SpinningLidarConfig, PatternLidarConfig, DepthCameraConfig], Field(discriminator="type")]
+_ADAPTER: TypeAdapter = TypeAdapter(SensorConfig)
+_CONFIG_TYPES = (SpinningLidarConfig, PatternLidarConfig, DepthCameraConfig)
+_TAG_KEYS = ("type", "kind")
+
+
+def presets_dir() -> Path:
+    """The folder of sensor presets: inside the installed package, else ``configs/sensors`` of the checkout."""
+    package = Path(__file__).resolve().parents[1]
+    installed = package / "configs" / "sensors"
+    if installed.is_dir():
+        return installed
+    return package.parent / "configs" / "sensors"
+
+
+def list_presets() -> list[str]:
+    """Names of the sensor presets (file names without ``.yaml``), sorted."""
+    folder = presets_dir()
+    if not folder.is_dir():
+        return []
+    return sorted(path.stem for path in folder.glob("*.yaml"))
+
+
+def load_sensor(spec: Any) -> SpinningLidarConfig | PatternLidarConfig | DepthCameraConfig:
+    """A validated sensor config from a preset name, a YAML file, a mapping, or a config (returned as is).
+
+    A ``str`` that ends in ``.yaml``/``.yml`` or contains a path separator is a file path; any other
+    ``str`` is a preset name. Raises :class:`InvalidInputError` naming the key path on any problem.
+    """
+    if isinstance(spec, _CONFIG_TYPES):
+        return spec
+    if isinstance(spec, Mapping):
+        return validate_sensor(spec)
+    if isinstance(spec, Path):
+        return _load_file(spec)
+    if isinstance(spec, str):
+        if spec.endswith((".yaml", ".yml")) or "/" in spec or "\\" in spec:
+            return _load_file(Path(spec))
+        return _load_preset(spec)
+    raise InvalidInputError("sensor", f"must be a preset name, a YAML file path or a mapping, got {type(spec).__name__}")
+
+
+def validate_sensor(data: Any, *, origin: str | None = None):
+    """Validate a mapping (parsed YAML or JSON) as a sensor config; ``origin`` names its file in messages."""
+    if not isinstance(data, Mapping):
+        where = f" in {origin}" if origin else ""
+        raise InvalidInputError("sensor", f"a sensor config must be a mapping of keys{where}, got {type(data).__name__}")
+    data = dict(data)
+    try:
+        return _ADAPTER.validate_python(data)
+    except ValidationError as error:
+        raise _invalid_input(error, data, origin) from None
+
+
+def read_yaml(path: Path) -> Any:
+    """Parse one YAML file strictly: duplicate keys are an error, ``1e-3`` is a float (not a string)."""
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise InvalidInputError("sensor", f"no such file: {path}") from None
+    except OSError as error:
+        raise InvalidInputError("sensor", f"cannot read {path}: {error.strerror or error}") from None
+    try:
+        return yaml.load(text, Loader=_StrictLoader)  # noqa: S506 - a SafeLoader subclass
+    except _DuplicateKey as error:
+        raise InvalidInputError(error.key, f"appears twice ({path.name}, line {error.line})") from None
+    except yaml.YAMLError as error:
+        mark = getattr(error, "problem_mark", None)
+        where = f", line {mark.line + 1} column {mark.column + 1}" if mark is not None else ""
+        problem = getattr(error, "problem", None) or str(error).splitlines()[0]
+        raise InvalidInputError("sensor", f"{path.name} is not valid YAML{where}: {problem}") from None
+
+
+def _load_file(path: Path):
+    return validate_sensor(read_yaml(path), origin=path.name)
+
+
+def _load_preset(name: str):
+    path = presets_dir() / f"{name}.yaml"
+    if not path.is_file():
+        known = ", ".join(list_presets()) or "none found"
+        raise InvalidInputError("sensor", f"unknown preset {name!r} (presets: {known}; or give a path to a .yaml file)")
+    return _load_file(path)
+
+
+# ---------------------------------------------------------------- pydantic errors -> InvalidInputError
+
+
+def _invalid_input(error: ValidationError, data: Any, origin: str | None) -> InvalidInputError:
+    problems = error.errors(include_url=False)
+    first = problems[0]
+    key = _key_path(first["loc"], data)
+    kind = first["type"]
+    context = first.get("ctx") or {}
+    cause = context.get("error")
+    if isinstance(cause, _Problem):
+        key = _join(key, cause.key)
+        message = cause.message
+    elif isinstance(cause, ValueError):
+        message = str(cause)
+    elif kind in ("union_tag_invalid", "union_tag_not_found"):
+        tag = str(context.get("discriminator", "'type'")).strip("'")
+        key = _join(key, tag)
+        if kind == "union_tag_not_found":
+            message = f"is missing; it says which kind of config this is ({context.get('expected_tags', _expected_tags(tag))})"
+        else:
+            message = f"{context.get('tag')!r} is not one of {context.get('expected_tags')}"
+    elif kind == "missing":
+        message = "is required but missing"
+    elif kind == "extra_forbidden":
+        message = "is not a known key here (check the spelling and the unit in the name)"
+    else:
+        message = first["msg"]
+        if message.startswith("Input should"):
+            message = message[len("Input ") :]
+        value = first.get("input")
+        if not isinstance(value, (Mapping, list)):
+            message = f"{message}, got {value!r}"
+    if origin:
+        message = f"{message} ({origin})"
+    if len(problems) > 1:
+        message = f"{message} [and {len(problems) - 1} more problem{'s' if len(problems) > 2 else ''}]"
+    return InvalidInputError(key, message)
+
+
+def _expected_tags(tag: str) -> str:
+    if tag == "type":
+        return "spinning_lidar, pattern_lidar, depth_camera"
+    return "rosette, raster"
+
+
+def _key_path(loc: tuple, data: Any) -> str:
+    """pydantic's error location as a YAML key path, the discriminated-union tags left out."""
+    key = ""
+    node = data
+    for item in loc:
+        if isinstance(item, int):
+            key += f"[{item}]"
+            node = node[item] if isinstance(node, list) and 0 <= item < len(node) else None
+            continue
+        if isinstance(node, Mapping) and item not in node and any(node.get(tag) == item for tag in _TAG_KEYS):
+            continue  # the tag pydantic inserts for the member of a discriminated union
+        key = _join(key, str(item))
+        node = node.get(item) if isinstance(node, Mapping) else None
+    return key or "sensor"
+
+
+def _join(base: str, key: str) -> str:
+    if not base or base == "sensor":
+        return key
+    return f"{base}{key}" if key.startswith("[") else f"{base}.{key}"
+
+
+# ---------------------------------------------------------------- strict YAML
+
+
+class _DuplicateKey(yaml.YAMLError):
+    def __init__(self, key: str, line: int):
+        super().__init__(f"duplicate key {key!r}")
+        self.key = key
+        self.line = line
+
+
+class _StrictLoader(yaml.SafeLoader):
+    """SafeLoader that rejects duplicate keys and reads YAML 1.2 floats such as ``1e-3``."""
+
+    def construct_mapping(self, node, deep=False):
+        seen: set = set()
+        for key_node, _ in node.value:
+            key = self.construct_object(key_node, deep=deep)
+            if key in seen:
+                raise _DuplicateKey(str(key), key_node.start_mark.line + 1)
+            seen.add(key)
+        return super().construct_mapping(node, deep=deep)
+
+
+# PyYAML follows YAML 1.1, where a float needs a dot: "1e-3" would load as a string. Every other
+# implicit resolver is kept; only the float pattern is widened to YAML 1.2's.
+_StrictLoader.yaml_implicit_resolvers = {
+    first: [(tag, regexp) for tag, regexp in resolvers if tag != "tag:yaml.org,2002:float"]
+    for first, resolvers in yaml.SafeLoader.yaml_implicit_resolvers.items()
+}
+_StrictLoader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(
+        r"""^(?:[-+]?(?:[0-9][0-9_]*)\.[0-9_]*(?:[eE][-+]?[0-9]+)?
+            |[-+]?(?:[0-9][0-9_]*)(?:[eE][-+]?[0-9]+)
+            |\.[0-9_]+(?:[eE][-+]?[0-9]+)?
+            |[-+]?\.(?:inf|Inf|INF)
+            |\.(?:nan|NaN|NAN))$""",
+        re.X,
+    ),
+    list("-+0123456789."),
+)
