@@ -24,6 +24,27 @@ def _core():
     return _core
 
 
+#: The ray/triangle kernels a Scene can be built with (src/core/kernel.h has each contract).
+KERNELS = {
+    "record": 0,  # anchored projection record, error-bounded edges, watertight fallback (default)
+    "record-unguarded": 1,  # the same record without the bounds and the fallback: can leak at edges
+    "record-absolute": 2,  # Wald's original: world float32 coordinates, no guard
+    "moller-trumbore": 3,  # Moller-Trumbore 1997 on the anchored float32 vertices
+    "watertight": 4,  # Woop, Benthin, Wald 2013 on every triangle
+}
+
+
+def choose_kernel(kernel: Any) -> tuple[str, str]:
+    """The kernel to build with and why. ``"auto"`` picks ``"record"`` for every scene: it is the
+    only fast kernel with zero leaks, and the anchor that keeps far scenes precise costs nothing,
+    so no scene is cheaper with another one (see README, Accuracy)."""
+    if kernel is None or kernel == "auto":
+        return "record", "auto: the only kernel that is both watertight and near the fastest"
+    if not isinstance(kernel, str) or kernel not in KERNELS:
+        raise InvalidInputError("kernel", f"unknown kernel {kernel!r}; known: auto, {', '.join(KERNELS)}")
+    return kernel, "chosen by the caller"
+
+
 def default_threads() -> int:
     """Cores this process may use (affinity-aware)."""
     try:
@@ -50,11 +71,11 @@ class Scene:
     the origin keeps its precision.
     """
 
-    def __init__(self, vertices: Any, faces: Any, *, threads: int | None = None):
-        self._build([validation.mesh_arrays(vertices, faces)], threads)
+    def __init__(self, vertices: Any, faces: Any, *, threads: int | None = None, kernel: str = "auto"):
+        self._build([validation.mesh_arrays(vertices, faces)], threads, kernel)
 
     @classmethod
-    def from_meshes(cls, meshes: Iterable[Any], *, threads: int | None = None) -> "Scene":
+    def from_meshes(cls, meshes: Iterable[Any], *, threads: int | None = None, kernel: str = "auto") -> "Scene":
         """One geometry per mesh, ids in the order given.
 
         meshes : iterable of ``(vertices, faces)`` pairs or objects with ``vertices`` and
@@ -76,22 +97,23 @@ class Scene:
             except InvalidInputError as error:
                 raise InvalidInputError(f"meshes[{index}].{error.field}", error.message) from None
         scene = cls.__new__(cls)
-        scene._build(arrays, threads)
+        scene._build(arrays, threads, kernel)
         return scene
 
     @classmethod
-    def from_file(cls, path: Any, *, threads: int | None = None) -> "Scene":
+    def from_file(cls, path: Any, *, threads: int | None = None, kernel: str = "auto") -> "Scene":
         """Load any mesh or scene file trimesh reads; each mesh in it becomes one geometry id."""
         from sensorsim.geometry.loading import load_meshes
 
         meshes = load_meshes(path)
-        scene = cls.from_meshes([(m.vertices, m.faces) for m in meshes], threads=threads)
+        scene = cls.from_meshes([(m.vertices, m.faces) for m in meshes], threads=threads, kernel=kernel)
         scene.geometry_names = [m.name for m in meshes]
         return scene
 
-    def _build(self, arrays: Sequence[tuple[np.ndarray, np.ndarray]], threads: Any) -> None:
+    def _build(self, arrays: Sequence[tuple[np.ndarray, np.ndarray]], threads: Any, kernel: Any) -> None:
         core = _core()
         nthreads = _threads(threads)
+        kernel_name, kernel_reason = choose_kernel(kernel)
         offsets = np.zeros(len(arrays) + 1, dtype=np.int64)
         vertex_offset = 0
         faces_all = []
@@ -111,12 +133,15 @@ class Scene:
         )
         geometry_of_face = np.repeat(np.arange(len(arrays), dtype=np.int32), np.diff(offsets))
         start = time.perf_counter()
-        self._native = core.Scene(vertices, faces, geometry_of_face, nthreads)
+        self._native = core.Scene(vertices, faces, geometry_of_face, nthreads, KERNELS[kernel_name])
         build_seconds = time.perf_counter() - start
         self._face_offsets = offsets[:-1].astype(np.int32)
         self.geometry_count = len(arrays)
         self.geometry_names: list[str] | None = None
         self._stats = dict(self._native.stats())
+        self._stats.pop("kernel_id", None)
+        self._stats["kernel"] = kernel_name
+        self._stats["kernel_reason"] = kernel_reason
         self._stats["geometries"] = len(arrays)
         self._stats["build_seconds"] = build_seconds
         self._stats["bytes_per_triangle"] = (

@@ -50,12 +50,13 @@ NB_MODULE(_core, m) {
             "__init__",
             [](Scene* self, nb::ndarray<const double, nb::shape<-1, 3>, nb::c_contig, nb::device::cpu> vertices,
                nb::ndarray<const int32_t, nb::shape<-1, 3>, nb::c_contig, nb::device::cpu> faces,
-               nb::ndarray<const int32_t, nb::shape<-1>, nb::c_contig, nb::device::cpu> geometry, int threads) {
+               nb::ndarray<const int32_t, nb::shape<-1>, nb::c_contig, nb::device::cpu> geometry, int threads,
+               int kernel) {
                 nb::gil_scoped_release release;
                 new (self) Scene(vertices.data(), vertices.shape(0), faces.data(), faces.shape(0), geometry.data(),
-                                 threads);
+                                 threads, static_cast<sensorsim::Kernel>(kernel));
             },
-            nb::arg("vertices"), nb::arg("faces"), nb::arg("geometry"), nb::arg("threads"))
+            nb::arg("vertices"), nb::arg("faces"), nb::arg("geometry"), nb::arg("threads"), nb::arg("kernel"))
         .def("cast", &cast<Rays32>, nb::arg("origins"), nb::arg("directions"), nb::arg("t_min"), nb::arg("t_max"),
              nb::arg("t").none(), nb::arg("prim").none(), nb::arg("geom").none(), nb::arg("uv").none(),
              nb::arg("normal").none(), nb::arg("threads"))
@@ -84,7 +85,7 @@ NB_MODULE(_core, m) {
             d["seconds_records"] = st.seconds_records;
             d["seconds_bvh"] = st.seconds_bvh;
             d["seconds_permute"] = st.seconds_permute;
-            d["kernel"] = "anchored-record+watertight-fallback";
+            d["kernel_id"] = static_cast<int>(s.kernel());
             return d;
         });
 }

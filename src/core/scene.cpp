@@ -101,7 +101,9 @@ inline void prefetch(const WideNode* nodes, const TriRecord* recs, uint32_t chil
 
 }  // namespace
 
-Scene::Scene(const double* vertices, size_t nv, const int32_t* faces, size_t nf, const int32_t* geometry, int threads) {
+Scene::Scene(const double* vertices, size_t nv, const int32_t* faces, size_t nf, const int32_t* geometry, int threads,
+             Kernel kernel)
+    : kernel_(kernel) {
     auto clock = std::chrono::steady_clock::now();
     stats_.triangles_in = nf;
     // Anchor: centre of the finite vertices' bounds, in double.
@@ -115,7 +117,8 @@ Scene::Scene(const double* vertices, size_t nv, const int32_t* faces, size_t nf,
         }
     }
     Vec3d anchor{0.0, 0.0, 0.0};
-    if (lo[0] <= hi[0]) anchor = {0.5 * lo[0] + 0.5 * hi[0], 0.5 * lo[1] + 0.5 * hi[1], 0.5 * lo[2] + 0.5 * hi[2]};
+    if (lo[0] <= hi[0] && kernel != Kernel::RecordAbsolute)
+        anchor = {0.5 * lo[0] + 0.5 * hi[0], 0.5 * lo[1] + 0.5 * hi[1], 0.5 * lo[2] + 0.5 * hi[2]};
     stats_.anchor = anchor;
 
     vertices_.resize(nv);
@@ -186,7 +189,30 @@ Scene::Scene(const double* vertices, size_t nv, const int32_t* faces, size_t nf,
     stats_.bytes_fallback = vertices_.size() * sizeof(Vec3f) + faces_.size() * sizeof(int32_t);
 }
 
-template <bool AnyHit>
+template <Kernel K>
+Verdict Scene::test_triangle(const TriRecord& r, const Ray& ray, RayShear& shear, bool& shear_ready, float t_far,
+                             float& t, float& lam, float& mu) const {
+    if constexpr (K == Kernel::RecordUnguarded || K == Kernel::RecordAbsolute) {
+        return intersect_record_unguarded(r, ray, t_far, t, lam, mu);
+    } else {
+        if constexpr (K == Kernel::Record) {
+            const Verdict v = intersect_record(r, ray, t_far, t, lam, mu);
+            if (v != Verdict::Ambiguous) return v;
+        }
+        const int32_t* f = faces_.data() + 3 * static_cast<size_t>(r.prim);
+        if constexpr (K == Kernel::MollerTrumbore) {
+            return intersect_moller_trumbore(vertices_[f[0]], vertices_[f[1]], vertices_[f[2]], ray, t_far, t, lam, mu);
+        } else {
+            if (!shear_ready) {
+                shear = make_shear(ray);
+                shear_ready = true;
+            }
+            return intersect_watertight(vertices_[f[0]], vertices_[f[1]], vertices_[f[2]], ray, shear, t_far, t, lam, mu);
+        }
+    }
+}
+
+template <bool AnyHit, Kernel K>
 bool Scene::trace(const Ray& ray, Hit& hit) const {
     if (nodes_.empty()) return false;
     const WideNode* nodes = nodes_.data();
@@ -255,16 +281,7 @@ bool Scene::trace(const Ray& ray, Hit& hit) const {
             for (uint32_t i = child; i < end; ++i) {
                 const TriRecord& r = recs[i];
                 float t, lam, mu;
-                Verdict v = intersect_record(r, ray, best, t, lam, mu);
-                if (v == Verdict::Ambiguous) {
-                    if (!shear_ready) {
-                        shear = make_shear(ray);
-                        shear_ready = true;
-                    }
-                    const int32_t* f = faces_.data() + 3 * static_cast<size_t>(r.prim);
-                    v = intersect_watertight(vertices_[f[0]], vertices_[f[1]], vertices_[f[2]], ray, shear, best, t, lam,
-                                             mu);
-                }
+                const Verdict v = test_triangle<K>(r, ray, shear, shear_ready, best, t, lam, mu);
                 if (v == Verdict::Hit && (t < best || r.prim < best_prim)) {
                     best = t;
                     best_prim = r.prim;
@@ -459,8 +476,8 @@ void Scene::write_hit(size_t i, bool found, const Hit& hit, double scale, const 
     }
 }
 
-template <typename T>
-void Scene::cast(const T* origins, const T* directions, size_t n, double t_min, double t_max, const HitOutputs& out,
+template <Kernel K, typename T>
+void Scene::cast_with(const T* origins, const T* directions, size_t n, double t_min, double t_max, const HitOutputs& out,
                  int threads) const {
     const Vec3d anchor = stats_.anchor;
     parallel_for(n, n < kSerialBelow ? 1 : threads, kCastChunk, [&](size_t b, size_t e) {
@@ -473,10 +490,10 @@ void Scene::cast(const T* origins, const T* directions, size_t n, double t_min, 
             for (int l = 0; l < 4; ++l) valid[l] = load_ray(origins, directions, i + l, anchor, t_min, t_max, rays[l], scale[l]);
             Hit hits[4] = {};
             bool found[4] = {false, false, false, false};
-            if (valid[0] && valid[1] && valid[2] && valid[3] && coherent(rays)) {
-                trace4(rays, hits, found);
+            if (K == Kernel::Record && valid[0] && valid[1] && valid[2] && valid[3] && coherent(rays)) {
+                trace4(rays, hits, found);  // packets are written for the default kernel only
             } else {
-                for (int l = 0; l < 4; ++l) found[l] = valid[l] && trace<false>(rays[l], hits[l]);
+                for (int l = 0; l < 4; ++l) found[l] = valid[l] && trace<false, K>(rays[l], hits[l]);
             }
             for (int l = 0; l < 4; ++l) write_hit(i + l, found[l], hits[l], scale[l], out);
         }
@@ -485,14 +502,14 @@ void Scene::cast(const T* origins, const T* directions, size_t n, double t_min, 
             Ray ray;
             double scale = 1.0;
             Hit hit{};
-            const bool found = load_ray(origins, directions, i, anchor, t_min, t_max, ray, scale) && trace<false>(ray, hit);
+            const bool found = load_ray(origins, directions, i, anchor, t_min, t_max, ray, scale) && trace<false, K>(ray, hit);
             write_hit(i, found, hit, scale, out);
         }
     });
 }
 
-template <typename T>
-void Scene::occluded(const T* origins, const T* directions, size_t n, double t_min, double t_max, uint8_t* out,
+template <Kernel K, typename T>
+void Scene::occluded_with(const T* origins, const T* directions, size_t n, double t_min, double t_max, uint8_t* out,
                      int threads) const {
     const Vec3d anchor = stats_.anchor;
     parallel_for(n, n < kSerialBelow ? 1 : threads, kCastChunk, [&](size_t b, size_t e) {
@@ -500,9 +517,40 @@ void Scene::occluded(const T* origins, const T* directions, size_t n, double t_m
             Ray ray;
             double scale = 1.0;
             Hit hit{};
-            out[i] = (load_ray(origins, directions, i, anchor, t_min, t_max, ray, scale) && trace<true>(ray, hit)) ? 1 : 0;
+            out[i] = (load_ray(origins, directions, i, anchor, t_min, t_max, ray, scale) && trace<true, K>(ray, hit)) ? 1 : 0;
         }
     });
+}
+
+template <typename T>
+void Scene::cast(const T* origins, const T* directions, size_t n, double t_min, double t_max, const HitOutputs& out,
+                 int threads) const {
+    switch (kernel_) {
+        case Kernel::Record: return cast_with<Kernel::Record>(origins, directions, n, t_min, t_max, out, threads);
+        case Kernel::RecordUnguarded:
+            return cast_with<Kernel::RecordUnguarded>(origins, directions, n, t_min, t_max, out, threads);
+        case Kernel::RecordAbsolute:
+            return cast_with<Kernel::RecordAbsolute>(origins, directions, n, t_min, t_max, out, threads);
+        case Kernel::MollerTrumbore:
+            return cast_with<Kernel::MollerTrumbore>(origins, directions, n, t_min, t_max, out, threads);
+        case Kernel::Watertight: return cast_with<Kernel::Watertight>(origins, directions, n, t_min, t_max, out, threads);
+    }
+}
+
+template <typename T>
+void Scene::occluded(const T* origins, const T* directions, size_t n, double t_min, double t_max, uint8_t* out,
+                     int threads) const {
+    switch (kernel_) {
+        case Kernel::Record: return occluded_with<Kernel::Record>(origins, directions, n, t_min, t_max, out, threads);
+        case Kernel::RecordUnguarded:
+            return occluded_with<Kernel::RecordUnguarded>(origins, directions, n, t_min, t_max, out, threads);
+        case Kernel::RecordAbsolute:
+            return occluded_with<Kernel::RecordAbsolute>(origins, directions, n, t_min, t_max, out, threads);
+        case Kernel::MollerTrumbore:
+            return occluded_with<Kernel::MollerTrumbore>(origins, directions, n, t_min, t_max, out, threads);
+        case Kernel::Watertight:
+            return occluded_with<Kernel::Watertight>(origins, directions, n, t_min, t_max, out, threads);
+    }
 }
 
 template void Scene::cast<float>(const float*, const float*, size_t, double, double, const HitOutputs&, int) const;

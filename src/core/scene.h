@@ -8,7 +8,9 @@
 #include <vector>
 
 #include "bvh.h"
+#include "kernel.h"
 #include "tri_record.h"
+#include "watertight.h"
 #include "vec.h"
 
 namespace sensorsim {
@@ -40,7 +42,9 @@ public:
     /// vertices (nv, 3) double; faces (nf, 3) int32, every index in [0, nv) (checked by the
     /// caller); geometry (nf) int32 geometry id of each face. The anchor is the centre of the
     /// bounds of the finite vertices, in double; everything is stored relative to it in float.
-    Scene(const double* vertices, size_t nv, const int32_t* faces, size_t nf, const int32_t* geometry, int threads);
+    /// kernel: the ray/triangle test (kernel.h); RecordAbsolute puts the anchor at the origin.
+    Scene(const double* vertices, size_t nv, const int32_t* faces, size_t nf, const int32_t* geometry, int threads,
+          Kernel kernel = Kernel::Record);
 
     /// Closest hit for n rays (origins, directions: (n, 3) of T in world coordinates) with
     /// t_min <= t <= t_max in units of |direction|. Deterministic at any thread count.
@@ -54,6 +58,7 @@ public:
                   int threads) const;
 
     const SceneStats& stats() const { return stats_; }
+    Kernel kernel() const { return kernel_; }
 
 private:
     struct Hit {
@@ -62,8 +67,20 @@ private:
         float lam, mu;
     };
 
-    template <bool AnyHit>
+    template <bool AnyHit, Kernel K>
     bool trace(const Ray& ray, Hit& hit) const;
+
+    /// One triangle of a leaf, with kernel K (may call the watertight fallback for Record).
+    template <Kernel K>
+    Verdict test_triangle(const TriRecord& r, const Ray& ray, RayShear& shear, bool& shear_ready, float t_far,
+                          float& t, float& lam, float& mu) const;
+
+    template <Kernel K, typename T>
+    void cast_with(const T* origins, const T* directions, size_t n, double t_min, double t_max, const HitOutputs& out,
+                   int threads) const;
+    template <Kernel K, typename T>
+    void occluded_with(const T* origins, const T* directions, size_t n, double t_min, double t_max, uint8_t* out,
+                       int threads) const;
 
     /// Closest hits of four rays that share direction signs, traced as one packet (SSE2).
     /// found[l] says whether ray l hit; the results equal trace<false> ray by ray.
@@ -77,6 +94,7 @@ private:
     std::vector<Vec3f> vertices_;     // local float frame, for the watertight fallback
     std::vector<int32_t> faces_;      // (nf, 3) as given, for the watertight fallback
     SceneStats stats_;
+    Kernel kernel_ = Kernel::Record;
 };
 
 }  // namespace sensorsim
