@@ -8,6 +8,10 @@
 #include <cstring>
 #include <limits>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include "float_error.h"
 #include "parallel_for.h"
 #include "ray.h"
@@ -183,6 +187,12 @@ Scene::Scene(const double* vertices, size_t nv, const int32_t* faces, size_t nf,
         stats_.leaves = bvh.leaves;
         stats_.max_depth = bvh.max_depth;
     }
+    // The build's scratch (primitive references, the sparse build tree, records in input order)
+    // is freed by now, but glibc keeps such freed memory in its arenas: a service that builds
+    // many scenes would carry about twice the scene's size. Hand it back to the system.
+#if defined(__GLIBC__)
+    malloc_trim(0);
+#endif
     stats_.nodes = nodes_.size();
     stats_.bytes_records = records_.size() * sizeof(TriRecord);
     stats_.bytes_nodes = nodes_.size() * sizeof(WideNode);
