@@ -16,6 +16,7 @@
 #include "parallel_for.h"
 #include "ray.h"
 #include "packet.h"
+#include "record4.h"
 #include "watertight.h"
 
 #if defined(__SSE2__)
@@ -179,7 +180,8 @@ Scene::Scene(const double* vertices, size_t nv, const int32_t* faces, size_t nf,
         stats_.seconds_bvh = seconds_since(clock);
         clock = std::chrono::steady_clock::now();
         nodes_ = std::move(bvh.nodes);
-        records_.resize(kept.size());
+        // Three zero records of padding: a leaf's last group of four may read past its end.
+        records_.assign(kept.size() + 3, TriRecord{});
         parallel_for(kept.size(), threads, kBuildChunk, [&](size_t b, size_t e) {
             for (size_t i = b; i < e; ++i) records_[i] = records[kept[bvh.order[i]]];
         });
@@ -235,11 +237,14 @@ bool Scene::trace(const Ray& ray, Hit& hit) const {
     }
     nr.t_min = ray.t_min;
 
-    float best = ray.t_max;
-    uint32_t best_prim = std::numeric_limits<uint32_t>::max();
-    bool found = false;
-    bool shear_ready = false;
-    RayShear shear{};
+    Search search;
+    search.best = ray.t_max;
+    const float& best = search.best;
+#if defined(__SSE2__)
+    const RayLanes lanes = make_ray_lanes(ray);
+#else
+    const RayLanes lanes{};
+#endif
 
     // The stack holds children not yet visited: an inner node (count 0) or a leaf, packed as
     // child | count << 32, with its entry distance beside it (two plain arrays: no struct
@@ -287,28 +292,77 @@ bool Scene::trace(const Ray& ray, Hit& hit) const {
                 continue;
             }
         } else {
-            const uint32_t end = child + count;
-            for (uint32_t i = child; i < end; ++i) {
-                const TriRecord& r = recs[i];
-                float t, lam, mu;
-                const Verdict v = test_triangle<K>(r, ray, shear, shear_ready, best, t, lam, mu);
-                if (v == Verdict::Hit && (t < best || r.prim < best_prim)) {
-                    best = t;
-                    best_prim = r.prim;
-                    hit = {t, i, lam, mu};
-                    found = true;
-                    if (AnyHit) return true;
-                }
+            if (test_leaf<AnyHit, K>(child, count, ray, lanes, search)) {  // any hit: done
+                hit = search.hit;
+                return true;
             }
         }
         // Pop the next child still in reach (inclusive: a tie at `best` may still win on id).
         for (;;) {
-            if (sp == 0) return found;
+            if (sp == 0) {
+                hit = search.hit;
+                return search.found;
+            }
             --sp;
             if (stack_t[sp] <= best) break;
         }
         ref = stack_ref[sp];
     }
+}
+
+template <bool AnyHit, Kernel K>
+bool Scene::test_leaf(uint32_t first, uint32_t count, const Ray& ray, const RayLanes& lanes, Search& s) const {
+    const TriRecord* recs = records_.data();
+    const uint32_t end = first + count;
+#if defined(__SSE2__)
+    if constexpr (K == Kernel::Record) {
+        // Four records at a time; lanes merged in record order (record4.h's contract).
+        for (uint32_t g = first; g < end; g += 4) {
+            const int n4 = static_cast<int>(std::min<uint32_t>(4, end - g));
+            __m128 t4, lam4, mu4;
+            int hits4, ambiguous4;
+            intersect_records4(recs + g, n4, lanes, _mm_set1_ps(s.best), t4, lam4, mu4, hits4, ambiguous4);
+            int todo = hits4 | ambiguous4;
+            if (todo == 0) continue;
+            alignas(16) float tl[4], ll[4], ml[4];
+            _mm_store_ps(tl, t4);
+            _mm_store_ps(ll, lam4);
+            _mm_store_ps(ml, mu4);
+            while (todo) {
+                const int j = __builtin_ctz(static_cast<unsigned>(todo));
+                todo &= todo - 1;
+                const TriRecord& r = recs[g + j];
+                float t = tl[j], lam = ll[j], mu = ml[j];
+                if (!(t <= s.best)) continue;  // what the scalar test checks against the current best
+                if ((ambiguous4 & (1 << j)) &&
+                    test_triangle<Kernel::Watertight>(r, ray, s.shear, s.shear_ready, s.best, t, lam, mu) != Verdict::Hit)
+                    continue;
+                if (t < s.best || r.prim < s.best_prim) {
+                    s.best = t;
+                    s.best_prim = r.prim;
+                    s.hit = {t, g + j, lam, mu};
+                    s.found = true;
+                    if (AnyHit) return true;
+                }
+            }
+        }
+        return false;
+    }
+#endif
+    (void)lanes;
+    for (uint32_t i = first; i < end; ++i) {
+        const TriRecord& r = recs[i];
+        float t, lam, mu;
+        const Verdict v = test_triangle<K>(r, ray, s.shear, s.shear_ready, s.best, t, lam, mu);
+        if (v == Verdict::Hit && (t < s.best || r.prim < s.best_prim)) {
+            s.best = t;
+            s.best_prim = r.prim;
+            s.hit = {t, i, lam, mu};
+            s.found = true;
+            if (AnyHit) return true;
+        }
+    }
+    return false;
 }
 
 #if defined(__SSE2__)

@@ -9,6 +9,7 @@
 
 #include "bvh.h"
 #include "kernel.h"
+#include "record4.h"
 #include "tri_record.h"
 #include "watertight.h"
 #include "vec.h"
@@ -67,8 +68,22 @@ private:
         float lam, mu;
     };
 
+    /// The state of one ray's closest-hit search.
+    struct Search {
+        float best = 0.0f;  // the far end of the accepted interval: the closest hit so far
+        uint32_t best_prim = ~0u;
+        bool found = false;
+        bool shear_ready = false;  // the watertight test's per-ray setup, made on first use
+        RayShear shear{};
+        Hit hit{};
+    };
+
     template <bool AnyHit, Kernel K>
     bool trace(const Ray& ray, Hit& hit) const;
+
+    /// Tests the records [first, first + count) of a leaf; true when AnyHit found one.
+    template <bool AnyHit, Kernel K>
+    bool test_leaf(uint32_t first, uint32_t count, const Ray& ray, const RayLanes& lanes, Search& s) const;
 
     /// One triangle of a leaf, with kernel K (may call the watertight fallback for Record).
     template <Kernel K>
