@@ -45,6 +45,10 @@ def choose_kernel(kernel: Any) -> tuple[str, str]:
     return kernel, "chosen by the caller"
 
 
+#: More threads than this is a mistake, not a machine (each is a real OS thread per call).
+MAX_THREADS = 1024
+
+
 def default_threads() -> int:
     """Cores this process may use (affinity-aware)."""
     try:
@@ -56,8 +60,8 @@ def default_threads() -> int:
 def _threads(threads: Any) -> int:
     if threads is None:
         return default_threads()
-    if isinstance(threads, bool) or not isinstance(threads, (int, np.integer)) or threads < 1:
-        raise InvalidInputError("threads", f"must be a positive integer, got {threads!r}")
+    if isinstance(threads, bool) or not isinstance(threads, (int, np.integer)) or not 1 <= threads <= MAX_THREADS:
+        raise InvalidInputError("threads", f"must be an integer from 1 to {MAX_THREADS}, got {threads!r}")
     return int(threads)
 
 
