@@ -33,10 +33,14 @@ inline bool make_ray(const double o[3], const double d[3], double t_min, double 
     // nor underflow (directions of 1e-200 or 1e200 are legal).
     const double m = std::fmax(std::fabs(d[0]), std::fmax(std::fabs(d[1]), std::fabs(d[2])));
     if (!(m > 0.0)) return false;
-    const double s0 = d[0] / m, s1 = d[1] / m, s2 = d[2] / m;
+    // (Reciprocals, then products: two divisions a ray instead of six; the unit vector is
+    // rounded to float below, far coarser than the double rounding this changes.)
+    const double inv_m = 1.0 / m;
+    const double s0 = d[0] * inv_m, s1 = d[1] * inv_m, s2 = d[2] * inv_m;
     const double n = std::sqrt(s0 * s0 + s1 * s1 + s2 * s2);
     const double len = m * n;  // |d|; may overflow to inf only for |d| > 1.8e308, i.e. never here
-    const double unit[3] = {s0 / n, s1 / n, s2 / n};
+    const double inv_n = 1.0 / n;
+    const double unit[3] = {s0 * inv_n, s1 * inv_n, s2 * inv_n};
     for (int i = 0; i < 3; ++i) {
         ray.o[i] = static_cast<float>(o[i]) + 0.0f;  // + 0.0f turns -0.0 into +0.0
         ray.d[i] = static_cast<float>(unit[i]) + 0.0f;
