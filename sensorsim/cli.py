@@ -3,13 +3,26 @@
 from __future__ import annotations
 
 import argparse
+import importlib
+import os
 import sys
 
+from sensorsim.commands.arguments import OneLineParser, join_negative_values
 from sensorsim.errors import SensorsimError
+
+#: subcommand -> (module with add_arguments(parser) and run(args), help)
+COMMANDS = {
+    "sensors": ("sensorsim.commands.sensors", "list the sensor presets"),
+    "scan": ("sensorsim.commands.scan", "scan a mesh with one sensor from one pose, to a file"),
+    "run": ("sensorsim.commands.run", "run a YAML job: a scene, sensors, poses or a trajectory, output files"),
+}
+BENCHES = {
+    "scan": ("sensorsim.bench.scan", "points/s end to end (config to file) for an OS1-128, stage by stage"),
+}
 
 
 def _parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="sensorsim", description="LiDAR and depth-sensor simulation")
+    parser = OneLineParser(prog="sensorsim", description="LiDAR and depth-sensor simulation")
     commands = parser.add_subparsers(dest="command", required=True)
 
     demo = commands.add_parser("demo", help="cast a demo LiDAR scan over the built-in street scene")
@@ -21,12 +34,27 @@ def _parser() -> argparse.ArgumentParser:
     from sensorsim.bench.speed import add_arguments
 
     add_arguments(speed)
+    for name, (module, help_text) in BENCHES.items():
+        importlib.import_module(module).add_arguments(benches.add_parser(name, help=help_text))
+    for name, (module, help_text) in COMMANDS.items():
+        importlib.import_module(module).add_arguments(commands.add_parser(name, help=help_text))
+
+    serve = commands.add_parser("serve", help="run the HTTP service (settings also from SENSORSIM_* variables)")
+    serve.add_argument("--host", default=None, help="address to bind (default: SENSORSIM_HOST or 127.0.0.1)")
+    serve.add_argument("--port", type=int, default=None, help="TCP port (default: SENSORSIM_PORT or 8000)")
+    serve.add_argument("--data-dir", default=None, help="where scenes are stored (default: SENSORSIM_DATA_DIR)")
+    serve.add_argument("--workers", type=int, default=None, help="worker processes (default: SENSORSIM_WORKERS or 1)")
     return parser
 
 
 def main(argv: list[str] | None = None) -> int:
+    argv = join_negative_values(list(sys.argv[1:] if argv is None else argv), ("--pose",))
     args = _parser().parse_args(argv)
     try:
+        if args.command in COMMANDS:
+            return importlib.import_module(COMMANDS[args.command][0]).run(args)
+        if args.command == "bench" and args.bench in BENCHES:
+            return importlib.import_module(BENCHES[args.bench][0]).run(args)
         if args.command == "demo":
             from sensorsim.demo import run_demo
 
@@ -35,9 +63,24 @@ def main(argv: list[str] | None = None) -> int:
             from sensorsim.bench.speed import run
 
             return run(args)
+        if args.command == "serve":
+            from pydantic import ValidationError
+
+            from sensorsim.api.server import serve
+
+            try:
+                return serve(host=args.host, port=args.port, data_dir=args.data_dir, workers=args.workers)
+            except ValidationError as error:
+                problem = error.errors()[0]
+                key = "SENSORSIM_" + str(problem["loc"][0]).upper() if problem.get("loc") else "settings"
+                print(f"sensorsim: error: {key}: {problem['msg']}", file=sys.stderr)
+                return 2
     except SensorsimError as error:
         print(f"sensorsim: error: {error}", file=sys.stderr)
         return 2
+    except BrokenPipeError:  # `sensorsim sensors | head`: the reader left; no traceback for that
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 1
     return 2
 
 

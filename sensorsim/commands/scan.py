@@ -1,0 +1,71 @@
+"""``sensorsim scan``: one scan of a mesh (or a built-in scene) by one sensor from one pose, to a file.
+
+The file's extension picks what is written: a point cloud (.pcd .ply .las .npy .npz) or an image
+(.exr: z-depth for a depth camera, the range image for a LiDAR). Everything given is checked
+before the scene is loaded, so a typo costs nothing.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+from sensorsim.commands.arguments import name_list, non_negative_float, numbers, positive_int, renamed, seed
+from sensorsim.errors import InvalidInputError
+
+#: options whose value may start with "-" (a negative coordinate)
+NEGATIVE_VALUE_OPTIONS = ("--pose",)
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--scene", required=True, metavar="MESH",
+                        help="mesh or scene file (any format trimesh reads), or builtin:street")
+    parser.add_argument("--sensor", required=True, metavar="NAME|YAML",
+                        help="a preset name (see `sensorsim sensors`) or a sensor YAML file")
+    parser.add_argument("--pose", required=True, type=numbers, metavar="x,y,z[,qx,qy,qz,qw]",
+                        help="sensor position (m) and orientation quaternion (ROS order x,y,z,w; default identity)")
+    parser.add_argument("--out", required=True, metavar="FILE",
+                        help="output file: .pcd .ply .las .npy .npz (points) or .exr (depth / range image)")
+    parser.add_argument("--ideal", action="store_true", help="no noise, dropout or range quantisation (ground truth)")
+    parser.add_argument("--seed", type=seed, default=0, help="seed of the random effects (default 0)")
+    parser.add_argument("--frame", choices=("sensor", "world"), default="sensor",
+                        help="coordinate frame of the points (default: sensor, at scan start)")
+    parser.add_argument("--fields", type=name_list, default=[], metavar="NAME,...",
+                        help="optional fields / image channels: range, primitive_id, geometry_id, normal, "
+                             "incidence_deg, return_number, number_of_returns (images also intensity)")
+    parser.add_argument("--reflectivity", type=non_negative_float, default=None, metavar="R",
+                        help="reflectivity of every surface for the intensity model (default 0.5)")
+    parser.add_argument("--threads", type=positive_int, default=None, help="cast threads (default: all cores)")
+
+
+def run(args: argparse.Namespace) -> int:
+    from sensorsim.jobs.outputs import product_of, write_result
+    from sensorsim.jobs.scenes import check_scene_spec, open_scene
+    from sensorsim.sensors import Pose, load_sensor
+    from sensorsim.sensors.measure import optional_fields
+    from sensorsim.sensors.scan import scan
+
+    product = product_of(args.out, "--out")
+    try:
+        config = load_sensor(args.sensor)
+    except InvalidInputError as error:
+        raise renamed(error, "sensor", "--sensor") from None
+    pose = Pose.from_values(args.pose, field="--pose")
+    optional_fields(args.fields, key="--fields")
+    check_scene_spec(args.scene, "--scene")
+
+    started = time.perf_counter()
+    scene = open_scene(args.scene, threads=args.threads, key="--scene")
+    loaded = time.perf_counter()
+    result = scan(
+        scene, config, pose, frame=args.frame, fields=args.fields, ideal=args.ideal, seed=args.seed,
+        threads=args.threads, reflectivity=args.reflectivity, products=(product,),
+    )
+    written = time.perf_counter()
+    count = write_result(args.out, result, key="--out")
+    done = time.perf_counter()
+    what = "points" if product == "cloud" else "valid pixels"
+    stages = ", ".join(f"{name} {seconds * 1e3:.1f} ms" for name, seconds in result.seconds.items())
+    print(f"{config.name}: {count:,} {what} -> {args.out} (scene {1e3 * (loaded - started):.0f} ms, {stages}, "
+          f"write {1e3 * (done - written):.1f} ms)")
+    return 0

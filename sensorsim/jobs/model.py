@@ -1,0 +1,339 @@
+"""The job file: a typed model of ``sensorsim run JOB.yaml``, validated in full before any ray is cast.
+
+A job names a scene, one or more sensors, where they are (a list of poses, or a trajectory)
+and where each frame goes::
+
+    scene: builtin:street            # or a mesh file, relative to the job file
+    sensors:
+      - velodyne_vlp16               # a preset name, a YAML file (relative to the job file) ...
+      - sensor: realsense_d435       # ... or a mapping: the sensor, and its own output pattern
+        output: out/{sensor}_{frame:04d}.exr
+    poses:                           # frame k is a scan from pose k: [x, y, z], [x, y, z, qx, qy, qz, qw]
+      - [0.0, -2.2, 1.97]            #   or {position: [...], orientation: [...]} (ROS order x, y, z, w)
+    # trajectory:                    # or: timestamped poses, scans back to back along them
+    #   poses: [{time_s: 0.0, position: [...]}, {time_s: 1.0, position: [...]}]
+    #   frame_period_s: 0.1          # default: each sensor's scan duration (a camera needs one)
+    #   max_frames: 10               # optional cap per sensor
+    output: out/{sensor}_{frame:04d}.pcd   # placeholders {sensor}, {frame}, {time} (scan start, s)
+    seed: 0                          # frame k of sensor i draws from default_rng([seed, i, k])
+    frame: sensor                    # or world: the coordinate frame of the points
+    fields: [range]                  # optional point fields / image channels
+    ideal: false                     # true: no noise, dropout or quantisation (ground truth)
+    reflectivity: 0.5                # a number, or {geometry name or id: value, default: value}
+    threads: null                    # cast threads (default: all cores)
+
+The format of each file follows its extension (``sensorsim.jobs.outputs``). Mesh and sensor
+paths are relative to the job file; output paths are relative to the current directory (where
+the job is run from), and missing folders are made.
+
+:func:`load_job` turns every problem into one :class:`~sensorsim.errors.InvalidInputError` whose
+field is the key path in the file (``sensors[1].output``, ``trajectory.poses[2].time_s``, or a
+sensor config's own key path behind ``sensors[i].``), so the CLI prints one line, never a traceback.
+"""
+
+from __future__ import annotations
+
+import re
+import string
+from collections.abc import Mapping
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Any, Literal, Union
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+from sensorsim.errors import InvalidInputError
+
+PLACEHOLDERS = ("sensor", "frame", "time")
+_IDENTITY = [0.0, 0.0, 0.0, 1.0]
+
+
+class _Model(BaseModel):
+    model_config = ConfigDict(extra="forbid", strict=True, allow_inf_nan=False, frozen=True)
+
+
+class PoseEntry(_Model):
+    position: list[float] = Field(min_length=3, max_length=3, description="metres, world frame")
+    orientation: list[float] = Field(
+        default=_IDENTITY, min_length=4, max_length=4, description="unit quaternion x, y, z, w (ROS order)"
+    )
+
+
+class TimedPoseEntry(PoseEntry):
+    time_s: float
+
+
+class TrajectoryEntry(_Model):
+    poses: list[TimedPoseEntry] = Field(min_length=2)
+    frame_period_s: float | None = Field(default=None, gt=0.0, description="time between frame starts")
+    max_frames: int | None = Field(default=None, ge=1, description="at most this many frames per sensor")
+
+
+class SensorEntry(_Model):
+    sensor: Union[str, dict[str, Any]] = Field(description="preset name, YAML path, or an inline config")
+    output: str | None = Field(default=None, min_length=1, description="this sensor's output pattern")
+    name: str | None = Field(default=None, min_length=1, description="what {sensor} stands for")
+
+
+class JobFile(_Model):
+    """The job file's schema (after :func:`_normalise`: sensors and poses as mappings)."""
+
+    scene: str = Field(min_length=1)
+    sensors: list[SensorEntry] = Field(min_length=1)
+    poses: list[PoseEntry] | None = Field(default=None, min_length=1)
+    trajectory: TrajectoryEntry | None = None
+    output: str | None = Field(default=None, min_length=1)
+    seed: int = Field(default=0, ge=0)
+    frame: Literal["sensor", "world"] = "sensor"
+    fields: list[str] = Field(default_factory=list)
+    ideal: bool = False
+    reflectivity: Union[float, dict[Union[int, str], float], None] = None
+    threads: int | None = Field(default=None, ge=1)
+
+
+# ---------------------------------------------------------------- the resolved job
+
+
+@dataclass(frozen=True)
+class JobSensor:
+    """One sensor of a job: the name ``{sensor}`` stands for, its config, its output pattern."""
+
+    name: str
+    config: Any
+    output: str
+    key: str  # where it is in the file, "sensors[i]"
+
+
+@dataclass(frozen=True)
+class Job:
+    """A validated job, every path resolved and every frame planned (``frames``, see ``runner``)."""
+
+    scene: str  # builtin:NAME or a mesh path
+    sensors: tuple[JobSensor, ...]
+    poses: tuple[Any, ...] | None  # sensorsim.sensors.Pose
+    trajectory: Any  # sensorsim.sensors.Trajectory or None
+    frame_period_s: float | None
+    max_frames: int | None
+    seed: int
+    frame: str
+    fields: tuple[str, ...]
+    ideal: bool
+    reflectivity: Any
+    threads: int | None
+    source: Path | None = None
+    frames: tuple[Any, ...] = field(default=())
+
+
+def load_job(source: Any, *, base_dir: str | Path | None = None) -> Job:
+    """A :class:`Job` from a YAML file path or a mapping (``base_dir``: what relative paths are
+    relative to, default the file's folder or the current directory). InvalidInputError on any problem."""
+    from sensorsim.sensors.config import read_yaml
+
+    path = None
+    if isinstance(source, (str, Path)):
+        path = Path(source)
+        if not path.is_file():
+            raise InvalidInputError("job", f"no such job file: {path}")
+        try:
+            data = read_yaml(path)
+        except InvalidInputError as error:
+            raise InvalidInputError("job" if error.field == "sensor" else error.field, error.message) from None
+        base = Path(base_dir) if base_dir is not None else path.parent
+    elif isinstance(source, Mapping):
+        data = source
+        base = Path(base_dir) if base_dir is not None else Path.cwd()
+    else:
+        raise InvalidInputError("job", f"must be a YAML file path or a mapping, got {type(source).__name__}")
+    if not isinstance(data, Mapping):
+        raise InvalidInputError("job", f"a job file holds a mapping of keys, got {type(data).__name__}")
+    data = _normalise(dict(data))
+    try:
+        model = JobFile.model_validate(data)
+    except ValidationError as error:
+        raise _invalid_input(error, data, path.name if path else None) from None
+    job = _resolve(model, base, path)
+    from sensorsim.jobs.runner import plan_frames
+
+    return replace(job, frames=tuple(plan_frames(job)))
+
+
+# ---------------------------------------------------------------- before pydantic: short forms
+
+
+def _normalise(data: dict) -> dict:
+    """Short forms to the schema's mappings: ``sensors: [name]`` and ``poses: [[x, y, z, ...]]``."""
+    sensors = data.get("sensors")
+    if isinstance(sensors, str):
+        sensors = [sensors]
+    if isinstance(sensors, list):
+        for index, entry in enumerate(sensors):
+            if not isinstance(entry, (str, Mapping)):
+                raise InvalidInputError(
+                    f"sensors[{index}]", f"must be a preset name, a YAML file or a mapping with sensor:, got {entry!r}"
+                )
+        data["sensors"] = [{"sensor": s} if isinstance(s, str) else s for s in sensors]
+    poses = data.get("poses")
+    if isinstance(poses, list):
+        normalised = []
+        for index, pose in enumerate(poses):
+            if isinstance(pose, list):
+                if len(pose) == 3:
+                    pose = {"position": pose}
+                elif len(pose) == 7:
+                    pose = {"position": pose[:3], "orientation": pose[3:]}
+                else:
+                    raise InvalidInputError(
+                        f"poses[{index}]", f"must be [x, y, z] or [x, y, z, qx, qy, qz, qw], got {len(pose)} numbers"
+                    )
+            normalised.append(pose)
+        data["poses"] = normalised
+    return data
+
+
+# ---------------------------------------------------------------- after pydantic: meaning
+
+
+def _resolve(model: JobFile, base: Path, path: Path | None) -> Job:
+    from sensorsim.jobs.outputs import product_of
+    from sensorsim.jobs.scenes import check_scene_spec, scene_path
+    from sensorsim.sensors import Pose, Trajectory
+    from sensorsim.sensors.config import load_sensor
+    from sensorsim.sensors.measure import optional_fields, reflectivity_table
+
+    scene = scene_path(model.scene, base)
+    check_scene_spec(scene, "scene")
+    fields = optional_fields(model.fields, key="fields")
+    if isinstance(model.reflectivity, Mapping):  # names are resolved against the scene when it is open
+        reflectivity_table({(k if not isinstance(k, str) or k == "default" else 0): v for k, v in model.reflectivity.items()})
+    else:
+        reflectivity_table(model.reflectivity)
+
+    sensors = []
+    for index, entry in enumerate(model.sensors):
+        key = f"sensors[{index}]"
+        spec = entry.sensor
+        if isinstance(spec, str) and (spec.endswith((".yaml", ".yml")) or "/" in spec or "\\" in spec):
+            spec = str(base / spec) if not Path(spec).is_absolute() else spec
+        try:
+            config = load_sensor(spec)
+        except InvalidInputError as error:
+            inner = "" if error.field == "sensor" else f".{error.field}"
+            raise InvalidInputError(f"{key}{inner}", error.message) from None
+        if entry.name is not None:
+            name = entry.name
+        elif isinstance(entry.sensor, str) and spec == entry.sensor:
+            name = entry.sensor  # a preset
+        else:
+            name = config.name
+        output = entry.output or model.output
+        if output is None:
+            raise InvalidInputError(f"{key}.output", "no output pattern: give output: for the job or for this sensor")
+        output_key = f"{key}.output" if entry.output else "output"
+        _check_pattern(output, output_key)
+        product_of(output.format(sensor=name, frame=0, time=0.0), output_key)
+        sensors.append(JobSensor(name=name, config=config, output=output, key=key))
+
+    if (model.poses is None) == (model.trajectory is None):
+        both = model.poses is not None
+        raise InvalidInputError(
+            "trajectory" if both else "poses",
+            "give either poses (a list) or a trajectory, not both" if both else "is missing: give poses (a list) or a trajectory",
+        )
+    poses = None
+    trajectory = None
+    period = max_frames = None
+    if model.poses is not None:
+        poses = tuple(Pose(p.position, p.orientation, field=f"poses[{i}]") for i, p in enumerate(model.poses))
+    else:
+        entries = model.trajectory.poses
+        for i, p in enumerate(entries):
+            Pose(p.position, p.orientation, field=f"trajectory.poses[{i}]")  # names the entry on a bad value
+        try:
+            trajectory = Trajectory.from_arrays(
+                [p.time_s for p in entries], [p.position for p in entries], [p.orientation for p in entries]
+            )
+        except InvalidInputError as error:
+            numbered = re.fullmatch(r"trajectory\.times_s\[(\d+)\]", error.field)
+            key = f"trajectory.poses[{numbered.group(1)}].time_s" if numbered else "trajectory.poses"
+            raise InvalidInputError(key, error.message) from None
+        period = model.trajectory.frame_period_s
+        max_frames = model.trajectory.max_frames
+    return Job(
+        scene=scene,
+        sensors=tuple(sensors),
+        poses=poses,
+        trajectory=trajectory,
+        frame_period_s=period,
+        max_frames=max_frames,
+        seed=model.seed,
+        frame=model.frame,
+        fields=fields,
+        ideal=model.ideal,
+        reflectivity=model.reflectivity,
+        threads=model.threads,
+        source=path,
+    )
+
+
+def _check_pattern(pattern: str, key: str) -> None:
+    try:
+        parsed = list(string.Formatter().parse(pattern))
+    except ValueError as error:
+        raise InvalidInputError(key, f"{pattern!r} is not a valid pattern: {error}") from None
+    for _, name, _, _ in parsed:
+        if name is not None and name not in PLACEHOLDERS:
+            known = ", ".join("{" + p + "}" for p in PLACEHOLDERS)
+            raise InvalidInputError(key, f"unknown placeholder {{{name}}} in {pattern!r}; known: {known}")
+    try:
+        pattern.format(sensor="sensor", frame=0, time=0.0)
+    except (ValueError, TypeError) as error:
+        raise InvalidInputError(key, f"{pattern!r} cannot be filled in: {error}") from None
+
+
+# ---------------------------------------------------------------- pydantic errors -> one line
+
+
+def _invalid_input(error: ValidationError, data: Any, origin: str | None) -> InvalidInputError:
+    problems = error.errors(include_url=False)
+    # A union (sensor: str | mapping, reflectivity) reports one problem per member: the one that got
+    # furthest into the value (the longest location) is the one that matches what was written.
+    first = max(problems, key=lambda problem: len(problem["loc"]))
+    key = _key_path(first["loc"], data)
+    kind = first["type"]
+    if kind == "missing":
+        message = "is required but missing"
+    elif kind == "extra_forbidden":
+        message = "is not a known key here (check the spelling and the unit in the name)"
+    else:
+        message = first["msg"]
+        if message.startswith("Value error, "):
+            message = message[len("Value error, ") :]
+        if message.startswith("Input should"):
+            message = message[len("Input ") :]
+        value = first.get("input")
+        if kind not in ("value_error",) and not isinstance(value, (Mapping, list)):
+            message = f"{message}, got {value!r}"
+    if origin:
+        message = f"{message} ({origin})"
+    return InvalidInputError(key, message)
+
+
+#: How pydantic names the members of a union in an error location (they are not keys of the file).
+_UNION_MEMBER = re.compile(r"^(str|int|float|bool|none|.*\[.*\].*)$")
+
+
+def _key_path(loc: tuple, data: Any) -> str:
+    """pydantic's location as a key path in the file; union member names left out."""
+    key = ""
+    node = data
+    for item in loc:
+        if isinstance(item, int) and isinstance(node, list):
+            key += f"[{item}]"
+            node = node[item] if 0 <= item < len(node) else None
+        elif isinstance(node, Mapping) and item in node:
+            key = f"{key}.{item}" if key else str(item)
+            node = node[item]
+        elif isinstance(item, str) and not _UNION_MEMBER.match(item):
+            key = f"{key}.{item}" if key else item  # a missing key
+            node = None
+    return key or "job"

@@ -1,0 +1,521 @@
+"""Hits to measurements: what a sensor reports for the rays of a BeamSet (NumPy only).
+
+``measure`` turns the hits of a BeamSet's rays into a point cloud (the structured array of
+:mod:`sensorsim.io.cloud`) with its :class:`~sensorsim.io.cloud.CloudMeta`; ``measure_image``
+turns them into a :class:`~sensorsim.io.image.RangeImage` (LiDARs: rows x columns of
+``BeamSet.shape``, range along the beam) or a :class:`~sensorsim.io.image.DepthImage` (depth
+cameras: z-depth). Both take the hits as ``Scene.cast_rays`` (or ``ReferenceScene.cast_rays``)
+returns them, cast with ``t_min = 0`` and ``t_max = beams.range_max_m``, asking only for
+``cast_outputs(...)``. The sensor layer never casts: the caller brings the hits.
+
+Which rays. ``index`` (default: every ray, in the BeamSet's row-major order) lists the rays the
+hits belong to, ``hits[k]`` being the hit of ray ``index[k]``. Points come out in ``index``'s
+order, so a caller that casts a scan block by block, in one fixed order, gets the same points
+as one that casts it whole (random draws included, see below).
+
+What each ray reports, in this order (each effect only when the config has it and ``ideal`` is
+False; ``ideal=True`` reports the exact geometry):
+
+1. LiDAR: range ``r = t_hit`` (the beams are unit vectors), plus Gaussian noise of
+   ``range_noise_sigma_m``, then rounded to a multiple of ``range_resolution_m``.
+   Depth camera: z-depth ``z = t_hit * axial_factor`` plus Gaussian noise of standard deviation
+   ``axial_noise_c0_m + axial_noise_c1 * z + axial_noise_c2_per_m * z**2`` (z the true depth);
+   the point then lies on the ray at ``r = z / axial_factor``.
+2. Gate: a LiDAR return is kept when ``range_min_m <= r <= range_max_m``; a depth pixel when
+   ``depth_min_m <= z <= depth_max_m``. Outside, it is dropped (a miss). A hit beyond the far
+   limit is a miss already: the cast stops at ``range_max_m``. A near object still blocks the
+   beam (the cast starts at 0), so nothing behind it is seen.
+3. Dropout: each kept return is lost with ``dropout_probability``.
+
+Intensity (dimensionless, 0..1), the model of a Lambertian target filling the beam::
+
+    intensity = clip(rho * cos(theta) * (R_ref / max(r, R_ref))**2, 0, 1)
+
+with ``rho`` the reflectivity of the geometry hit, ``theta`` the angle between the beam and the
+surface normal (either side of the surface: ``cos = |n . d|``), ``r`` the reported range and
+``R_ref = INTENSITY_REFERENCE_RANGE_M``: received power falls as ``1 / r**2`` beyond it, and a
+detector is taken as saturated (the range term is 1) nearer than it. Reflectivity: a number for
+every geometry, or per geometry id (a mapping ``{id: value}``, optionally with ``"default"``, or a
+sequence indexed by id); ``DEFAULT_REFLECTIVITY`` where nothing is given.
+
+Randomness. Every random number comes from the ``numpy.random.Generator`` passed in, and each
+ray uses a fixed number of draws whether or not it hit (two uniforms for range noise, made
+Gaussian by the Box-Muller transform; one for dropout), so the draws of ray ``index[k]`` depend
+only on the generator's state and ``k``: measuring a scan whole or in consecutive blocks with
+one generator gives the same numbers. A config with random effects and ``ideal=False`` needs a
+generator (``rng=None`` is an error, never a silent fallback).
+
+Fields. Every cloud has x, y, z, intensity, ring, time; ``fields`` adds optional ones:
+``range`` (reported, metres along the beam from the origin it fired from), ``primitive_id`` and
+``geometry_id`` (-1 for none), ``return_number`` and ``number_of_returns`` (single return: 1, 1),
+``normal_x/y/z`` (``"normal"`` for all three: the unit geometric normal of the surface hit,
+turned to face the sensor, in the cloud's frame) and ``incidence_deg`` (``theta``, 0..90).
+x, y, z are float32 in the sensor frame at scan start (REP 103, ``beams.pose``), or float64 in
+the world frame (``frame="world"``; float32 would lose centimetres at national-grid coordinates).
+``time`` is float32 seconds since scan start. With ``organized=True`` every ray gives a record
+(in ``index`` order) and the rays without a return have NaN x, y, z, range, normal and incidence,
+intensity 0 and ids -1; otherwise only the returns are kept.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from sensorsim.errors import InvalidInputError
+from sensorsim.io.cloud import FRAMES, OPTIONAL_FIELDS, REQUIRED_FIELDS, CloudMeta, cloud_dtype
+from sensorsim.io.image import DepthImage, ImageMeta, Intrinsics, RangeImage
+from sensorsim.sensors.beams import BeamSet
+from sensorsim.sensors.config import DepthCameraConfig, PatternLidarConfig, SpinningLidarConfig
+
+#: Reflectivity of a geometry that no mapping names (a mid-grey Lambertian surface).
+DEFAULT_REFLECTIVITY = 0.5
+
+#: Range below which the intensity's range term saturates at 1 (see the module docstring), metres.
+INTENSITY_REFERENCE_RANGE_M = 10.0
+
+#: Short names a caller may use in ``fields``.
+FIELD_ALIASES = {"normal": ("normal_x", "normal_y", "normal_z")}
+
+#: Extra channels an image can have (``fields`` of ``measure_image``).
+IMAGE_CHANNELS = ("intensity", "range", "primitive_id", "geometry_id", "normal_x", "normal_y", "normal_z", "incidence_deg")
+
+_NORMAL_FIELDS = ("normal_x", "normal_y", "normal_z")
+_LIDARS = (SpinningLidarConfig, PatternLidarConfig)
+
+
+# ---------------------------------------------------------------- what to ask for
+
+
+def optional_fields(fields: Any, *, allowed: Sequence[str] = tuple(OPTIONAL_FIELDS), key: str = "fields") -> tuple[str, ...]:
+    """The optional fields named in ``fields``, in the cloud layout's order.
+
+    fields : None, a comma-separated string, or an iterable of names. Required names (x, y, z,
+        intensity, ring, time) are accepted and left out; ``"normal"`` stands for the three normal
+        components. Raises InvalidInputError naming ``fields[i]`` for an unknown name.
+    """
+    if fields is None:
+        return ()
+    if isinstance(fields, str):
+        names = [name.strip() for name in fields.split(",") if name.strip()]
+    elif isinstance(fields, Iterable):
+        names = list(fields)
+    else:
+        raise InvalidInputError(key, f"must be a list of field names, got {type(fields).__name__}")
+    wanted: set[str] = set()
+    for position, name in enumerate(names):
+        if not isinstance(name, str):
+            raise InvalidInputError(f"{key}[{position}]", f"must be a field name, got {name!r}")
+        expanded = FIELD_ALIASES.get(name, (name,))
+        for one in expanded:
+            if one in REQUIRED_FIELDS and one not in allowed:
+                continue  # always in a cloud (and not a channel of an image)
+            if one not in allowed:
+                known = ", ".join([*allowed, *FIELD_ALIASES])
+                raise InvalidInputError(f"{key}[{position}]", f"unknown field {name!r}; known: {known}")
+            wanted.add(one)
+    return tuple(name for name in allowed if name in wanted)
+
+
+def cast_outputs(fields: Any = None, reflectivity: Any = None, *, intensity: bool = True) -> list[str]:
+    """The ``cast_rays`` outputs a measurement with these ``fields`` and ``reflectivity`` needs.
+
+    ``t_hit`` always; normals for the intensity (``intensity=False`` for an image without an
+    intensity channel), the normal fields and the incidence angle; primitive ids for
+    ``primitive_id``; geometry ids for ``geometry_id`` and for a per-geometry reflectivity.
+    """
+    names = set(optional_fields(fields, allowed=(*OPTIONAL_FIELDS, "intensity")))
+    wanted = ["t_hit"]
+    if intensity or "intensity" in names or names & {*_NORMAL_FIELDS, "incidence_deg"}:
+        wanted.append("primitive_normals")
+    if "primitive_id" in names:
+        wanted.append("primitive_ids")
+    _, table = reflectivity_table(reflectivity)
+    if "geometry_id" in names or (table is not None and (intensity or "intensity" in names)):
+        wanted.append("geometry_ids")
+    return wanted
+
+
+def reflectivity_table(spec: Any) -> tuple[float, np.ndarray | None]:
+    """``(default, table)``: the reflectivity of geometry ``g`` is ``table[g]`` if ``g < len(table)``, else ``default``.
+
+    spec : None (``DEFAULT_REFLECTIVITY`` everywhere), a number, a mapping ``{geometry id: value}``
+        (with an optional ``"default"`` key), or a sequence indexed by geometry id. Values are
+        finite and >= 0 (above 1 for retro-reflectors; the intensity is clipped at 1).
+    """
+    if spec is None:
+        return DEFAULT_REFLECTIVITY, None
+    if _is_number(spec):
+        return _reflectivity_value("reflectivity", spec), None
+    if isinstance(spec, Mapping):
+        default = _reflectivity_value("reflectivity.default", spec.get("default", DEFAULT_REFLECTIVITY))
+        ids: dict[int, float] = {}
+        for key, value in spec.items():
+            if key == "default":
+                continue
+            if isinstance(key, bool) or not isinstance(key, (int, np.integer)) or key < 0:
+                raise InvalidInputError(
+                    f"reflectivity.{key}", "keys are geometry ids (integers >= 0) or 'default' (resolve names first)"
+                )
+            ids[int(key)] = _reflectivity_value(f"reflectivity.{key}", value)
+        if not ids:
+            return default, None
+        table = np.full(max(ids) + 1, default, dtype=np.float64)
+        for key, value in ids.items():
+            table[key] = value
+        return default, table
+    if isinstance(spec, (Sequence, np.ndarray)) and not isinstance(spec, str):
+        values = [_reflectivity_value(f"reflectivity[{i}]", v) for i, v in enumerate(spec)]
+        return DEFAULT_REFLECTIVITY, np.array(values, dtype=np.float64)
+    raise InvalidInputError("reflectivity", f"must be a number, a mapping of geometry ids or a list, got {type(spec).__name__}")
+
+
+def _is_number(value: Any) -> bool:
+    return not isinstance(value, bool) and isinstance(value, (int, float, np.integer, np.floating))
+
+
+def _reflectivity_value(key: str, value: Any) -> float:
+    if not _is_number(value) or not math.isfinite(float(value)) or float(value) < 0.0:
+        raise InvalidInputError(key, f"must be a finite number >= 0, got {value!r}")
+    return float(value)
+
+
+# ---------------------------------------------------------------- per-ray returns
+
+
+@dataclass
+class _Returns:
+    """What each ray of ``index`` reports (arrays of length n, in ``index`` order)."""
+
+    index: np.ndarray  # (n,) intp rays of the BeamSet
+    valid: np.ndarray  # (n,) bool: the ray gives a return
+    range_m: np.ndarray  # (n,) float64, reported range (meaningful where valid; inf or NaN elsewhere)
+    depth_m: np.ndarray | None  # (n,) float64 z-depth, depth cameras only (same rule)
+
+
+def _config_of(beams: BeamSet, config: Any) -> Any:
+    config = beams.config if config is None else config
+    if not isinstance(config, (*_LIDARS, DepthCameraConfig)):
+        raise InvalidInputError("config", f"must be a sensor config (the BeamSet has none), got {type(config).__name__}")
+    if isinstance(config, DepthCameraConfig) != (beams.axial_factor is not None):
+        raise InvalidInputError("config", "a depth camera config needs a depth camera's BeamSet, and a LiDAR's a LiDAR's")
+    return config
+
+
+def _ray_index(beams: BeamSet, index: Any) -> np.ndarray:
+    if index is None:
+        return np.arange(beams.ray_count, dtype=np.intp)
+    index = np.asarray(index)
+    if index.ndim != 1 or (index.size and index.dtype.kind not in "iu"):
+        raise InvalidInputError("index", f"must be a 1-D array of ray indices, got {index.dtype}{index.shape}")
+    if index.size and (index.min() < 0 or index.max() >= beams.ray_count):
+        raise InvalidInputError("index", f"ray indices must lie in 0..{beams.ray_count - 1}")
+    return index.astype(np.intp, copy=False)
+
+
+def _hit_array(hits: Any, name: str, count: int, tail: tuple[int, ...] = ()) -> np.ndarray:
+    array = getattr(hits, name, None)
+    if array is None:
+        raise InvalidInputError(f"hits.{name}", "was not cast; cast with outputs=cast_outputs(fields, reflectivity)")
+    array = np.asarray(array)
+    array = array.reshape((-1, *tail))
+    if array.shape[0] != count:
+        raise InvalidInputError(f"hits.{name}", f"holds {array.shape[0]} rays, expected {count} (one per ray of index)")
+    return array
+
+
+def _noise_sigma(config: Any) -> bool:
+    if isinstance(config, DepthCameraConfig):
+        return (config.axial_noise_c0_m, config.axial_noise_c1, config.axial_noise_c2_per_m) != (0.0, 0.0, 0.0)
+    return config.range_noise_sigma_m > 0.0
+
+
+def _draws(config: Any, ideal: bool, rng: Any, count: int) -> tuple[np.ndarray | None, np.ndarray | None]:
+    """(standard normals or None, dropout uniforms or None) for ``count`` rays: a fixed number per ray."""
+    noisy = not ideal and _noise_sigma(config)
+    dropout = not ideal and config.dropout_probability > 0.0
+    columns = 2 * noisy + dropout
+    if columns == 0:
+        return None, None
+    if not isinstance(rng, np.random.Generator):
+        effects = " and ".join(n for n, on in (("noise", noisy), ("dropout", dropout)) if on)
+        raise InvalidInputError(
+            "rng", f"the sensor config has {effects}: pass a numpy.random.Generator (seeded) or ideal=True"
+        )
+    uniform = rng.random((count, columns))
+    normal = None
+    if noisy:
+        # Box-Muller: 1 - u lies in (0, 1], so the logarithm is finite.
+        normal = np.sqrt(-2.0 * np.log1p(-uniform[:, 0])) * np.cos(2.0 * np.pi * uniform[:, 1])
+    return normal, (uniform[:, -1] if dropout else None)
+
+
+def _returns(beams: BeamSet, hits: Any, config: Any, index: np.ndarray, ideal: bool, rng: Any) -> _Returns:
+    count = index.shape[0]
+    t = _hit_array(hits, "t_hit", count).astype(np.float64)  # a copy; inf on a miss
+    normal, dropout_u = _draws(config, ideal, rng, count)
+    depth = None
+    # A miss stays inf (or becomes NaN: inf times a zero draw); both fail the gate below.
+    with np.errstate(invalid="ignore"):
+        if isinstance(config, DepthCameraConfig):
+            axial = beams.axial_factor[index]
+            depth = t
+            depth *= axial
+            if normal is not None:
+                sigma = config.axial_noise_c0_m + depth * (config.axial_noise_c1 + config.axial_noise_c2_per_m * depth)
+                depth += sigma * normal
+            valid = (depth >= config.depth_min_m) & (depth <= config.depth_max_m)
+            range_m = depth / axial
+        else:
+            range_m = t
+            if normal is not None:
+                range_m += config.range_noise_sigma_m * normal
+            if not ideal and config.range_resolution_m > 0.0:
+                step = config.range_resolution_m
+                np.round(range_m / step, out=range_m)
+                range_m *= step
+            valid = (range_m >= config.range_min_m) & (range_m <= config.range_max_m)
+    if dropout_u is not None:
+        valid &= dropout_u >= config.dropout_probability
+    return _Returns(index=index, valid=valid, range_m=range_m, depth_m=depth)
+
+
+def _intensity(
+    returns: _Returns, rows: np.ndarray, cosine: np.ndarray, hits: Any, reflectivity: Any, count: int
+) -> np.ndarray:
+    """Intensity of the records ``rows`` (positions in the returns) that are valid."""
+    default, table = reflectivity_table(reflectivity)
+    if table is None:
+        rho = default
+    else:
+        geometry = _hit_array(hits, "geometry_ids", count)[rows]
+        known = (geometry >= 0) & (geometry < table.shape[0])
+        rho = np.where(known, table[np.clip(geometry, 0, table.shape[0] - 1)], default)
+    reach = INTENSITY_REFERENCE_RANGE_M / np.maximum(returns.range_m[rows], INTENSITY_REFERENCE_RANGE_M)
+    return np.clip(rho * cosine * reach * reach, 0.0, 1.0)
+
+
+class _Surface:
+    """The chosen records' beam directions (world) and, when first asked for, their surface normals,
+    cosines and incidence angles."""
+
+    def __init__(self, beams: BeamSet, hits: Any, rays: np.ndarray, rows: np.ndarray, count: int):
+        self._beams, self._rays = beams, rays
+        self._hits, self._rows, self._count = hits, rows, count
+        self._directions: np.ndarray | None = None
+        self._normals: np.ndarray | None = None
+        self._dot: np.ndarray | None = None
+
+    @property
+    def directions(self) -> np.ndarray:
+        """(m, 3) float64 world unit beam directions of the records."""
+        if self._directions is None:
+            self._directions = np.take(self._beams.directions, self._rays, axis=0)
+        return self._directions
+
+    def _compute(self) -> None:
+        normals = np.take(_hit_array(self._hits, "primitive_normals", self._count, (3,)), self._rows, axis=0)
+        d = self.directions
+        self._dot = normals[:, 0] * d[:, 0] + normals[:, 1] * d[:, 1] + normals[:, 2] * d[:, 2]
+        self._normals = normals  # float32, as cast
+
+    @property
+    def cosine(self) -> np.ndarray:
+        if self._dot is None:
+            self._compute()
+        return np.minimum(np.abs(self._dot), 1.0)
+
+    def facing_normals(self) -> np.ndarray:
+        """(m, 3) float64 world normals turned toward the sensor (n . d <= 0)."""
+        if self._dot is None:
+            self._compute()
+        normals = self._normals.astype(np.float64)
+        return np.where((self._dot > 0.0)[:, None], -normals, normals)
+
+    def incidence_deg(self) -> np.ndarray:
+        """atan2(|n x d|, |n . d|): accurate near 0 degrees too, where arccos of a rounded cosine is not."""
+        if self._dot is None:
+            self._compute()
+        across = np.linalg.norm(np.cross(self._normals.astype(np.float64), self.directions), axis=1)
+        return np.degrees(np.arctan2(across, np.abs(self._dot)))
+
+
+# ---------------------------------------------------------------- clouds
+
+
+def rotate_rows(vectors: np.ndarray, matrix: np.ndarray) -> np.ndarray:
+    """``vectors @ matrix`` for (n, 3) rows and a (3, 3) matrix, as three column sums.
+
+    Not BLAS: a threaded BLAS takes 10-90 ms for this skinny product on a loaded machine
+    (its threads compete with the ray caster's), where the column sums take about 2 ms.
+    """
+    out = np.empty((vectors.shape[0], 3), dtype=np.float64)
+    for j in range(3):
+        np.multiply(vectors[:, 0], matrix[0, j], out=out[:, j])
+        out[:, j] += vectors[:, 1] * matrix[1, j]
+        out[:, j] += vectors[:, 2] * matrix[2, j]
+    return out
+
+
+def measure(
+    beams: BeamSet,
+    hits: Any,
+    *,
+    config: Any = None,
+    frame: str = "sensor",
+    fields: Any = None,
+    ideal: bool = False,
+    rng: np.random.Generator | None = None,
+    reflectivity: Any = None,
+    index: Any = None,
+    organized: bool = False,
+    scan_start_s: float = 0.0,
+) -> tuple[np.ndarray, CloudMeta]:
+    """The point cloud that the rays ``beams[index]`` measure, given their ``hits``.
+
+    beams : the scan's :class:`BeamSet`. hits : a ``RayHits`` with one ray per entry of ``index``
+        (at least the outputs ``cast_outputs(fields, reflectivity)``), cast with ``t_min = 0`` and
+        ``t_max = beams.range_max_m``.
+    config : the sensor config whose effects apply (default ``beams.config``); a LiDAR's or a
+        depth camera's (whose cloud holds its valid pixels).
+    frame : "sensor" (float32 x, y, z in the body frame at scan start) or "world" (float64).
+    fields : optional fields to add (see the module docstring). ideal : no effects at all.
+    rng : the generator every random effect draws from (needed when one is configured and not ideal).
+    reflectivity : see :func:`reflectivity_table`. index : (n,) ray indices (default: all rays).
+    organized : one record per ray, NaN where there is no return. scan_start_s : for the meta.
+    Returns ``(cloud, meta)``: a structured array in the layout of ``sensorsim.io.cloud``.
+    """
+    config = _config_of(beams, config)
+    if frame not in FRAMES:
+        raise InvalidInputError("frame", f"must be one of {', '.join(FRAMES)}, got {frame!r}")
+    optional = optional_fields(fields)
+    index = _ray_index(beams, index)
+    returns = _returns(beams, hits, config, index, bool(ideal), rng)
+    count = index.shape[0]
+    rows = np.arange(count) if organized else np.flatnonzero(returns.valid)
+    kept = returns.valid[rows]
+    rays = index[rows]
+    surface = _Surface(beams, hits, rays, rows, count)
+
+    pose = beams.pose
+    rotation = pose.rotation_matrix
+    distance = returns.range_m[rows]
+    if organized:
+        distance = np.where(kept, distance, np.nan)
+    points = np.take(beams.origins, rays, axis=0)
+    points += surface.directions * distance[:, None]
+    if frame == "sensor":
+        points -= pose.position
+        points = rotate_rows(points, rotation)  # R^T (p - position), row by row
+
+    dtype = cloud_dtype(optional, xyz=np.float64 if frame == "world" else np.float32)
+    cloud = np.empty(rows.shape[0], dtype=dtype)
+    cloud["x"], cloud["y"], cloud["z"] = points[:, 0], points[:, 1], points[:, 2]
+    intensity = _intensity(returns, rows, surface.cosine, hits, reflectivity, count)
+    cloud["intensity"] = np.where(kept, intensity, 0.0) if organized else intensity
+    cloud["ring"] = beams.ring[rays]
+    cloud["time"] = beams.time_s[rays]
+    _fill_optional(cloud, optional, kept, organized, distance, surface, hits, rows, count, rotation if frame == "sensor" else None)
+    meta = CloudMeta(
+        frame=frame,
+        sensor=str(getattr(config, "name", "")),
+        scan_start_s=scan_start_s,
+        position=tuple(float(v) for v in pose.position),
+        orientation=tuple(float(v) for v in pose.orientation),
+    )
+    return cloud, meta
+
+
+def _fill_optional(out, names, kept, organized, distance, surface, hits, rows, count, rotation) -> None:
+    """Optional fields of the records (``out`` a structured array or a dict of channels)."""
+
+    def put(name, values, missing):
+        out[name] = np.where(kept, values, missing) if organized else values
+
+    if "range" in names:
+        put("range", distance, np.nan)
+    for name, output in (("primitive_id", "primitive_ids"), ("geometry_id", "geometry_ids")):
+        if name in names:
+            put(name, _hit_array(hits, output, count)[rows], -1)
+    for name in ("return_number", "number_of_returns"):
+        if name in names:
+            put(name, np.ones(rows.shape[0], np.uint8), 0)
+    if any(name in names for name in _NORMAL_FIELDS):
+        normals = surface.facing_normals()
+        if rotation is not None:
+            normals = rotate_rows(normals, rotation)
+        for axis, name in enumerate(_NORMAL_FIELDS):
+            if name in names:
+                put(name, normals[:, axis], np.nan)
+    if "incidence_deg" in names:
+        put("incidence_deg", surface.incidence_deg(), np.nan)
+
+
+# ---------------------------------------------------------------- images
+
+
+def measure_image(
+    beams: BeamSet,
+    hits: Any,
+    *,
+    config: Any = None,
+    fields: Any = None,
+    ideal: bool = False,
+    rng: np.random.Generator | None = None,
+    reflectivity: Any = None,
+    index: Any = None,
+    scan_start_s: float = 0.0,
+) -> RangeImage | DepthImage:
+    """The image the rays measure: a DepthImage (z-depth) for a depth camera, a RangeImage for a LiDAR.
+
+    The image has ``beams.shape`` (rows x columns: a spinning LiDAR's row 0 is its highest channel;
+    a camera's row 0 the top of the picture); NaN where a pixel gives no return (a miss, gated out
+    or dropped) and for rays not in ``index``. ``fields`` names extra channels from
+    ``IMAGE_CHANNELS`` (``"normal"`` for the three normal components, in the sensor frame at scan
+    start); they hold NaN (ids: -1, intensity: 0) where the image does. Other arguments as :func:`measure`;
+    the same rays with the same generator state give the same numbers as ``measure``.
+    """
+    config = _config_of(beams, config)
+    channels_wanted = optional_fields(fields, allowed=IMAGE_CHANNELS)
+    index = _ray_index(beams, index)
+    returns = _returns(beams, hits, config, index, bool(ideal), rng)
+    count = index.shape[0]
+    rows = np.arange(count)
+    kept = returns.valid
+    surface = _Surface(beams, hits, index, rows, count)
+    shape = beams.shape
+
+    values = returns.depth_m if isinstance(config, DepthCameraConfig) else returns.range_m
+    image = np.full(beams.ray_count, np.nan, dtype=np.float32)
+    image[index] = np.where(kept, values, np.nan)
+
+    per_ray: dict[str, np.ndarray] = {}
+    if "intensity" in channels_wanted:
+        with np.errstate(invalid="ignore"):
+            intensity = _intensity(returns, rows, surface.cosine, hits, reflectivity, count)
+        per_ray["intensity"] = np.where(kept, intensity, 0.0)
+    distance = np.where(kept, returns.range_m, np.nan)
+    _fill_optional(per_ray, channels_wanted, kept, True, distance, surface, hits, rows, count, beams.pose.rotation_matrix)
+    channels = {}
+    for name in channels_wanted:
+        integer = name in ("primitive_id", "geometry_id")
+        full = np.full(beams.ray_count, -1 if integer else (0.0 if name == "intensity" else np.nan),
+                       dtype=np.int32 if integer else np.float32)
+        full[index] = per_ray[name]
+        channels[name] = full.reshape(shape)
+
+    pose = beams.pose
+    common = dict(
+        sensor=str(getattr(config, "name", "")),
+        scan_start_s=scan_start_s,
+        position=tuple(float(v) for v in pose.position),
+        orientation=tuple(float(v) for v in pose.orientation),
+    )
+    if isinstance(config, DepthCameraConfig):
+        meta = ImageMeta(kind="depth", intrinsics=Intrinsics(*config.intrinsics), **common)
+        return DepthImage(image.reshape(shape), meta, channels)
+    return RangeImage(image.reshape(shape), ImageMeta(kind="range", **common), channels)
