@@ -1,0 +1,139 @@
+#!/usr/bin/env bash
+# Smoke test of the docker image with podman (see shared/notes/containers.md for why each step):
+# a local Debian bookworm base from debootstrap, runc, explicit ulimits, storage in a temporary
+# folder, host networking with the server on 127.0.0.1 and a free port. Builds the image, starts a
+# container with the API key on, waits for /healthz, uploads a small mesh, runs one scan, checks
+# the answers, and removes everything it made (container, images, storage, overlay mounts).
+#
+#   sudo bash docker/smoke.sh            (run as root from anywhere in the checkout)
+#
+# SENSORSIM_SMOKE_CACHE=DIR keeps the debootstrap base as DIR/bookworm-python.tar between runs
+# (the only thing kept; the default keeps nothing).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+started=$(date +%s)
+step_start=$started
+step() {  # prints the time the previous step took, then names the next
+  local now; now=$(date +%s)
+  [ -n "${current_step:-}" ] && printf 'smoke: %-28s %4ss\n' "$current_step" "$((now - step_start))"
+  current_step="$1"; step_start=$now
+}
+
+[ "$(id -u)" = 0 ] || { echo "smoke: run as root (podman storage, chroot, debootstrap)" >&2; exit 2; }
+
+W=$(mktemp -d)
+NAME="sensorsim-smoke-$$"
+IMAGE="localhost/sensorsim:smoke-$$"
+BASE="localhost/bookworm-python:smoke-$$"
+
+cleanup() {
+  local code=$?
+  set +e
+  if command -v podman >/dev/null 2>&1 && [ -f "$W/storage.conf" ]; then
+    export CONTAINERS_STORAGE_CONF=$W/storage.conf CONTAINERS_CONF=$W/containers.conf
+    podman rm -f -t 5 "$NAME" >/dev/null 2>&1
+    podman rmi -f "$IMAGE" "$BASE" >/dev/null 2>&1
+  fi
+  # overlay (and any other) mounts under the temporary folder, deepest first
+  findmnt -rn -o TARGET 2>/dev/null | grep -F "$W" | sort -r | while read -r mount; do umount -l "$mount"; done
+  rm -rf "$W"
+  [ -d "$W" ] && echo "smoke: could not remove $W" >&2
+  printf 'smoke: total %ss, exit %s\n' "$(( $(date +%s) - started ))" "$code"
+  exit "$code"
+}
+trap cleanup EXIT
+
+step "tools"
+missing=""
+for tool in podman buildah runc debootstrap curl; do command -v "$tool" >/dev/null 2>&1 || missing="$missing $tool"; done
+if [ -n "$missing" ]; then
+  echo "smoke: installing$missing"
+  apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq podman buildah runc debootstrap curl >/dev/null
+fi
+
+printf '[storage]\ndriver="overlay"\ngraphroot="%s/s"\nrunroot="%s/r"\n' "$W" "$W" > "$W/storage.conf"
+nofile=$(ulimit -Hn)
+printf '[containers]\ndefault_ulimits=["nofile=%s:%s","nproc=4096:4096"]\n[engine]\nruntime="runc"\n' \
+  "$nofile" "$nofile" > "$W/containers.conf"
+export CONTAINERS_STORAGE_CONF=$W/storage.conf CONTAINERS_CONF=$W/containers.conf
+
+step "base image"
+cache="${SENSORSIM_SMOKE_CACHE:-}"
+if [ -n "$cache" ] && [ -f "$cache/bookworm-python.tar" ]; then
+  podman import - "$BASE" < "$cache/bookworm-python.tar" >/dev/null
+else
+  debootstrap --variant=minbase --include=python3,python3-venv,python3-pip,ca-certificates \
+    bookworm "$W/root" >"$W/debootstrap.log" 2>&1 || { tail -20 "$W/debootstrap.log"; exit 1; }
+  # CI only: the build host's extra CA certificates, so that pip inside the build reaches the index
+  cp /usr/local/share/ca-certificates/*.crt "$W/root/usr/local/share/ca-certificates/" 2>/dev/null || true
+  env -i PATH=/usr/sbin:/usr/bin:/bin chroot "$W/root" update-ca-certificates >/dev/null
+  rm -rf "$W"/root/var/cache/apt/archives/*.deb "$W"/root/var/lib/apt/lists/*
+  tar -C "$W/root" --numeric-owner -cf "$W/base.tar" .
+  rm -rf "$W/root"
+  podman import - "$BASE" < "$W/base.tar" >/dev/null
+  if [ -n "$cache" ]; then mkdir -p "$cache" && mv "$W/base.tar" "$cache/bookworm-python.tar"; else rm -f "$W/base.tar"; fi
+fi
+
+step "image build"
+podman build --isolation=chroot --build-arg BASE_IMAGE="$BASE" -f docker/Dockerfile -t "$IMAGE" . \
+  >"$W/build.log" 2>&1 || { tail -40 "$W/build.log"; exit 1; }
+
+step "container start"
+PORT=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+KEY="smoke-$(od -An -N12 -tx1 /dev/urandom | tr -d ' \n')"
+URL="http://127.0.0.1:$PORT"
+podman run -d --name "$NAME" --network=host \
+  -e SENSORSIM_HOST=127.0.0.1 -e SENSORSIM_PORT="$PORT" -e SENSORSIM_API_KEY="$KEY" "$IMAGE" >/dev/null
+c() { curl -sS --noproxy '*' --max-time 60 "$@"; }
+for _ in $(seq 1 120); do
+  if c -o /dev/null "$URL/healthz" 2>/dev/null; then break; fi
+  if [ "$(podman inspect -f '{{.State.Running}}' "$NAME")" != "true" ]; then podman logs "$NAME" | tail -20; exit 1; fi
+  sleep 0.5
+done
+[ "$(c "$URL/healthz")" = '{"status":"ok"}' ] || { echo "smoke: /healthz did not answer"; podman logs "$NAME" | tail -20; exit 1; }
+podman healthcheck run "$NAME" >/dev/null 2>&1 && echo "smoke: HEALTHCHECK healthy" \
+  || echo "smoke: HEALTHCHECK could not be run here (podman healthcheck needs systemd timers); /healthz answered"
+
+step "upload and scan"
+printf 'v -10 -10 -10\nv -10 -10 10\nv -10 10 -10\nv -10 10 10\nv 10 -10 -10\nv 10 -10 10\nv 10 10 -10\nv 10 10 10\n' > "$W/room.obj"
+printf 'f 1 3 4\nf 1 4 2\nf 5 6 8\nf 5 8 7\nf 1 2 6\nf 1 6 5\nf 3 7 8\nf 3 8 4\nf 1 5 7\nf 1 7 3\nf 2 4 8\nf 2 8 6\n' >> "$W/room.obj"
+status=$(c -o /dev/null -w '%{http_code}' "$URL/v1/scenes")
+[ "$status" = 401 ] || { echo "smoke: /v1 without the key answered $status, not 401"; exit 1; }
+c -H "X-API-Key: $KEY" -F "file=@$W/room.obj" "$URL/v1/scenes" > "$W/scene.json"
+SCENE=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["id"])' "$W/scene.json")
+echo "smoke: scene $SCENE"
+# an inline 16-channel sensor (presets need not be packaged for this check)
+cat > "$W/scan.json" <<'JSON'
+{"sensor": {"type": "spinning_lidar", "name": "smoke16", "rotation_hz": 10.0, "columns_per_rotation": 900,
+            "range_min_m": 0.3, "range_max_m": 100.0,
+            "channels": [{"elevation_deg": -15}, {"elevation_deg": -13}, {"elevation_deg": -11}, {"elevation_deg": -9},
+                         {"elevation_deg": -7}, {"elevation_deg": -5}, {"elevation_deg": -3}, {"elevation_deg": -1},
+                         {"elevation_deg": 1}, {"elevation_deg": 3}, {"elevation_deg": 5}, {"elevation_deg": 7},
+                         {"elevation_deg": 9}, {"elevation_deg": 11}, {"elevation_deg": 13}, {"elevation_deg": 15}]},
+ "pose": {"position": [0, 0, 0], "orientation": [0, 0, 0, 1]}, "format": "frames"}
+JSON
+c -H "X-API-Key: $KEY" -H 'Content-Type: application/json' --data-binary "@$W/scan.json" \
+  -o "$W/scan.bin" "$URL/v1/scenes/$SCENE/scan"
+python3 - "$W/scan.bin" <<'PY'
+import json, struct, sys
+data = open(sys.argv[1], "rb").read()
+offset, kinds, end = 0, [], None
+while offset < len(data):
+    kind, length = struct.unpack_from("<cI", data, offset)
+    payload = data[offset + 5: offset + 5 + length]
+    offset += 5 + length
+    kinds.append(kind)
+    if kind == b"Z":
+        end = json.loads(payload)
+    if kind == b"E":
+        sys.exit(f"smoke: the scan ended with an error: {payload.decode()}")
+if end is None or end["points"] != 16 * 900:
+    sys.exit(f"smoke: unexpected scan end {end} (frames {kinds[:5]}...)")
+print(f"smoke: scan ok, {end['points']} points in {kinds.count(b'D')} data frames, {len(data)} bytes")
+PY
+presets=$(c -H "X-API-Key: $KEY" "$URL/v1/sensors" | python3 -c 'import json, sys; print(len(json.load(sys.stdin)["sensors"]))')
+echo "smoke: $presets sensor presets in the image"
+
+step "done"

@@ -1,0 +1,62 @@
+"""``create_app(settings)``: the FastAPI application factory.
+
+The lifespan opens the scene store (creating the data folder and recovering from a crash) and
+closes it on shutdown; routes reach it, the settings and the metrics through ``app.state``.
+"""
+
+from __future__ import annotations
+
+from contextlib import asynccontextmanager
+from typing import AsyncIterator
+
+from fastapi import Depends, FastAPI
+
+from sensorsim import __version__
+from sensorsim.api.errors import install_error_handlers
+from sensorsim.api.metrics import Metrics, RequestMiddleware
+from sensorsim.api.routes import health, scans, scenes, sensors
+from sensorsim.api.security import require_api_key
+from sensorsim.api.settings import Settings
+from sensorsim.service.store import SceneStore
+
+DESCRIPTION = """\
+LiDAR and depth-sensor simulation over stored scenes.
+
+Upload a mesh once (`POST /v1/scenes`), then ask what a sensor sees from a pose
+(`POST /v1/scenes/{id}/scan`, `POST /v1/scenes/{id}/depth`). Every error is JSON
+`{"error", "detail", "field"}`. When the server has an API key, `/v1` needs header `X-API-Key`.
+"""
+
+
+def create_app(settings: Settings | None = None) -> FastAPI:
+    """A new app for ``settings`` (default: read from ``SENSORSIM_*`` environment variables)."""
+    settings = settings if settings is not None else Settings()
+
+    @asynccontextmanager
+    async def lifespan(app: FastAPI) -> AsyncIterator[None]:
+        store = SceneStore(
+            settings.data_dir,
+            max_upload_bytes=settings.max_upload_bytes,
+            max_triangles=settings.max_triangles,
+            cache_size=settings.scene_cache_size,
+            threads=settings.threads,
+        )
+        app.state.store = store.open()
+        try:
+            yield
+        finally:
+            store.close()
+
+    app = FastAPI(title="sensorsim", version=__version__, description=DESCRIPTION, lifespan=lifespan)
+    app.state.settings = settings
+    app.state.store = None
+    app.state.metrics = Metrics(lambda: app.state.store)
+    install_error_handlers(app)
+
+    app.include_router(health.router)
+    protected = [Depends(require_api_key)]
+    app.include_router(scenes.router, dependencies=protected)
+    app.include_router(scans.router, dependencies=protected)
+    app.include_router(sensors.router, dependencies=protected)
+    app.add_middleware(RequestMiddleware, metrics=app.state.metrics)
+    return app

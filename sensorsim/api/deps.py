@@ -1,0 +1,28 @@
+"""Dependencies of the routes, as ``Annotated`` aliases."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+from fastapi import Depends, Request
+
+from sensorsim.api.metrics import Metrics
+from sensorsim.api.settings import Settings
+from sensorsim.service.store import SceneStore
+
+
+def get_settings(request: Request) -> Settings:
+    return request.app.state.settings
+
+
+def get_store(request: Request) -> SceneStore:
+    return request.app.state.store
+
+
+def get_metrics(request: Request) -> Metrics:
+    return request.app.state.metrics
+
+
+SettingsDep = Annotated[Settings, Depends(get_settings)]
+StoreDep = Annotated[SceneStore, Depends(get_store)]
+MetricsDep = Annotated[Metrics, Depends(get_metrics)]

@@ -1,0 +1,1 @@
+"""Routers: parse and serialise only; the work is in ``sensorsim.service``."""

@@ -1,0 +1,128 @@
+"""Request and response bodies of the HTTP API (pydantic models; the OpenAPI document shows them)."""
+
+from __future__ import annotations
+
+import math
+from typing import Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, FiniteFloat, field_validator, model_validator
+
+
+class ErrorOut(BaseModel):
+    """Every error answer."""
+
+    error: str = Field(description="machine-readable code: invalid_input, not_found, limit_exceeded, ...")
+    detail: str = Field(description="what is wrong, naming the value")
+    field: str | None = Field(None, description="the offending field (dotted path), when there is one")
+
+
+#: ``responses=`` for routes, so the OpenAPI document lists the error shape
+ERRORS: dict[int | str, dict[str, Any]] = {
+    status: {"model": ErrorOut, "description": text}
+    for status, text in (
+        (400, "malformed request (e.g. a body that is not JSON)"),
+        (401, "missing or wrong X-API-Key (only when the server has a key)"),
+        (404, "no such scene or sensor"),
+        (413, "larger than a configured limit"),
+        (415, "unsupported media type"),
+        (422, "invalid input, field named"),
+    )
+}
+
+
+class SceneStats(BaseModel):
+    model_config = ConfigDict(extra="allow")
+
+    triangles: int
+    triangles_kept: int
+    left_out_nonfinite: int
+    left_out_zero_area: int
+    vertices: int
+    geometries: int
+    geometry_names: list[str] | None = Field(None, description="name of each geometry id (left out of listings)")
+    bvh_nodes: int
+    memory_bytes: int
+    anchor: list[float]
+    build_seconds: float
+    bounds_min: list[float] | None = None
+    bounds_max: list[float] | None = None
+
+
+class SceneOut(BaseModel):
+    id: str = Field(description="sha256 of the format and the uploaded bytes' sha256, 64 hex digits")
+    name: str = Field(description="the uploaded file's name (display only)")
+    format: str
+    bytes: int
+    sha256: str = Field(description="sha256 of the uploaded bytes")
+    created: str = Field(description="ISO 8601 UTC time the scene was first stored")
+    stats: SceneStats
+
+
+class SceneList(BaseModel):
+    scenes: list[SceneOut]
+
+
+class PoseIn(BaseModel):
+    """A sensor pose: position in metres and a unit quaternion (x, y, z, w — ROS order) of the
+    sensor's body frame (REP 103: x forward, y left, z up). The quaternion is normalised; a zero
+    or non-finite one is refused."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    position: tuple[FiniteFloat, FiniteFloat, FiniteFloat]
+    orientation: tuple[FiniteFloat, FiniteFloat, FiniteFloat, FiniteFloat] = (0.0, 0.0, 0.0, 1.0)
+    time_s: FiniteFloat | None = Field(None, description="timestamp in a trajectory (seconds)")
+
+    @field_validator("orientation")
+    @classmethod
+    def _unit_quaternion(cls, value: tuple[float, float, float, float]) -> tuple[float, float, float, float]:
+        norm = math.sqrt(sum(c * c for c in value))
+        if not norm > 1e-9:
+            raise ValueError("the quaternion (x, y, z, w) must not be zero")
+        return tuple(c / norm for c in value)  # type: ignore[return-value]
+
+
+class _SensorRequest(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+    sensor: str | dict[str, Any] = Field(
+        description="a preset name (GET /v1/sensors) or an inline sensor config (the YAML file's content as JSON)"
+    )
+    pose: PoseIn | None = Field(None, description="one pose; give this or trajectory")
+    trajectory: list[PoseIn] | None = Field(
+        None, description="timestamped poses (time_s each, increasing); the scan is one sweep per pose", max_length=100_000
+    )
+    ideal: bool = Field(False, description="turn every random effect off (ground truth)")
+    seed: int | None = Field(None, ge=0, le=2**63 - 1, description="seed of the random effects")
+
+    @model_validator(mode="after")
+    def _one_of_pose_or_trajectory(self):
+        if (self.pose is None) == (self.trajectory is None):
+            raise ValueError("give exactly one of 'pose' and 'trajectory'")
+        if self.trajectory is not None:
+            if not self.trajectory:
+                raise ValueError("'trajectory' must hold at least one pose")
+            times = [p.time_s for p in self.trajectory]
+            if any(t is None for t in times):
+                raise ValueError("every pose of 'trajectory' needs time_s")
+            if any(b <= a for a, b in zip(times, times[1:])):  # type: ignore[operator]
+                raise ValueError("the trajectory's time_s must increase")
+        return self
+
+    def poses(self) -> list[PoseIn]:
+        return [self.pose] if self.pose is not None else list(self.trajectory or [])
+
+
+class ScanRequest(_SensorRequest):
+    format: str = Field(
+        "frames", description="frames (length-prefixed blocks, see the framing doc) or a file format: pcd, ply, npy, ..."
+    )
+    fields: list[str] | None = Field(None, description="per-point fields (default: x, y, z, intensity, ring, time)", max_length=64)
+    frame: Literal["sensor", "world"] = Field("sensor", description="frame of x, y, z")
+    organized: bool = Field(False, description="one point per ray, NaN where nothing was measured (not for las)")
+
+
+class DepthRequest(_SensorRequest):
+    fields: list[str] | None = Field(
+        None, description="extra EXR channels: intensity, range, primitive_id, geometry_id, normal, ...", max_length=16
+    )

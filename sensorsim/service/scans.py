@@ -1,0 +1,445 @@
+"""Scan and depth requests: plan (validate everything, before any byte is sent), then produce.
+
+A scan is planned in full before the response starts, so that every problem with the request
+(unknown scene or sensor, a bad pose, too many rays, an unknown format or field) is an HTTP 4xx
+and not a cut stream. Producing then goes block by block — a block is a group of columns of one
+sweep, about ``BLOCK_RAYS`` rays — so memory stays bounded by a block (plus one sweep's beams),
+whatever the number of sweeps; between blocks the producer checks the time limit and whether the
+client is still there.
+
+Output formats:
+
+- ``frames`` (see :mod:`sensorsim.service.framing`): truly incremental; any number of sweeps.
+- ``pcd``, ``ply``, ``npy``, ``npz``: whole files, one sweep. Their headers declare the point
+  count, so with ``organized: false`` (misses dropped, the default) the sweep is cast first and
+  the file then streamed; with ``organized: true`` (one point per ray, misses NaN) the header
+  leaves at once and each block follows as it is cast.
+- ``las``: one sweep, misses dropped; the LAS header needs the bounds, so it comes at the end
+  of the cast.
+"""
+
+from __future__ import annotations
+
+import math
+import threading
+import time
+from dataclasses import dataclass, field
+from typing import Any, Callable, Iterator, Sequence
+
+import numpy as np
+
+from sensorsim.errors import InvalidInputError, LimitExceededError, RequestTimeoutError
+from sensorsim.service import framing, sensors
+
+#: rays per block (rounded to whole columns)
+BLOCK_RAYS = 65536
+
+#: output formats of a scan, with the file extension and media type of the response
+SCAN_FORMATS: dict[str, tuple[str, str]] = {
+    "frames": ("frames", framing.MEDIA_TYPE),
+    "pcd": ("pcd", "application/x-pcd"),
+    "ply": ("ply", "application/x-ply"),
+    "npy": ("npy", "application/x-npy"),
+    "npz": ("npz", "application/x-npz"),
+    "las": ("las", "application/vnd.las"),
+}
+EXR_MEDIA_TYPE = "image/x-exr"
+
+
+@dataclass(frozen=True)
+class PoseSpec:
+    """A pose as the API received it (already checked finite; quaternion normalised)."""
+
+    position: tuple[float, float, float]
+    orientation: tuple[float, float, float, float]
+    time_s: float | None = None
+
+
+@dataclass(frozen=True)
+class Limits:
+    max_rays_per_request: int
+    request_timeout_s: float
+    threads: int | None = None
+
+
+@dataclass
+class Sweep:
+    index: int
+    start_s: float
+    motion: Any  # a sensor-layer Pose or Trajectory
+
+
+@dataclass
+class ScanPlan:
+    scene: Any
+    config: Any
+    sensor_name: str
+    sweeps: list[Sweep]
+    dtype: np.dtype
+    fields: list[str] | None
+    format: str
+    frame: str
+    organized: bool
+    ideal: bool
+    seed: int | None
+    rays_per_sweep: int
+    limits: Limits
+    started: float = field(default_factory=time.monotonic)
+
+    @property
+    def total_rays(self) -> int:
+        return self.rays_per_sweep * len(self.sweeps)
+
+    @property
+    def media_type(self) -> str:
+        return SCAN_FORMATS[self.format][1]
+
+    @property
+    def file_name(self) -> str:
+        return f"scan.{SCAN_FORMATS[self.format][0]}"
+
+
+# --------------------------------------------------------------------------------- planning
+
+
+def _motion(poses: Sequence[PoseSpec], config: Any, field_name: str) -> list[Sweep]:
+    """Sweeps of a request: one for a single pose; back-to-back sweeps over a trajectory."""
+    from sensorsim.sensors import Pose, Trajectory
+
+    if len(poses) == 1 and poses[0].time_s is None:
+        p = poses[0]
+        return [Sweep(0, 0.0, Pose(p.position, p.orientation, field="pose"))]
+    times = np.array([p.time_s for p in poses], dtype=np.float64)
+    trajectory = Trajectory.from_arrays(
+        times, np.array([p.position for p in poses], dtype=np.float64), np.array([p.orientation for p in poses])
+    )
+    duration = _scan_duration(config)
+    start, end = float(times[0]), float(times[-1])
+    if duration <= 0.0:  # an instantaneous sensor (a depth camera): one frame per pose
+        return [Sweep(k, float(t), trajectory) for k, t in enumerate(times)]
+    count = int(math.floor((end - start) / duration + 1e-9))
+    if count < 1:
+        raise InvalidInputError(
+            field_name, f"the trajectory spans {end - start:.6g} s, shorter than one scan of this sensor ({duration:.6g} s)"
+        )
+    return [Sweep(k, start + k * duration, trajectory) for k in range(count)]
+
+
+def _scan_duration(config: Any) -> float:
+    for name in ("scan_duration_s", "frame_duration_s", "duration_s"):
+        value = getattr(config, name, None)
+        if isinstance(value, (int, float)) and math.isfinite(value):
+            return float(value)
+    return 0.0
+
+
+def cloud_dtype_for(fields: Sequence[str] | None, frame: str) -> np.dtype:
+    """The record dtype of a scan (what the sensor layer's ``measure`` makes): the required fields
+    (x, y, z, intensity, ring, time) and the optional ones asked for; x, y, z float64 in the world
+    frame (float32 loses centimetres there). InvalidInputError ``fields[i]`` for an unknown name."""
+    from sensorsim.io.cloud import cloud_dtype
+    from sensorsim.sensors.measure import optional_fields
+
+    return cloud_dtype(optional_fields(fields), xyz=np.float64 if frame == "world" else np.float32)
+
+
+def plan_scan(
+    store: Any,
+    scene_id: str,
+    *,
+    sensor: Any,
+    poses: Sequence[PoseSpec],
+    format: str,
+    fields: Sequence[str] | None,
+    frame: str,
+    organized: bool,
+    ideal: bool,
+    seed: int | None,
+    limits: Limits,
+) -> ScanPlan:
+    """Check a scan request completely and get its scene (built now if it is not cached).
+
+    Blocking: call it off the event loop."""
+    record = store.get(scene_id)
+    if format not in SCAN_FORMATS:
+        raise InvalidInputError("format", f"unknown format {format!r}; known: {', '.join(SCAN_FORMATS)}")
+    config = sensors.resolve(sensor)
+    dtype = cloud_dtype_for(fields, frame)
+    sweeps = _motion(poses, config, "trajectory" if len(poses) > 1 or poses[0].time_s is not None else "pose")
+    rays = int(config.ray_count)
+    if format != "frames" and len(sweeps) > 1:
+        raise InvalidInputError(
+            "format", f"{format!r} holds one sweep and this trajectory makes {len(sweeps)}; use format 'frames'"
+        )
+    if format == "las" and organized:
+        raise InvalidInputError("organized", "LAS cannot hold the NaN points of an organized cloud")
+    total = rays * len(sweeps)
+    if total > limits.max_rays_per_request:
+        raise LimitExceededError(
+            "sensor",
+            f"the request casts {total} rays ({len(sweeps)} sweep(s) of {rays}), more than the limit of "
+            f"{limits.max_rays_per_request}",
+            limit=limits.max_rays_per_request,
+            value=total,
+        )
+    scene = store.scene(record.id)
+    return ScanPlan(
+        scene=scene,
+        config=config,
+        sensor_name=sensor if isinstance(sensor, str) else str(getattr(config, "name", "inline")),
+        sweeps=sweeps,
+        dtype=dtype,
+        fields=list(fields) if fields else None,
+        format=format,
+        frame=frame,
+        organized=organized,
+        ideal=ideal,
+        seed=seed,
+        rays_per_sweep=rays,
+        limits=limits,
+    )
+
+
+# --------------------------------------------------------------------------------- producing
+
+
+class _Clock:
+    def __init__(self, plan: ScanPlan, stop: threading.Event):
+        self.deadline = plan.started + plan.limits.request_timeout_s
+        self.timeout = plan.limits.request_timeout_s
+        self.stop = stop
+
+    def check(self) -> bool:
+        """False when the client has gone (stop quietly); raises past the deadline."""
+        if self.stop.is_set():
+            return False
+        if time.monotonic() > self.deadline:
+            raise RequestTimeoutError("request", f"the scan ran past the time limit of {self.timeout:g} s and was stopped")
+        return True
+
+
+def _column_blocks(shape: tuple[int, int]) -> Iterator[np.ndarray]:
+    """Ray indices of each block of columns: column by column, each column's rows in order."""
+    rows, cols = shape
+    step = max(1, BLOCK_RAYS // max(rows, 1))
+    row_offsets = np.arange(rows, dtype=np.int64) * cols
+    for c0 in range(0, cols, step):
+        columns = np.arange(c0, min(cols, c0 + step), dtype=np.int64)
+        yield (columns[:, None] + row_offsets[None, :]).ravel()
+
+
+def _ring_order(index: np.ndarray, beams: Any) -> np.ndarray:
+    """Within each column, rays by ring (0 = lowest) as drivers publish them."""
+    rows = beams.shape[0]
+    block = index.reshape(-1, rows)
+    rings = beams.ring[block]
+    order = np.argsort(rings, axis=1, kind="stable")
+    return np.take_along_axis(block, order, axis=1).ravel()
+
+
+def _generator(ideal: bool, seed: int | None, sweep: int) -> np.random.Generator | None:
+    """One generator per sweep, drawn from in the same block order every time, so a seed gives the
+    same scan twice (the sensor layer draws a fixed number per ray); no seed: fresh entropy."""
+    if ideal:
+        return None
+    return np.random.default_rng([seed, sweep] if seed is not None else None)
+
+
+def _sweep_blocks(
+    plan: ScanPlan, sweep: Sweep, clock: _Clock, on_rays: Callable[[int], None]
+) -> Iterator[tuple[Any, np.ndarray]]:
+    """(beams, records) of each block of one sweep; stops early when the client has gone."""
+    from sensorsim.sensors import make_beams
+    from sensorsim.sensors.measure import cast_outputs, measure
+
+    beams = make_beams(plan.config, sweep.motion, sweep.start_s)
+    rng = _generator(plan.ideal, plan.seed, sweep.index)
+    outputs = cast_outputs(plan.fields)
+    for index in _column_blocks(beams.shape):
+        if not clock.check():
+            return
+        index = _ring_order(index, beams)
+        hits = plan.scene.cast_rays(
+            beams.origins[index], beams.directions[index], 0.0, float(beams.range_max_m),
+            outputs=outputs, threads=plan.limits.threads,
+        )
+        on_rays(int(index.shape[0]))
+        records, _ = measure(
+            beams, hits, frame=plan.frame, fields=plan.fields, ideal=plan.ideal, rng=rng, index=index,
+            organized=plan.organized, scan_start_s=sweep.start_s,
+        )
+        yield beams, records
+
+
+def _cloud_meta(plan: ScanPlan, beams: Any, sweep: Sweep) -> Any:
+    from sensorsim.io.cloud import CloudMeta
+
+    return CloudMeta(
+        frame=plan.frame,
+        sensor=plan.sensor_name,
+        scan_start_s=sweep.start_s,
+        position=tuple(float(v) for v in beams.pose.position),
+        orientation=tuple(float(v) for v in beams.pose.orientation),
+    )
+
+
+def scan_chunks(
+    plan: ScanPlan, stop: threading.Event | None = None, on_rays: Callable[[int], None] = lambda n: None
+) -> Iterator[bytes]:
+    """The response body of a planned scan, chunk by chunk (blocking; pull it from a thread).
+
+    ``stop`` set (the client went away) ends the generator at the next block. Past the time
+    limit: an ``E`` frame for ``frames``, RequestTimeoutError for the file formats (the
+    response is then cut short).
+    """
+    stop = stop or threading.Event()
+    clock = _Clock(plan, stop)
+    if plan.format == "frames":
+        yield from _frames(plan, clock, on_rays)
+    else:
+        yield from _file(plan, clock, on_rays)
+
+
+def _frames(plan: ScanPlan, clock: _Clock, on_rays: Callable[[int], None]) -> Iterator[bytes]:
+    started = time.monotonic()
+    header = {
+        "version": framing.VERSION,
+        "dtype": [list(item) for item in plan.dtype.descr],
+        "itemsize": plan.dtype.itemsize,
+        "fields": list(plan.dtype.names),
+        "sensor": plan.sensor_name,
+        "frame": plan.frame,
+        "sweeps": len(plan.sweeps),
+        "rays_per_sweep": plan.rays_per_sweep,
+        "shape": list(plan.config.shape),
+        "organized": plan.organized,
+        "ideal": plan.ideal,
+    }
+    yield framing.json_frame(framing.HEADER, header)
+    points = rays = 0
+    try:
+        for sweep in plan.sweeps:
+            announced = False
+            for beams, records in _sweep_blocks(plan, sweep, clock, on_rays):
+                if not announced:
+                    meta = _cloud_meta(plan, beams, sweep)
+                    yield framing.json_frame(
+                        framing.SWEEP,
+                        {"sweep": sweep.index, "scan_start_s": sweep.start_s,
+                         "position": list(meta.position), "orientation": list(meta.orientation)},
+                    )
+                    announced = True
+                points += int(records.shape[0])
+                yield framing.frame(framing.DATA, memoryview(records).cast("B") if records.size else b"")
+            rays += plan.rays_per_sweep
+            if clock.stop.is_set():
+                return
+    except (RequestTimeoutError, InvalidInputError) as error:
+        yield framing.json_frame(framing.ERROR, {"error": "timeout" if isinstance(error, RequestTimeoutError) else "invalid_input",
+                                                 "detail": error.message, "field": error.field})
+        return
+    yield framing.json_frame(
+        framing.END, {"points": points, "rays": rays, "sweeps": len(plan.sweeps), "seconds": round(time.monotonic() - started, 6)}
+    )
+
+
+def _file(plan: ScanPlan, clock: _Clock, on_rays: Callable[[int], None]) -> Iterator[bytes]:
+    sweep = plan.sweeps[0]
+    blocks = _sweep_blocks(plan, sweep, clock, on_rays)
+    if plan.format == "las":
+        from sensorsim.io.las import las_chunks
+
+        collected = list(blocks)
+        if clock.stop.is_set() or not collected:
+            return
+        meta = _cloud_meta(plan, collected[0][0], sweep)
+        yield from las_chunks((records for _, records in collected), plan.dtype, meta)
+        return
+    if plan.organized:
+        first = next(blocks, None)
+        if first is None:
+            return
+        meta = _cloud_meta(plan, first[0], sweep)
+        count = plan.rays_per_sweep
+
+        def records() -> Iterator[np.ndarray]:
+            yield first[1]
+            for _, block in blocks:
+                yield block
+    else:
+        collected = list(blocks)
+        if clock.stop.is_set() or not collected:
+            return
+        meta = _cloud_meta(plan, collected[0][0], sweep)
+        count = sum(int(block.shape[0]) for _, block in collected)
+
+        def records() -> Iterator[np.ndarray]:
+            for _, block in collected:
+                yield block
+
+    yield from _encode(plan.format, records(), plan.dtype, count, meta)
+
+
+def _encode(fmt: str, blocks: Iterator[np.ndarray], dtype: np.dtype, count: int, meta: Any) -> Iterator[bytes]:
+    if fmt == "pcd":
+        from sensorsim.io.pcd import pcd_chunks
+
+        return pcd_chunks(blocks, dtype, count, meta)
+    if fmt == "ply":
+        from sensorsim.io.ply import ply_chunks
+
+        return ply_chunks(blocks, dtype, count, meta)
+    if fmt == "npy":
+        from sensorsim.io.npz import npy_chunks
+
+        return npy_chunks(blocks, dtype, count)
+    if fmt == "npz":
+        from sensorsim.io.npz import npz_chunks
+
+        return npz_chunks(blocks, dtype, count, meta)
+    raise InvalidInputError("format", f"unknown format {fmt!r}")
+
+
+# --------------------------------------------------------------------------------- depth
+
+
+def depth_exr(
+    store: Any, scene_id: str, *, sensor: Any, poses: Sequence[PoseSpec], limits: Limits,
+    fields: Sequence[str] | None = None, ideal: bool = False, seed: int | None = None,
+    on_rays: Callable[[int], None] = lambda n: None,
+) -> bytes:
+    """An OpenEXR file: a depth camera's z-depth image (intrinsics in the header), or a LiDAR's
+    range image (rows = channels, row 0 the highest elevation). NaN where there is no return.
+
+    Blocking: call it off the event loop."""
+    from sensorsim.io.exr import exr_bytes
+    from sensorsim.sensors import make_beams
+    from sensorsim.sensors.measure import IMAGE_CHANNELS, cast_outputs, measure_image, optional_fields
+
+    record = store.get(scene_id)
+    config = sensors.resolve(sensor)
+    sweeps = _motion(poses, config, "trajectory" if len(poses) > 1 or poses[0].time_s is not None else "pose")
+    if len(sweeps) > 1:
+        raise InvalidInputError("trajectory", f"a depth image is one frame; this trajectory makes {len(sweeps)}")
+    optional_fields(fields, allowed=IMAGE_CHANNELS)  # an unknown channel is a 422 before any work
+    rays = int(config.ray_count)
+    if rays > limits.max_rays_per_request:
+        raise LimitExceededError(
+            "sensor", f"the image casts {rays} rays, more than the limit of {limits.max_rays_per_request}",
+            limit=limits.max_rays_per_request, value=rays,
+        )
+    scene = store.scene(record.id)
+    started = time.monotonic()
+    sweep = sweeps[0]
+    beams = make_beams(config, sweep.motion, sweep.start_s)
+    outputs = cast_outputs(fields, intensity=bool(fields) and "intensity" in fields)
+    hits = scene.cast_rays(
+        beams.origins, beams.directions, 0.0, float(beams.range_max_m), outputs=outputs, threads=limits.threads
+    )
+    on_rays(rays)
+    if time.monotonic() - started > limits.request_timeout_s:
+        raise RequestTimeoutError("request", f"the image took longer than the time limit of {limits.request_timeout_s:g} s")
+    image = measure_image(
+        beams, hits, fields=fields, ideal=ideal, rng=_generator(ideal, seed, 0), scan_start_s=sweep.start_s
+    )
+    return exr_bytes(image)

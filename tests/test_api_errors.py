@@ -1,0 +1,160 @@
+"""Every kind of bad request answers a JSON 4xx in the common shape, and the app stays up."""
+
+from __future__ import annotations
+
+import pytest
+from api_support import assert_error, make_client, room_obj, upload
+
+from sensorsim.api import Settings, create_app
+from sensorsim.api.errors import STATUS_OF, status_of
+from sensorsim.errors import (
+    InvalidInputError,
+    LimitExceededError,
+    MalformedRequestError,
+    NotFoundError,
+    UnsupportedMediaError,
+)
+
+POSE = {"position": [0.0, 0.0, 0.0]}
+
+
+@pytest.fixture(scope="module")
+def served(tmp_path_factory):
+    app = create_app(Settings(data_dir=tmp_path_factory.mktemp("data"), max_rays_per_request=200_000))
+    with make_client(app) as client:
+        scene_id = upload(client, room_obj()).json()["id"]
+        yield client, scene_id
+
+
+def test_status_table_is_most_specific_first():
+    assert status_of(MalformedRequestError("body", "x")) == (400, "malformed_request")
+    assert status_of(InvalidInputError("f", "x")) == (422, "invalid_input")
+    assert status_of(NotFoundError("f", "x"))[0] == 404
+    assert status_of(LimitExceededError("f", "x"))[0] == 413
+    assert status_of(UnsupportedMediaError("f", "x"))[0] == 415
+    assert status_of(RuntimeError("bug"))[0] == 500
+    classes = [cls for cls, _, _ in STATUS_OF]
+    for i, cls in enumerate(classes):  # no class is shadowed by a base listed before it
+        assert not any(issubclass(cls, earlier) for earlier in classes[:i]), cls
+
+
+def test_unknown_route_and_method(served):
+    client, _ = served
+    assert_error(client.get("/v1/nothing"), 404, field=None, error="not_found")
+    assert_error(client.put("/v1/scenes"), 405, error="method_not_allowed")
+
+
+RAW_BODIES = [
+    (b"{not json", 400, None),
+    (b"", 400, None),
+    (b"\xff\xfe\x00", 400, None),
+    (b"[1, 2, 3]", 422, None),
+    (b'{"sensor": "velodyne_vlp16", "pose": {"position": [NaN, 0, 0]}}', 422, "pose.position[0]"),
+    (b'{"sensor": "velodyne_vlp16", "pose": {"position": [1e999, 0, 0]}}', 422, "pose.position[0]"),
+    (b'{"sensor": "velodyne_vlp16", "pose": {"position": [0, 0, 0], "orientation": [0, 0, 0, 0]}}', 422, "pose.orientation"),
+    (b'{"sensor": "velodyne_vlp16", "pose": {"position": [0, 0, 0], "orientation": [0, Infinity, 0, 1]}}', 422, "pose.orientation[1]"),
+    (b'{"sensor": "velodyne_vlp16", "pose": {"position": [0, 0]}}', 422, "pose.position[2]"),
+    (b'{"sensor": "velodyne_vlp16", "pose": {"position": ["a", 0, 0]}}', 422, "pose.position[0]"),
+    (b'{"sensor": "velodyne_vlp16"}', 422, None),
+    (b'{"sensor": "velodyne_vlp16", "pose": {"position": [0, 0, 0]}, "colour": "red"}', 422, "colour"),
+    (b'{"sensor": "velodyne_vlp16", "pose": {"position": [0, 0, 0]}, "seed": -1}', 422, "seed"),
+]
+
+
+@pytest.mark.parametrize("route", ["scan", "depth"])
+@pytest.mark.parametrize("raw, status, field", RAW_BODIES)
+def test_bad_json_bodies(served, route, raw, status, field):
+    client, scene_id = served
+    response = client.post(f"/v1/scenes/{scene_id}/{route}", content=raw, headers={"content-type": "application/json"})
+    assert_error(response, status, field=field)
+    assert client.get("/healthz").status_code == 200
+
+
+def test_body_that_is_not_json_at_all(served):
+    client, scene_id = served
+    response = client.post(f"/v1/scenes/{scene_id}/scan", content=b"hello", headers={"content-type": "text/plain"})
+    assert_error(response, 400, error="malformed_request")
+
+
+@pytest.mark.parametrize(
+    "body, status, field",
+    [
+        ({"sensor": "no_such_sensor", "pose": POSE}, 404, "sensor"),
+        ({"sensor": "../../etc/passwd", "pose": POSE}, 422, "sensor"),
+        ({"sensor": "configs/sensors/velodyne_vlp16.yaml", "pose": POSE}, 422, "sensor"),
+        ({"sensor": {"type": "warp_drive"}, "pose": POSE}, 422, "sensor.type"),
+        ({"sensor": 17, "pose": POSE}, 422, "sensor"),
+        ({"sensor": "velodyne_vlp16", "pose": POSE, "format": "xyz"}, 422, "format"),
+        ({"sensor": "velodyne_vlp16", "pose": POSE, "fields": ["x", "bogus"]}, 422, "fields[1]"),
+        ({"sensor": "velodyne_vlp16", "pose": POSE, "format": "las", "organized": True}, 422, "organized"),
+        # an inline sensor asking for 4e10 rays: refused by the config's own bound, before any allocation
+        (
+            {
+                "sensor": {"type": "depth_camera", "width_px": 60000, "height_px": 60000, "hfov_deg": 90.0,
+                           "depth_min_m": 0.1, "depth_max_m": 10.0},
+                "pose": POSE,
+            },
+            422,
+            None,
+        ),
+        # within what a config may be, beyond this server's rays-per-request limit
+        (
+            {
+                "sensor": {"type": "depth_camera", "width_px": 1000, "height_px": 1000, "hfov_deg": 90.0,
+                           "depth_min_m": 0.1, "depth_max_m": 10.0},
+                "pose": POSE,
+            },
+            413,
+            "sensor",
+        ),
+        ({"sensor": "ouster_os1_128", "pose": POSE}, 413, "sensor"),
+        (
+            {"sensor": "velodyne_vlp16", "trajectory": [{"position": [0, 0, 0], "time_s": 0.0},
+                                                        {"position": [1, 0, 0], "time_s": 0.05}]},
+            422,
+            "trajectory",
+        ),
+        (
+            {"sensor": "velodyne_vlp16", "trajectory": [{"position": [0, 0, 0], "time_s": 0.0},
+                                                        {"position": [1, 0, 0], "time_s": 0.0}]},
+            422,
+            None,
+        ),
+        ({"sensor": "velodyne_vlp16", "trajectory": [{"position": [0, 0, 0]}, {"position": [1, 0, 0]}]}, 422, None),
+    ],
+)
+def test_bad_scan_requests(served, body, status, field):
+    client, scene_id = served
+    response = client.post(f"/v1/scenes/{scene_id}/scan", json=body)
+    problem = assert_error(response, status)
+    if field is not None:
+        assert problem["field"] == field or problem["field"].startswith(field), problem
+    assert client.get("/healthz").status_code == 200
+
+
+def test_unknown_and_malformed_scene_in_scan(served):
+    client, _ = served
+    body = {"sensor": "velodyne_vlp16", "pose": POSE}
+    assert_error(client.post(f"/v1/scenes/{'0' * 64}/scan", json=body), 404, field="scene_id")
+    assert_error(client.post("/v1/scenes/not-an-id/scan", json=body), 422, field="scene_id")
+    assert_error(client.post(f"/v1/scenes/{'0' * 64}/depth", json=body), 404, field="scene_id")
+
+
+def test_sensor_routes(served):
+    client, _ = served
+    listed = client.get("/v1/sensors").json()["sensors"]
+    names = {s["name"] for s in listed}
+    assert "velodyne_vlp16" in names
+    vlp = client.get("/v1/sensors/velodyne_vlp16").json()
+    assert vlp["type"] == "spinning_lidar" and vlp["rays_per_scan"] == 16 * vlp["shape"][1]
+    assert len(vlp["config"]["channels"]) == 16
+    assert_error(client.get("/v1/sensors/no_such_sensor"), 404, field="name")
+    assert_error(client.get("/v1/sensors/Bad.Name"), 422, field="name")
+
+
+def test_openapi_document(served):
+    client, _ = served
+    spec = client.get("/openapi.json").json()
+    assert "/v1/scenes" in spec["paths"] and "/v1/scenes/{scene_id}/scan" in spec["paths"]
+    upload_body = spec["paths"]["/v1/scenes"]["post"]["requestBody"]["content"]
+    assert "multipart/form-data" in upload_body
