@@ -124,6 +124,9 @@ class ServerProcess:
             [sys.executable, "-m", "sensorsim.cli", "serve", "--host", "127.0.0.1", "--port", str(self.port),
              "--data-dir", str(self.data_dir)],
             env=env, stdout=self._log_file, stderr=subprocess.STDOUT,
+            # not the checkout: `python -m` puts the working folder first on sys.path, and the
+            # checkout's sensorsim/ has no native module when the package is installed
+            cwd=self.data_dir.parent,
         )
         deadline = time.monotonic() + timeout
         while time.monotonic() < deadline:

@@ -51,7 +51,10 @@ def _id(path: Path) -> str:
 
 
 def test_configs_folder_has_the_sensor_presets():
-    assert presets_dir().resolve() == (CONFIGS / "sensors").resolve()
+    # From a checkout the presets are read in place; from an installed wheel they are its copy
+    # of the same files (sensorsim/configs/sensors): either way, byte for byte the ones here.
+    for path in SENSOR_YAML:
+        assert (presets_dir() / path.name).read_bytes() == path.read_bytes(), path.name
     assert REQUIRED_PRESETS <= set(list_presets())
     assert {path.stem for path in SENSOR_YAML} == set(list_presets())
 
