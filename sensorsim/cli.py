@@ -17,7 +17,9 @@ COMMANDS = {
     "run": ("sensorsim.commands.run", "run a YAML job: a scene, sensors, poses or a trajectory, output files"),
 }
 BENCHES = {
+    "numerics": ("sensorsim.bench.numerics", "accuracy against run time of every ray/triangle kernel, to DIR"),
     "scan": ("sensorsim.bench.scan", "points/s end to end (config to file) for an OS1-128, stage by stage"),
+    "service": ("sensorsim.bench.service", "the HTTP service against a real server: first byte, memory, load, crash"),
 }
 
 

@@ -71,6 +71,7 @@ from sensorsim.io.cloud import FRAMES, OPTIONAL_FIELDS, REQUIRED_FIELDS, CloudMe
 from sensorsim.io.image import DepthImage, ImageMeta, Intrinsics, RangeImage
 from sensorsim.sensors.beams import BeamSet
 from sensorsim.sensors.config import DepthCameraConfig, PatternLidarConfig, SpinningLidarConfig
+from sensorsim.sensors.pose import rotate_rows
 
 #: Reflectivity of a geometry that no mapping names (a mid-grey Lambertian surface).
 DEFAULT_REFLECTIVITY = 0.5
@@ -345,20 +346,6 @@ class _Surface:
 
 
 # ---------------------------------------------------------------- clouds
-
-
-def rotate_rows(vectors: np.ndarray, matrix: np.ndarray) -> np.ndarray:
-    """``vectors @ matrix`` for (n, 3) rows and a (3, 3) matrix, as three column sums.
-
-    Not BLAS: a threaded BLAS takes 10-90 ms for this skinny product on a loaded machine
-    (its threads compete with the ray caster's), where the column sums take about 2 ms.
-    """
-    out = np.empty((vectors.shape[0], 3), dtype=np.float64)
-    for j in range(3):
-        np.multiply(vectors[:, 0], matrix[0, j], out=out[:, j])
-        out[:, j] += vectors[:, 1] * matrix[1, j]
-        out[:, j] += vectors[:, 2] * matrix[2, j]
-    return out
 
 
 def measure(

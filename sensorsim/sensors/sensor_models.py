@@ -19,7 +19,7 @@ from sensorsim.errors import InvalidInputError
 from sensorsim.sensors import depth_camera, pattern, spinning
 from sensorsim.sensors.beams import BeamSet, SensorFrameRays
 from sensorsim.sensors.config import DepthCameraConfig, PatternLidarConfig, SpinningLidarConfig, load_sensor
-from sensorsim.sensors.pose import Pose, Trajectory, rotation_matrices
+from sensorsim.sensors.pose import Pose, Trajectory, rotate_rows, rotation_matrices
 
 
 def sensor_frame_rays(config: Any, start_time_s: float = 0.0) -> SensorFrameRays:
@@ -65,7 +65,7 @@ def make_beams(config: Any, pose_or_trajectory: Pose | Trajectory, start_time_s:
     if positions.shape[0] == 1:  # one pose for every ray: one matrix product
         origins = np.empty((count, 3), dtype=np.float64)
         origins[:] = positions[0]
-        directions = rays.directions @ np.ascontiguousarray(rotations[0].T)
+        directions = rotate_rows(rays.directions, rotations[0].T)
     else:
         origins = positions[index]
         directions = np.einsum("nij,nj->ni", rotations[index], rays.directions)
