@@ -11,10 +11,8 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 
-#include <cmath>
-
-#include "float_error.h"
 #include "ray.h"
+#include "record_lanes.h"
 #include "tri_record.h"
 
 namespace sensorsim {
@@ -40,69 +38,15 @@ inline Packet4 make_packet(const Ray r[4]) {
     return p;
 }
 
-inline __m128 abs4(__m128 x) { return _mm_andnot_ps(_mm_set1_ps(-0.0f), x); }
-
-/// intersect_record for four rays. Returns the lanes that are certain hits in *hit and the
-/// ambiguous ones in *ambiguous (to be decided by the watertight test); t, lam, mu are valid in
-/// the hit lanes.
+/// intersect_record for four rays against one record (see record_lanes.h).
 inline void intersect_record4(const TriRecord& r, const Packet4& p, __m128 t_far, __m128& t_out, __m128& lam_out,
                               __m128& mu_out, int& hit, int& ambiguous) {
     const int k = static_cast<int>(r.k_flags & 3u), u = kNext[k + 1], v = kNext[k + 2];
-    const __m128 n_u = _mm_set1_ps(r.n_u), n_v = _mm_set1_ps(r.n_v), n_d = _mm_set1_ps(r.n_d);
-    const __m128 den = _mm_add_ps(_mm_add_ps(p.d[k], _mm_mul_ps(n_u, p.d[u])), _mm_mul_ps(n_v, p.d[v]));
-    const __m128 num =
-        _mm_sub_ps(_mm_sub_ps(_mm_sub_ps(n_d, p.o[k]), _mm_mul_ps(n_u, p.o[u])), _mm_mul_ps(n_v, p.o[v]));
-    const __m128 nd = _mm_div_ps(_mm_set1_ps(1.0f), den);
-    const __m128 t = _mm_mul_ps(num, nd);
-    const int in_range = _mm_movemask_ps(_mm_and_ps(_mm_cmpge_ps(t, p.t_min), _mm_cmple_ps(t, t_far)));
-    if (in_range == 0) {
-        hit = ambiguous = 0;
-        return;
-    }
-    const __m128 b_nu = _mm_set1_ps(r.b_nu), b_nv = _mm_set1_ps(r.b_nv), b_d = _mm_set1_ps(r.b_d);
-    const __m128 c_nu = _mm_set1_ps(r.c_nu), c_nv = _mm_set1_ps(r.c_nv), c_d = _mm_set1_ps(r.c_d);
-    const __m128 hu = _mm_add_ps(p.o[u], _mm_mul_ps(t, p.d[u]));
-    const __m128 hv = _mm_add_ps(p.o[v], _mm_mul_ps(t, p.d[v]));
-    const __m128 lam = _mm_add_ps(_mm_add_ps(_mm_mul_ps(hu, b_nu), _mm_mul_ps(hv, b_nv)), b_d);
-    const __m128 mu = _mm_add_ps(_mm_add_ps(_mm_mul_ps(hu, c_nu), _mm_mul_ps(hv, c_nv)), c_d);
-    const __m128 nu = _mm_sub_ps(_mm_sub_ps(_mm_set1_ps(1.0f), lam), mu);
-
-    const __m128 g6 = _mm_set1_ps(gamma_f(6)), g4 = _mm_set1_ps(gamma_f(4));
-    const __m128 at = abs4(t);
-    const __m128 s_num = _mm_add_ps(_mm_add_ps(_mm_add_ps(_mm_set1_ps(std::fabs(r.n_d)), p.abs_o[k]),
-                                               _mm_mul_ps(_mm_set1_ps(std::fabs(r.n_u)), p.abs_o[u])),
-                                    _mm_mul_ps(_mm_set1_ps(std::fabs(r.n_v)), p.abs_o[v]));
-    const __m128 s_den = _mm_add_ps(_mm_add_ps(abs4(p.d[k]), abs4(_mm_mul_ps(n_u, p.d[u]))), abs4(_mm_mul_ps(n_v, p.d[v])));
-    const __m128 err_t = _mm_mul_ps(_mm_mul_ps(abs4(nd), g6), _mm_add_ps(s_num, _mm_mul_ps(at, s_den)));
-    const __m128 du = abs4(p.d[u]), dv = abs4(p.d[v]);
-    const __m128 su = _mm_add_ps(p.abs_o[u], _mm_mul_ps(at, du));
-    const __m128 sv = _mm_add_ps(p.abs_o[v], _mm_mul_ps(at, dv));
-    const __m128 abnu = _mm_set1_ps(std::fabs(r.b_nu)), abnv = _mm_set1_ps(std::fabs(r.b_nv));
-    const __m128 acnu = _mm_set1_ps(std::fabs(r.c_nu)), acnv = _mm_set1_ps(std::fabs(r.c_nv));
-    const __m128 err_lam =
-        _mm_add_ps(_mm_add_ps(_mm_mul_ps(g6, _mm_add_ps(_mm_mul_ps(su, abnu), _mm_mul_ps(sv, abnv))),
-                              _mm_mul_ps(g4, _mm_set1_ps(std::fabs(r.b_d)))),
-                   _mm_mul_ps(err_t, _mm_add_ps(_mm_mul_ps(du, abnu), _mm_mul_ps(dv, abnv))));
-    const __m128 err_mu =
-        _mm_add_ps(_mm_add_ps(_mm_mul_ps(g6, _mm_add_ps(_mm_mul_ps(su, acnu), _mm_mul_ps(sv, acnv))),
-                              _mm_mul_ps(g4, _mm_set1_ps(std::fabs(r.c_d)))),
-                   _mm_mul_ps(err_t, _mm_add_ps(_mm_mul_ps(du, acnu), _mm_mul_ps(dv, acnv))));
-    const __m128 two = _mm_set1_ps(2.0f);
-    const __m128 e_lam = _mm_mul_ps(two, err_lam), e_mu = _mm_mul_ps(two, err_mu);
-    constexpr float kNuTerm = 2.0f * gamma_f(2);
-    const __m128 e_nu = _mm_add_ps(
-        _mm_add_ps(e_lam, e_mu),
-        _mm_mul_ps(_mm_set1_ps(kNuTerm), _mm_add_ps(_mm_add_ps(_mm_set1_ps(1.0f), abs4(lam)), abs4(mu))));
-    const __m128 neg0 = _mm_set1_ps(-0.0f);
-    const __m128 miss = _mm_or_ps(_mm_or_ps(_mm_cmplt_ps(lam, _mm_xor_ps(e_lam, neg0)), _mm_cmplt_ps(mu, _mm_xor_ps(e_mu, neg0))),
-                                  _mm_cmplt_ps(nu, _mm_xor_ps(e_nu, neg0)));
-    const __m128 sure = _mm_and_ps(_mm_and_ps(_mm_cmpge_ps(lam, e_lam), _mm_cmpge_ps(mu, e_mu)), _mm_cmpge_ps(nu, e_nu));
-    const int miss_mask = _mm_movemask_ps(miss), sure_mask = _mm_movemask_ps(sure);
-    hit = in_range & sure_mask & ~miss_mask;
-    ambiguous = in_range & ~sure_mask & ~miss_mask;
-    t_out = t;
-    lam_out = lam;
-    mu_out = mu;
+    const RecordLanes rl{_mm_set1_ps(r.n_u),  _mm_set1_ps(r.n_v),  _mm_set1_ps(r.n_d),
+                         _mm_set1_ps(r.b_nu), _mm_set1_ps(r.b_nv), _mm_set1_ps(r.b_d),
+                         _mm_set1_ps(r.c_nu), _mm_set1_ps(r.c_nv), _mm_set1_ps(r.c_d)};
+    const FrameRayLanes y{p.o[k], p.o[u], p.o[v], p.d[k], p.d[u], p.d[v], p.abs_o[k], p.abs_o[u], p.abs_o[v], p.t_min};
+    intersect_lanes(rl, y, t_far, 0xf, t_out, lam_out, mu_out, hit, ambiguous);
 }
 
 }  // namespace sensorsim
