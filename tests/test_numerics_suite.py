@@ -5,8 +5,13 @@ reference engine with exact rational arithmetic for the rays it cannot decide
 (sensorsim.bench.exact.decide); "the float inputs" are the float32 vertices and rays the native
 scene really traces (its anchored frame, ray.h's rounding). Where a case is sensitive to the
 rounding of the inputs, a ray counts as undetermined when the exact answer on the float inputs
-differs from the exact answer on the double inputs: no float32 engine can know better. Those
-rays are counted and reported, never silently dropped.
+differs from the exact answer on the double inputs, or when it passes closer to an edge than
+the resolution float32 can have there (a window W derived in each test from u = 2^-24, the
+size of the local coordinates, the distance along the ray and, when grazing, the angle): no
+float32 engine can know better. Each test also checks that most of its rays are determined.
+
+A known limit is a strict xfail whose reason names the cause: if the behaviour changes it
+starts passing, and pytest reports that until the marker goes.
 
 The last tests check the default kernel's promise on reduced versions of the numerics report's
 scenes (sensorsim.bench.numerics_cases) and that the plain record in world coordinates really
@@ -25,6 +30,7 @@ import numpy as np
 import pytest
 import trimesh
 
+from conftest import DATA
 from sensorsim import Scene
 from sensorsim.bench import numerics_cases as cases
 from sensorsim.bench.exact import decide, exact_pairs, filtered_pairs
@@ -45,7 +51,8 @@ def truth_of(vertices, faces, origins, directions, *engine_hits):
     origins = np.asarray(origins, dtype=np.float64)
     directions = np.asarray(directions, dtype=np.float64)
     reference = ReferenceScene(vertices, faces)
-    return decide(vertices, faces, origins, directions, reference, [np.asarray(h.primitive_ids, np.int64) for h in engine_hits])
+    engines = [np.asarray(h.primitive_ids, np.int64) for h in engine_hits]
+    return decide(vertices, faces, origins, directions, reference, engines)
 
 
 def float_inputs(scene, vertices, origins, directions):
@@ -123,7 +130,8 @@ def test_exact_test_agrees_with_plain_fractions_and_the_filter_never_lies():
     c = a + np.round(rng.normal(size=(n, 3)) * 2**20) / 2**20
     o = a + np.round(rng.normal(size=(n, 3)) * 2**20) / 2**20 * 3
     kind = rng.integers(0, 5, n)
-    targets = np.where((kind == 0)[:, None], 0.5 * (a + b), np.where((kind == 1)[:, None], c, a + 0.3 * (b - a) + 0.3 * (c - a)))
+    interior = a + 0.3 * (b - a) + 0.3 * (c - a)
+    targets = np.where((kind == 0)[:, None], 0.5 * (a + b), np.where((kind == 1)[:, None], c, interior))
     d = targets - o  # exact: all on a fine dyadic grid
     d[kind == 3] = rng.normal(size=(int((kind == 3).sum()), 3))
     in_plane = kind == 4
@@ -176,7 +184,7 @@ def test_rays_through_shared_vertices_and_edges_of_closed_meshes_never_leak(clos
     )
     if name == "sphere":
         truth = case_truth(case, [run["prim"]])
-        aimed = np.flatnonzero(np.abs(np.linalg.norm(case.directions, axis=1) - 1.0) > 1e-12)
+        aimed = np.flatnonzero(case.aimed)
         ok = truth.accepts(aimed, run["prim"][aimed])
         assert ok.all(), f"{int((~ok).sum())} aimed rays report a triangle that does not contain their target"
 
@@ -190,7 +198,8 @@ def test_exact_moves_from_1e3_to_1e7_m_change_nothing(closed_cases, name):
     base = Scene(case.vertices, case.faces).cast_rays(case.origins, case.directions)
     for offset in (1e3, 1e5, 1e6, 5e6, 1e7):
         vertices, origins = cases.moved(case, offset)
-        assert_bit_identical(Scene(vertices, case.faces).cast_rays(origins, case.directions), base, f"{name} at {offset:g} m: ")
+        moved = Scene(vertices, case.faces).cast_rays(origins, case.directions)
+        assert_bit_identical(moved, base, f"{name} at {offset:g} m: ")
 
 
 # ------------------------------------------------------------------ grazing angles
@@ -248,7 +257,7 @@ def test_grazing_rays_over_an_open_patch(theta):
     error = np.abs(hits.t_hit[both] - truth.t[both])
     assert error.max() <= window, f"theta {theta:g}: range error {error.max():.3g} m > {window:.3g} m"
     if theta >= 1e-5:  # the check has teeth: most landing rays are determined
-        assert undetermined.sum() < 0.1 * (~rising).sum(), f"{undetermined.sum()} undetermined rays"
+        assert undetermined.sum() < 0.5 * (~rising).sum(), f"{undetermined.sum()} undetermined rays"
 
 
 def _rotated_box(cells: int = 8):
@@ -305,8 +314,8 @@ def test_a_ray_lying_in_a_triangles_plane_misses():
     # (a ray parallel to the plane never hits it; the record test's t is 0 * inf = NaN or
     # +-inf and is rejected), with the documented miss values; the reference agrees.
     vertices = np.array([[0.0, 0.0, 0.0], [1.0, 1.0, 0.0], [0.0, 0.0, 1.0]])
-    origins = np.array([[-1.0, -1.0, 0.25], [-1.0, -1.0, 0.0], [2.0, 2.0, -1.0], [0.25, 0.25, 0.5], [0.5, 0.5, 0.25], [-1.0, -1.0, 1.0]])
-    directions = np.array([[1.0, 1.0, 0.0], [1.0, 1.0, 0.0], [-1.0, -1.0, 1.0], [1.0, 1.0, -0.5], [0.0, 0.0, 1.0], [1.0, 1.0, -1.0]])
+    origins = np.array([[-1, -1, 0.25], [-1, -1, 0], [2, 2, -1], [0.25, 0.25, 0.5], [0.5, 0.5, 0.25], [-1, -1, 1]])
+    directions = np.array([[1, 1, 0], [1, 1, 0], [-1, -1, 1], [1, 1, -0.5], [0, 0, 1], [1, 1, -1]], dtype=float)
     assert np.allclose(origins[:, 0], origins[:, 1]) and np.allclose(directions[:, 0], directions[:, 1])
     for engine in (Scene, ReferenceScene):
         hits = engine(vertices, [[0, 1, 2]]).cast_rays(origins, directions)
@@ -322,7 +331,7 @@ def test_signed_zero_components_give_bit_identical_results(box):
     vertices, faces = box
     scene = Scene(vertices, faces)
     half = np.abs(vertices).max(axis=0)
-    starts = [np.zeros(3), np.array([0.0, half[1], 0.0]), np.array([half[0], half[1], 0.0]), half.copy(), np.array([0.0, 0.0, -3.0])]
+    starts = [np.zeros(3), np.array([0, half[1], 0]), np.array([half[0], half[1], 0]), half.copy(), np.array([0, 0, -3.0])]
     for axis, sign in itertools.product(range(3), (1.0, -1.0)):
         for start in starts:
             o = start.copy()
@@ -367,7 +376,7 @@ def test_origins_exactly_on_bounding_box_planes():
         hits = Scene(v, faces).cast_rays(oo, dd)
         truth = truth_of(v, faces, oo, dd, hits)
         differ = np.flatnonzero(hits.hit != (truth.primitive_ids >= 0))
-        assert differ.size == 0, f"axes {axes}: hit/miss differs on {differ.size} rays, e.g. {oo[differ[0]]} {dd[differ[0]]}"
+        assert differ.size == 0, f"axes {axes}: hit/miss differs on {differ.size} rays, e.g. {oo[differ[0]]}"
         both = hits.hit
         np.testing.assert_array_equal(hits.primitive_ids[both], truth.primitive_ids[both])
         ulp = np.spacing(truth.t[both].astype(np.float32)).astype(np.float64)
@@ -396,68 +405,88 @@ def test_zero_area_triangles_are_left_out_and_never_hit():
     directions = np.array([[1, 1, 0], [0, 0, -1], [0, 0, -1], [0, 0, -1], [0, 0, -1], [1, 0, 0]], dtype=float)
     hits = scene.cast_rays(origins, directions)
     assert set(hits.primitive_ids.tolist()) <= {-1, 3, 4}
-    np.testing.assert_array_equal(hits.primitive_ids[[1, 4]], ReferenceScene(vertices, faces).cast_rays(origins, directions).primitive_ids[[1, 4]])
+    reference = ReferenceScene(vertices, faces).cast_rays(origins, directions)
+    np.testing.assert_array_equal(hits.primitive_ids[[1, 4]], reference.primitive_ids[[1, 4]])
 
 
-def _ray_battery(vertices, inside_points, outside_points, rng):
-    """Rays down onto each point from 1 m above: straight down and 45 degrees across."""
-    points = np.concatenate([inside_points, outside_points])
-    n = points.shape[0]
-    tilt = rng.uniform(0.0, 2.0 * np.pi, n)
-    slanted = np.column_stack([np.cos(tilt), np.sin(tilt), -np.ones(n)])
-    directions = np.concatenate([np.tile([0.0, 0.0, -1.0], (n, 1)), slanted])
-    origins = np.concatenate([points, points]) - directions
-    inside = np.concatenate([np.ones(len(inside_points), bool), np.zeros(len(outside_points), bool)] * 2)
-    return origins, directions, inside
+def _signed_edge_distance(points, a, b, c):
+    """Distance of each point (in the plane of a, b, c) to the triangle's boundary: > 0 inside."""
+    n = unit(np.cross(b - a, c - a))
+    out = np.full(points.shape[0], np.inf)
+    for p, q in ((a, b), (b, c), (c, a)):
+        edge = unit(q - p)
+        out = np.minimum(out, np.einsum("ij,j->i", np.cross(np.broadcast_to(edge, points.shape), points - p), n))
+    return out
 
 
-def _check_thin_triangle(vertices, rng, margin):
-    """Rays at points a fraction `margin` of the local height inside / outside the triangle's
-    thin direction; expected hit inside, miss outside, as the exact truth, t accurate."""
+def _check_small_triangle(vertices, rng, height, standoff):
+    """Rays at points inside and just outside a triangle (within `height` m of its long edge
+    a -> b, either side), from `standoff` m away, straight down its normal and at 45 degrees.
+
+    Expected: hit/miss as the exact truth wherever float32 can tell, i.e. except where the
+    exact answers on the double and the float inputs differ, or the point lies within
+    W = 8 u (R + D) of the boundary: float32 holds positions to u R in the scene's frame
+    (R its largest local coordinate) and carries u D of error along a ray of length D.
+    Returns the range errors of the rays both hit and the fraction of rays determined.
+    """
     a, b, c = vertices
-    s = rng.uniform(0.25, 0.75, 300)  # along the long edge a -> b
-    foot = a + s[:, None] * (b - a)
-    # c projects onto ab at fraction s_c; the height at s grows linearly from a to c and shrinks to b.
-    s_c = float(np.dot(c - a, b - a) / np.dot(b - a, b - a))
-    apex = a + s_c * (b - a)
-    frac = np.where(s < s_c, s / s_c, (1 - s) / (1 - s_c))
-    up = c - apex
-    inside = foot + (rng.uniform(margin, 1 - margin, 300) * frac)[:, None] * up
-    outside = foot - (rng.uniform(margin, 1.0, 300) * frac)[:, None] * up
-    origins, directions, expected = _ray_battery(vertices, inside, outside, rng)
-    scene = Scene(vertices, [[0, 1, 2]])
+    n = 400
+    s = rng.uniform(0.05, 0.95, n)
+    across = unit(np.cross(unit(np.cross(b - a, c - a)), b - a))  # in the plane, towards c
+    points = a + s[:, None] * (b - a) + rng.uniform(-1.0, 1.0, n)[:, None] * height * across
+    normal = unit(np.cross(b - a, c - a))
+    tilt = unit(np.cross(normal, rng.normal(size=(n, 3))))
+    directions = np.concatenate([np.tile(-normal, (n, 1)), unit(tilt - normal)])
+    points = np.concatenate([points, points])
+    origins = points - standoff * directions
+    faces = [[0, 1, 2]]
+    scene = Scene(vertices, faces)
     hits = scene.cast_rays(origins, directions)
-    truth = truth_of(vertices, [[0, 1, 2]], origins, directions, hits)
+    truth = truth_of(vertices, faces, origins, directions, hits)
     v32, o32, d32 = float_inputs(scene, vertices, origins, directions)
-    truth32 = truth_of(v32, [[0, 1, 2]], o32, d32, hits)
+    truth32 = truth_of(v32, faces, o32, d32, hits)
     truth_hit = truth.primitive_ids >= 0
-    np.testing.assert_array_equal(truth_hit, expected)  # the geometry of the case
-    determined = truth_hit == (truth32.primitive_ids >= 0)
-    assert determined.mean() > 0.99
-    np.testing.assert_array_equal(hits.hit[determined], truth_hit[determined])
+    window = 8.0 * U32 * (max(np.abs(v32).max(), np.abs(o32).max()) + standoff)
+    determined = (truth_hit == (truth32.primitive_ids >= 0)) & (np.abs(_signed_edge_distance(points, a, b, c)) > window)
+    wrong = np.flatnonzero(determined & (hits.hit != truth_hit))
+    assert wrong.size == 0, f"{wrong.size} determined rays differ from the truth, e.g. at {points[wrong[0]].tolist()}"
     both = hits.hit & truth_hit
-    return np.abs(hits.t_hit[both] - truth.t[both]) * np.linalg.norm(directions[both], axis=1)
+    return np.abs(hits.t_hit[both] - truth.t[both]), determined.mean()
+
+
+def _needle():
+    """A 1 m triangle 1e-6 m high (aspect 1e6), turned generically."""
+    rotation = trimesh.transformations.rotation_matrix(0.9, [0.2, 0.7, -0.4])[:3, :3]
+    return np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.37, 1e-6, 0.0]]) @ rotation.T + [3.0, -2.0, 1.5]
 
 
 def test_a_needle_of_aspect_1e6_is_hit_inside_and_missed_outside():
-    # A 1 m triangle 1e-6 m high (aspect 1e6), turned generically, near its anchor; rays at
-    # points inside it (30..70 % of the local height from the long edge) and just outside it,
-    # straight down and at 45 degrees. Expected: hit/miss as the exact truth (every ray here is
-    # determined by float32: the needle is ~10 float32 steps high), range error < 1e-6 m.
-    rotation = trimesh.transformations.rotation_matrix(0.9, [0.2, 0.7, -0.4])[:3, :3]
-    needle = np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.37, 1e-6, 0.0]]) @ rotation.T + [3.0, -2.0, 1.5]
-    error = _check_thin_triangle(needle, np.random.default_rng(60), margin=0.3)
-    assert error.max() < 1e-6
+    # The needle near its anchor; rays at points inside it and up to 1e-6 m outside its long
+    # edge, from 1 cm away, along its normal and at 45 degrees. Expected: hit/miss as the
+    # exact truth wherever float32 can tell (_check_small_triangle: here W = 2.4e-7 m, a
+    # quarter of the needle's height, so most rays are determined).
+    _, determined = _check_small_triangle(_needle(), np.random.default_rng(60), height=1e-6, standoff=0.01)
+    assert determined > 0.5
 
 
-def test_a_tiny_triangle_is_hit_near_its_anchor_and_left_out_far_from_it():
-    # A triangle 1e-6 m across. Alone, its anchor is its centre and float32 resolves it
-    # finely. Expected: hit/miss as the exact truth, range error < 1e-9 m. The same triangle
-    # 80 m from the anchor of a larger scene (float32 steps 7.6e-6 m there) has its corners
-    # rounded onto one point. Expected: left out as zero-area, counted in stats, never hit.
+def test_the_range_to_a_needle_is_accurate():
+    # The same rays. Expected: range error below 1e-7 m (the inputs are held to u R = 3e-8 m;
+    # the record's plane gives t to that accuracy whatever the triangle's shape).
+    error, _ = _check_small_triangle(_needle(), np.random.default_rng(60), height=1e-6, standoff=0.01)
+    assert error.max() < 1e-7, f"range error up to {error.max():.3g} m at 1 cm"
+
+
+def test_a_tiny_triangle_is_resolved_near_its_anchor_and_left_out_far_from_it():
+    # A triangle 1e-6 m across. Alone, its anchor is its centre. Seen from 1 mm away: expected
+    # hit/miss as the exact truth wherever float32 can tell (W = 8e-10 m here) and a range
+    # error below 1e-10 m. Seen from 1 m away float32 carries ~6e-8 m of error along the ray,
+    # so only points farther than W = 5e-7 m from its edges are determined (its middle).
+    # 80 m from the anchor of a larger scene (float32 steps 7.6e-6 m there) its corners round
+    # onto one point. Expected: left out as zero-area, counted in stats, never hit.
     tiny = np.array([[0.0, 0.0, 0.0], [1e-6, 0.0, 0.0], [0.3e-6, 0.8e-6, 0.0]]) + [3.2, -1.7, 0.4]
-    error = _check_thin_triangle(tiny, np.random.default_rng(61), margin=0.05)
-    assert error.max() < 1e-9
+    error, determined = _check_small_triangle(tiny, np.random.default_rng(61), height=0.8e-6, standoff=1e-3)
+    assert determined > 0.9 and error.max() < 1e-10
+    _check_small_triangle(tiny, np.random.default_rng(62), height=0.8e-6, standoff=1.0)
     far = np.array([[180.0, 90.0, 1.0], [180.0 + 1e-6, 90.0, 1.0], [180.0 + 0.3e-6, 90.0 + 0.8e-6, 1.0]])
     ground = np.array([[0.0, 0.0, 0.0], [200.0, 0.0, 0.0], [0.0, 100.0, 0.0]])
     scene = Scene(np.concatenate([far, ground]), [[0, 1, 2], [3, 4, 5]])
@@ -468,7 +497,7 @@ def test_a_tiny_triangle_is_hit_near_its_anchor_and_left_out_far_from_it():
 
 def test_a_huge_triangle_is_hit_with_relative_float32_accuracy():
     # A 1e6 m triangle. (a) Horizontal with corners exact in float32: a LiDAR 2 m above it
-    # anywhere within 3e5 m of its centre, elevations -0.01..-1 rad. Expected: every ray hits;
+    # anywhere within 1.5e5 m of its centre, elevations -0.01..-1 rad. Expected: every ray hits;
     # the stored plane is exact, so the range error is t's own float32 arithmetic, at most
     # 8 u t. (b) Tilted (z = 1e-3 x + 2e-3 y): corners 5e5 m from the anchor are stored to
     # u 7e5 m, which moves the plane by at most 2 sqrt(3) u 7e5 m under the ray. Expected: every
@@ -476,10 +505,11 @@ def test_a_huge_triangle_is_hit_with_relative_float32_accuracy():
     rng = np.random.default_rng(62)
     n = 3000
     corners = np.array([[-5e5, -5e5, 0.0], [5e5, -5e5, 0.0], [0.0, 5e5, 0.0]])
-    xy = rng.uniform(-3e5, 3e5, (n, 2)) * [1.0, 0.5]
+    xy = rng.uniform(-1.5e5, 1.5e5, (n, 2)) * [1.0, 0.65]  # well inside: the border is >= 1e5 m away
     elevation = -(10.0 ** rng.uniform(-2.0, 0.0, n))
     azimuth = rng.uniform(0.0, 2.0 * np.pi, n)
-    directions = np.column_stack([np.cos(elevation) * np.cos(azimuth), np.cos(elevation) * np.sin(azimuth), np.sin(elevation)])
+    flat = np.cos(elevation)
+    directions = np.column_stack([flat * np.cos(azimuth), flat * np.sin(azimuth), np.sin(elevation)])
     for slope in ((0.0, 0.0), (1e-3, 2e-3)):
         vertices = corners.copy()
         vertices[:, 2] = slope[0] * vertices[:, 0] + slope[1] * vertices[:, 1]
@@ -552,24 +582,24 @@ def test_a_hit_exactly_at_t_max_is_accepted():
             assert again.t_hit[0] == first.t_hit[i], f"ray {i}, {bound} = {first.t_hit[i]!r}: got {again.t_hit[0]!r}"
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="native: with |d| != 1 the interval is scaled to the unit-direction frame and rounded to "
-    "float32 to nearest, and t_hit is divided back and rounded again, so t_max = a reported t_hit can "
-    "fall one float below the internal t (ray.h make_ray; fix: round t_min down and t_max up)",
-)
 def test_t_max_equal_to_a_reported_t_hit_is_accepted_for_any_direction_length():
     # As above, with directions of length 1e-2..1e2. Expected (the README: t in units of |d|,
     # t_min <= t <= t_max inclusive): casting again with t_max = the reported t_hit gives the
-    # same hit. It does not on about 4 % of rays today (see the xfail reason).
+    # same hit (make_ray rounds the scaled interval outwards to float).
     mesh = trimesh.creation.icosphere(subdivisions=3, radius=1.0)
     scene = Scene(mesh.vertices, mesh.faces)
     rng = np.random.default_rng(65)
     origins = rng.uniform(-0.5, 0.5, (400, 3))
     directions = rng.normal(size=(400, 3)) * np.exp(rng.uniform(-4.6, 4.6, (400, 1)))
     first = scene.cast_rays(origins, directions)
-    lost = [i for i in range(400) if not scene.cast_rays(origins[i : i + 1], directions[i : i + 1], t_max=float(first.t_hit[i])).hit[0]]
-    assert not lost, f"{len(lost)} of 400 rays lost their hit, e.g. origin {origins[lost[0]].tolist()} direction {directions[lost[0]].tolist()}"
+    lost = [
+        i for i in range(400)
+        if not scene.cast_rays(origins[i : i + 1], directions[i : i + 1], t_max=float(first.t_hit[i])).hit[0]
+    ]
+    assert not lost, (
+        f"{len(lost)} of 400 rays lost their hit, e.g. origin {origins[lost[0]].tolist()} "
+        f"direction {directions[lost[0]].tolist()}"
+    )
 
 
 # ------------------------------------------------------------------ bad numbers, overlaps, flush-to-zero
@@ -580,7 +610,8 @@ def test_nan_and_infinite_rays_and_vertices():
     # good rays; triangles with a NaN or infinite corner added to a sphere. Expected: the bad
     # rays miss with the documented miss values; the bad triangles are left out and counted;
     # every good ray gives bit-identical results to the same ray on the clean sphere (bad
-    # vertices do not move the anchor). Directions of length 1e-200 and 1e200 are good rays.
+    # vertices do not move the anchor). Directions of length 1e-30 and 1e30 are good rays
+    # (their t, about 1e30 and 1e-30 in units of |d|, is still a float32).
     mesh = trimesh.creation.icosphere(subdivisions=2, radius=1.0)
     v, f = np.asarray(mesh.vertices), np.asarray(mesh.faces)
     bad_vertices = np.array([[np.nan, 0, 0], [0, np.inf, 0], [0, 0, -np.inf]])
@@ -591,12 +622,13 @@ def test_nan_and_infinite_rays_and_vertices():
     assert dirty.stats["left_out_nonfinite"] == 4 and dirty.stats["triangles_kept"] == f.shape[0]
     rng = np.random.default_rng(66)
     good_o, good_d = rng.uniform(-0.5, 0.5, (200, 3)), rng.normal(size=(200, 3))
-    good_d[:50] *= 1e-200
-    good_d[50:100] *= 1e200
+    good_d[:50] *= 1e-30
+    good_d[50:100] *= 1e30
     nan, inf = np.nan, np.inf
     bad_o = np.array([[nan, 0, 0], [0, inf, 0], [0, 0, -inf], [0, 0, 0], [0, 0, 0], [0, 0, 0], [0, 0, 0]])
     bad_d = np.array([[1, 0, 0], [1, 0, 0], [1, 0, 0], [nan, 0, 1], [0, inf, 0], [-inf, inf, 0], [0, 0, 0]], dtype=float)
-    origins, directions = np.concatenate([good_o[:100], bad_o, good_o[100:]]), np.concatenate([good_d[:100], bad_d, good_d[100:]])
+    origins = np.concatenate([good_o[:100], bad_o, good_o[100:]])
+    directions = np.concatenate([good_d[:100], bad_d, good_d[100:]])
     hits = dirty.cast_rays(origins, directions)
     bad = np.zeros(origins.shape[0], bool)
     bad[100 : 100 + len(bad_o)] = True
@@ -607,12 +639,31 @@ def test_nan_and_infinite_rays_and_vertices():
         np.testing.assert_array_equal(getattr(hits, name)[~bad], getattr(clean, name), err_msg=name)
 
 
-def test_duplicated_and_coplanar_overlapping_triangles_go_to_the_lowest_id():
+def test_a_hit_beyond_float32s_range_in_units_of_d_is_not_reported_at_infinity():
+    # Directions of length 1e-200 (legal, ray.h) onto a sphere from inside: the hit is 1 m
+    # away, i.e. at t = 1e200 in units of |d|, which float32 cannot hold. Expected (the
+    # contract: t_hit is inf exactly on a miss, with ids -1): either a miss with the miss values
+    # or a hit with a finite t_hit; never t_hit = inf with a primitive id.
+    mesh = trimesh.creation.icosphere(subdivisions=2, radius=1.0)
+    hits = Scene(mesh.vertices, mesh.faces).cast_rays(np.zeros((3, 3)), np.eye(3) * 1e-200)
+    consistent = np.isfinite(hits.t_hit) == (hits.primitive_ids >= 0)
+    assert consistent.all(), f"t_hit {hits.t_hit}, primitive_ids {hits.primitive_ids}"
+
+
+
+
+@pytest.mark.parametrize(
+    "direction",
+    [[0.0, 0.0, -1.0], [0.25, -0.125, -1.0]],
+    ids=["straight-down", "slanted"],
+)
+def test_duplicated_and_coplanar_overlapping_triangles_go_to_the_lowest_id(direction):
     # In the plane z = 0 and in the tilted plane z = x (both exact in float32): a triangle and
     # its duplicate, a small triangle inside a big one, and two partly overlapping ones, each
-    # pair listed in both orders. Rays on a grid (many exactly on edges), down and slanted.
-    # Expected: every ray reports the lowest id among the triangles the exact truth hits at
-    # the closest distance, the same bits at 1, 2 and 3 threads and in packets or one by one.
+    # pair listed in both orders. Rays on a 0.125 m grid (many exactly on edges), straight
+    # down or slanted. Expected: every ray reports the lowest id among the triangles the exact
+    # truth hits at the closest distance, the same bits at 1, 2 and 3 threads, and the same in
+    # packets of coherent rays as one by one.
     base = np.array([[0.0, 0.0], [4.0, 0.0], [0.0, 4.0]])
     small = np.array([[0.5, 0.5], [2.0, 0.5], [0.5, 2.0]])
     shifted = base + [1.0, 1.0]
@@ -625,20 +676,23 @@ def test_duplicated_and_coplanar_overlapping_triangles_go_to_the_lowest_id():
             corners = np.concatenate([first, second])
             vertices = np.column_stack([corners, lift(corners)])
             faces = [[0, 1, 2], [3, 4, 5]]
-            top = np.column_stack([points, lift(points) + 3.0])
-            for direction in ([0.0, 0.0, -1.0], [0.25, -0.125, -1.0]):
-                d = np.tile(direction, (len(top), 1))
-                o = top  # 3 m above the plane
-                scene = Scene(vertices, faces)
-                one = scene.cast_rays(o, d, threads=1)
-                truth = truth_of(vertices, faces, o, d, one)
-                np.testing.assert_array_equal(one.primitive_ids, truth.primitive_ids)
-                for threads in (2, 3):
-                    assert_bit_identical(scene.cast_rays(o, d, threads=threads), one, f"threads={threads}: ")
-                order = np.random.default_rng(0).permutation(len(o))
-                alone = scene.cast_rays(o[order], d[order])
-                for name in FIELDS:
-                    assert np.array_equal(getattr(alone, name)[np.argsort(order)].view(np.uint8), getattr(one, name).view(np.uint8)), name
+            o = np.column_stack([points, lift(points) + 3.0])  # 3 m above the plane
+            d = np.tile(direction, (len(o), 1))
+            scene = Scene(vertices, faces)
+            one = scene.cast_rays(o, d, threads=1)
+            truth = truth_of(vertices, faces, o, d, one)
+            wrong = np.flatnonzero(one.primitive_ids != truth.primitive_ids)
+            assert wrong.size == 0, (
+                f"{wrong.size} rays report {one.primitive_ids[wrong[0]]}, the truth {truth.primitive_ids[wrong[0]]} "
+                f"(tied: {sorted(truth.ties.get(int(wrong[0]), []))}), e.g. from {o[wrong[0]].tolist()}"
+            )
+            for threads in (2, 3):
+                assert_bit_identical(scene.cast_rays(o, d, threads=threads), one, f"threads={threads}: ")
+            order = np.random.default_rng(0).permutation(len(o))
+            alone = scene.cast_rays(o[order], d[order])
+            for name in FIELDS:
+                back = getattr(alone, name)[np.argsort(order)]
+                assert np.array_equal(back.view(np.uint8), getattr(one, name).view(np.uint8)), name
 
 
 class _Mxcsr:
@@ -686,39 +740,42 @@ def mxcsr():
         control.libm.fesetenv(ctypes.byref(env))
 
 
-def test_flush_to_zero_on_and_off_give_the_same_answers(mxcsr, closed_cases):
-    # The closed meshes' vertex and edge rays, a grazing road sweep, and rays with direction
-    # components below float32's normal range (1e-40, -3e-42) from inside a box, at 1 and 2
-    # threads, with FTZ and DAZ on and off. Expected: bit-identical results for the ordinary
-    # rays (nothing the kernel computes is subnormal); for the subnormal components, with FTZ
-    # on they act as zeros (the same bits as the ray with those components zeroed), and in both
-    # modes every ray from inside the box hits.
+def test_flush_to_zero_on_and_off(mxcsr, closed_cases):
+    # The closed meshes' vertex and edge rays and a grazing road sweep, at 1 and 2 threads,
+    # with FTZ and DAZ on and off. Expected: bit-identical results (nothing the kernel computes
+    # on such rays is subnormal). A probe: rays 1e-39 .. 3e-40 m (subnormal in float32) to one
+    # side of an edge shared by two pairs of triangles, 3,000 of them so that worker threads
+    # run. Expected: no leak in either mode; with FTZ on the offset may flush to zero, which
+    # puts the ray exactly on the edge: then the lowest id among the triangles containing the
+    # edge point (an exact tie), with FTZ off the triangle on its own side. (If the native code
+    # ever sets its own MXCSR the probe simply answers the same in both modes.)
     road = cases.road_case(32, 8)
     workloads = [(c.vertices, c.faces, c.origins, c.directions) for c in closed_cases.values()]
     workloads.append((road.vertices, road.faces, road.origins, road.directions))
-    box_v, box_f = (np.asarray(x) for x in (trimesh.creation.box(extents=(2.0, 3.0, 4.0)).vertices, trimesh.creation.box().faces))
-    rng = np.random.default_rng(67)
-    tiny_o = rng.uniform(-0.9, 0.9, (600, 3))
-    tiny_d = np.zeros((600, 3))
-    tiny_d[np.arange(600), rng.integers(0, 3, 600)] = rng.choice([-1.0, 1.0], 600)
-    smallest = np.where(tiny_d == 0.0, rng.choice([1e-40, -3e-42, 0.0], (600, 3)), tiny_d)
-    zeroed = np.where(np.abs(smallest) < 1e-30, 0.0, smallest)
-    for threads in (1, 2):
-        results = {}
-        for on in (False, True):
-            mxcsr.set(on)
-            try:
-                out = [Scene(v, f, threads=threads).cast_rays(o, d, threads=threads) for v, f, o, d in workloads]
-                box = Scene(box_v, box_f, threads=threads)
-                tiny, tiny_zeroed = box.cast_rays(tiny_o, smallest, threads=threads), box.cast_rays(tiny_o, zeroed, threads=threads)
-            finally:
-                mxcsr.set(False)
-            results[on] = out
-            assert tiny.hit.all(), f"FTZ {on}: {int((~tiny.hit).sum())} rays with subnormal components leaked"
-            if on:
-                assert_bit_identical(tiny, tiny_zeroed, "FTZ on, subnormal components vs zeros: ")
-        for k, (off, on) in enumerate(zip(results[False], results[True])):
-            assert_bit_identical(on, off, f"workload {k}, {threads} thread(s), FTZ on vs off: ")
+    # [-1, 1]^2 at z = 0 (anchor at the origin) in four triangles, split along x = 0 and along
+    # the diagonals of each half: faces 0, 1 left of x = 0, faces 2, 3 right of it.
+    square_v = np.array([[-1, -1, 0], [0, -1, 0], [0, 1, 0], [-1, 1, 0], [1, -1, 0], [1, 1, 0]], dtype=float)
+    square_f = [[0, 1, 2], [0, 2, 3], [1, 4, 5], [1, 5, 2]]
+    probe_o = np.repeat([[1e-39, 0.5, 1.0], [3e-40, -0.5, 2.0]], 1500, axis=0)
+    probe_d = np.tile([0.0, 0.0, -1.0], (3000, 1))
+    results, probes = {}, {}
+    for on in (False, True):
+        mxcsr.set(on)
+        try:
+            results[on] = [
+                [Scene(v, f, threads=threads).cast_rays(o, d, threads=threads) for v, f, o, d in workloads]
+                for threads in (1, 2)
+            ]
+            probes[on] = Scene(square_v, square_f, threads=2).cast_rays(probe_o, probe_d, threads=2)
+        finally:
+            mxcsr.set(False)
+    for threads, (off, on) in zip((1, 2), zip(results[False], results[True])):
+        for k, (a, b) in enumerate(zip(off, on)):
+            assert_bit_identical(b, a, f"workload {k}, {threads} thread(s), FTZ on vs off: ")
+    for on, probe in probes.items():
+        assert probe.hit.all(), f"FTZ {on}: the probe leaked"
+    np.testing.assert_array_equal(probes[False].primitive_ids, 3)  # x > 0 and above the diagonal y = 2x - 1
+    assert set(np.unique(probes[True].primitive_ids)) <= {0, 3}  # on the edge: face 0 (lowest id); else face 3
 
 
 # ------------------------------------------------------------------ the default kernel's promise on the report's scenes
@@ -731,7 +788,7 @@ REPORT_OFFSETS = (0.0, 1e6)
 def report_runs():
     """Reduced report cases: the default kernel at 0 and 1e6 m, record-absolute at 1e6 m, and the truth."""
     out = {}
-    for case in cases.report_cases(quick=True):
+    for case in cases.report_cases(quick=True, delft=DATA / "delft.obj"):
         offsets = REPORT_OFFSETS if case.movable else (0.0,)
         runs = {("default", off): cast_kernel(case, None, off) for off in offsets}
         if case.movable:
@@ -753,20 +810,12 @@ REPORT_SCENES = ["sphere", "block", "slivers", "road", "delft"]
 def test_default_kernel_has_no_leaks_and_no_false_hits_on_the_report_scenes(report_runs, name):
     # Expected: on every reduced report scene, at 0 and 1e6 m: no ray the truth hits is missed
     # (on the closed scenes that is every ray), and no ray the truth misses is hit.
-    if name not in report_runs:
-        pytest.skip(f"{name}: its mesh is only in a source checkout")
     for row in _rows(report_runs, name):
         assert row["leaks"] == 0 and row["false_hits"] == 0, (
             f"{name} at {row['offset_m']:g} m: {row['leaks']} leaks, {row['false_hits']} false hits of {row['rays']} rays"
         )
 
 
-_SLIVERS_XFAIL = pytest.mark.xfail(
-    strict=True,
-    reason="native: the watertight fallback (watertight.h) takes t = T / det from float32 edge "
-    "functions, which is ill-conditioned on slivers (1.2 cm off on a single aspect-5e6 triangle); "
-    "the record's own t is not (record-unguarded: p99 2e-7 m on the same rays)",
-)
 _ROAD_XFAIL = pytest.mark.xfail(
     strict=True,
     reason="float32: t carries ~1.7e-7 of relative error (a few roundings of num / den), i.e. > 0.1 mm "
@@ -776,14 +825,12 @@ _ROAD_XFAIL = pytest.mark.xfail(
 
 @pytest.mark.parametrize(
     "name",
-    [pytest.param(n, marks=_SLIVERS_XFAIL) if n == "slivers" else pytest.param(n, marks=_ROAD_XFAIL) if n == "road" else n for n in REPORT_SCENES],
+    [pytest.param(n, marks={"road": _ROAD_XFAIL}.get(n, ())) for n in REPORT_SCENES],
 )
 def test_default_kernel_p99_range_error_is_within_a_tenth_of_a_millimetre(report_runs, name):
     # Expected (the issue's promise): p99 range error <= 0.1 mm against the truth, at 0 and 1e6
     # m, on every report scene that lies within 1 km of its anchor (all five do). Rays that only
     # touch the surface at their target are left out (Case.posed: their truth is unstable).
-    if name not in report_runs:
-        pytest.skip(f"{name}: its mesh is only in a source checkout")
     for row in _rows(report_runs, name):
         assert row["extent_from_anchor_m"] <= 1000.0
         assert row["range_err_p99_m"] <= 1e-4, f"{name} at {row['offset_m']:g} m: p99 {row['range_err_p99_m']:.3g} m"

@@ -21,6 +21,18 @@ struct Ray {
     float t_max;
 };
 
+/// The largest float <= x and the smallest float >= x (x finite and >= 0, or +inf).
+inline float float_down(double x) {
+    float f = static_cast<float>(x);
+    if (static_cast<double>(f) > x) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
+    return f;
+}
+inline float float_up(double x) {
+    float f = static_cast<float>(x);
+    if (static_cast<double>(f) < x) f = std::nextafter(f, std::numeric_limits<float>::infinity());
+    return f;
+}
+
 /// Builds a Ray from a caller's ray given in double in the local frame (origin already minus
 /// the anchor). Returns false — the ray misses everything — when o or d has a NaN or infinity,
 /// d has zero length, or the interval is empty after scaling to unit direction.
@@ -48,11 +60,18 @@ inline bool make_ray(const double o[3], const double d[3], double t_min, double 
         ray.abs_o[i] = std::fabs(ray.o[i]);
         if (!std::isfinite(ray.o[i])) return false;  // a local origin beyond float range
     }
+    // The interval in unit-direction units, rounded outwards to float: a hit the caller was
+    // told is at t (a float32) is found again with t_max = t or t_min = t whatever |d| is (the
+    // reported t is within u / (1 + u) of t_hit / |d|, so rounding the scaled bound outwards
+    // reaches the float t_hit itself), and with |d| = 1 a bound one float below a hit still
+    // excludes it. write_hit clamps reported distances into the caller's interval. t_max is
+    // capped at FLT_MAX in the caller's units, so a reported distance is always a finite
+    // float32 (a hit beyond that is a miss).
     constexpr double kFar = std::numeric_limits<float>::max();
-    const double lo = t_min * len, hi = std::fmin(t_max * len, kFar);
+    const double lo = t_min * len, hi = std::fmin(t_max, kFar) * len;
     if (!(lo <= hi)) return false;
-    ray.t_min = static_cast<float>(lo);
-    ray.t_max = static_cast<float>(hi);
+    ray.t_min = float_down(lo);
+    ray.t_max = std::fmin(float_up(hi), std::numeric_limits<float>::max());
     t_scale = len;
     return true;
 }

@@ -207,12 +207,16 @@ Verdict Scene::test_triangle(const TriRecord& r, const Ray& ray, RayShear& shear
     if constexpr (K == Kernel::RecordUnguarded || K == Kernel::RecordAbsolute) {
         return intersect_record_unguarded(r, ray, t_far, t, lam, mu);
     } else {
+        const int32_t* f = faces_.data() + 3 * static_cast<size_t>(r.prim);
         if constexpr (K == Kernel::Record) {
             const Verdict v = intersect_record(r, ray, t_far, t, lam, mu);
             if (v != Verdict::Ambiguous) return v;
-        }
-        const int32_t* f = faces_.data() + 3 * static_cast<size_t>(r.prim);
-        if constexpr (K == Kernel::MollerTrumbore) {
+            if (!shear_ready) {
+                shear = make_shear(ray);
+                shear_ready = true;
+            }
+            return decide_ambiguous(vertices_[f[0]], vertices_[f[1]], vertices_[f[2]], ray, shear, lam, mu);
+        } else if constexpr (K == Kernel::MollerTrumbore) {
             return intersect_moller_trumbore(vertices_[f[0]], vertices_[f[1]], vertices_[f[2]], ray, t_far, t, lam, mu);
         } else {
             if (!shear_ready) {
@@ -334,9 +338,16 @@ bool Scene::test_leaf(uint32_t first, uint32_t count, const Ray& ray, const RayL
                 const TriRecord& r = recs[g + j];
                 float t = tl[j], lam = ll[j], mu = ml[j];
                 if (!(t <= s.best)) continue;  // what the scalar test checks against the current best
-                if ((ambiguous4 & (1 << j)) &&
-                    test_triangle<Kernel::Watertight>(r, ray, s.shear, s.shear_ready, s.best, t, lam, mu) != Verdict::Hit)
-                    continue;
+                if (ambiguous4 & (1 << j)) {
+                    if (!s.shear_ready) {
+                        s.shear = make_shear(ray);
+                        s.shear_ready = true;
+                    }
+                    const int32_t* f = faces_.data() + 3 * static_cast<size_t>(r.prim);
+                    if (decide_ambiguous(vertices_[f[0]], vertices_[f[1]], vertices_[f[2]], ray, s.shear, lam, mu) !=
+                        Verdict::Hit)
+                        continue;
+                }
                 if (t < s.best || r.prim < s.best_prim) {
                     s.best = t;
                     s.best_prim = r.prim;
@@ -453,8 +464,8 @@ void Scene::trace4(const Ray rays[4], Hit hits[4], bool found[4]) const {
                             shear_ready[l] = true;
                         }
                         const int32_t* f = faces_.data() + 3 * static_cast<size_t>(r.prim);
-                        if (intersect_watertight(vertices_[f[0]], vertices_[f[1]], vertices_[f[2]], rays[l], shear[l],
-                                                 best[l], tt, ll, mm) != Verdict::Hit)
+                        if (decide_ambiguous(vertices_[f[0]], vertices_[f[1]], vertices_[f[2]], rays[l], shear[l], ll,
+                                             mm) != Verdict::Hit)
                             continue;
                     }
                     if (tt < best[l] || r.prim < best_prim[l]) {
@@ -515,7 +526,8 @@ inline bool coherent(const Ray r[4]) {
 
 }  // namespace
 
-void Scene::write_hit(size_t i, bool found, const Hit& hit, double scale, const HitOutputs& out) const {
+void Scene::write_hit(size_t i, bool found, const Hit& hit, double scale, double t_min, double t_max,
+                      const HitOutputs& out) const {
     if (!found) {
         if (out.t) out.t[i] = std::numeric_limits<float>::infinity();
         if (out.prim) out.prim[i] = -1;
@@ -525,7 +537,8 @@ void Scene::write_hit(size_t i, bool found, const Hit& hit, double scale, const 
         return;
     }
     const TriRecord& r = records_[hit.record];
-    if (out.t) out.t[i] = static_cast<float>(static_cast<double>(hit.t) / scale);
+    // Clamped into the caller's interval: the traversal's was rounded outwards to float.
+    if (out.t) out.t[i] = static_cast<float>(std::fmin(std::fmax(static_cast<double>(hit.t) / scale, t_min), t_max));
     if (out.prim) out.prim[i] = static_cast<int32_t>(r.prim);
     if (out.geom) out.geom[i] = static_cast<int32_t>(r.geom);
     if (out.uv) {
@@ -559,7 +572,7 @@ void Scene::cast_with(const T* origins, const T* directions, size_t n, double t_
             } else {
                 for (int l = 0; l < 4; ++l) found[l] = valid[l] && trace<false, K>(rays[l], hits[l]);
             }
-            for (int l = 0; l < 4; ++l) write_hit(i + l, found[l], hits[l], scale[l], out);
+            for (int l = 0; l < 4; ++l) write_hit(i + l, found[l], hits[l], scale[l], t_min, t_max, out);
         }
 #endif
         for (; i < e; ++i) {
@@ -567,7 +580,7 @@ void Scene::cast_with(const T* origins, const T* directions, size_t n, double t_
             double scale = 1.0;
             Hit hit{};
             const bool found = load_ray(origins, directions, i, anchor, t_min, t_max, ray, scale) && trace<false, K>(ray, hit);
-            write_hit(i, found, hit, scale, out);
+            write_hit(i, found, hit, scale, t_min, t_max, out);
         }
     });
 }

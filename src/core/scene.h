@@ -102,7 +102,8 @@ private:
     void trace4(const Ray rays[4], Hit hits[4], bool found[4]) const;
 
     /// Writes ray i's results (or its miss values) into the requested outputs.
-    void write_hit(size_t i, bool found, const Hit& hit, double scale, const HitOutputs& out) const;
+    void write_hit(size_t i, bool found, const Hit& hit, double scale, double t_min, double t_max,
+                   const HitOutputs& out) const;
 
     std::vector<TriRecord> records_;  // leaf order
     std::vector<WideNode> nodes_;

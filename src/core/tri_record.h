@@ -30,8 +30,10 @@
 //     error of t carried into the hit point, and the evaluation itself). A ray whose three
 //     values all clear their bounds is a certain hit, one whose value falls below minus its
 //     bound a certain miss; any other ray — one that passes within rounding error of an edge
-//     or a vertex — is Ambiguous, and the caller decides it with the watertight test. Two
-//     triangles sharing an edge can therefore never both reject a ray through that edge.
+//     or a vertex — is Ambiguous, and the caller decides inside or outside with the watertight
+//     test, keeping this test's distance (the watertight test's own distance is poorly
+//     conditioned on slivers). Two triangles sharing an edge can therefore never both reject
+//     a ray through that edge.
 #pragma once
 
 #include <cmath>
@@ -95,9 +97,10 @@ enum class Verdict { Miss, Hit, Ambiguous };
 constexpr int kNext[5] = {0, 1, 2, 0, 1};  // kNext[k + 1] = (k + 1) mod 3, kNext[k + 2] = (k + 2) mod 3
 
 /// The projection test with its error bound (see the contract at the top of this file).
-/// On Hit, t, lam (weight of B) and mu (weight of C) are written. t_far is the far end of the
-/// accepted interval (the closest hit so far, inclusive: equal-distance ties are resolved by the
-/// caller on primitive id). On Ambiguous nothing is written: the caller asks the watertight test.
+/// On Hit and on Ambiguous, t, lam (weight of B) and mu (weight of C) are written. t_far is the
+/// far end of the accepted interval (the closest hit so far, inclusive: equal-distance ties are
+/// resolved by the caller on primitive id). On Ambiguous the caller asks the watertight test
+/// whether the ray is inside, and keeps this t (decide_ambiguous in watertight.h).
 inline Verdict intersect_record(const TriRecord& r, const Ray& ray, float t_far, float& t_out, float& lam_out,
                                 float& mu_out) {
     const int k = static_cast<int>(r.k_flags & 3u), u = kNext[k + 1], v = kNext[k + 2];
@@ -133,12 +136,10 @@ inline Verdict intersect_record(const TriRecord& r, const Ray& ray, float t_far,
     const float e_nu = e_lam + e_mu + 2.0f * gamma_f(2) * (1.0f + std::fabs(lam) + std::fabs(mu));
 
     if (lam < -e_lam || mu < -e_mu || nu < -e_nu) return Verdict::Miss;
-    if (lam >= e_lam && mu >= e_mu && nu >= e_nu) {
-        t_out = t;
-        lam_out = lam;
-        mu_out = mu;
-        return Verdict::Hit;
-    }
+    t_out = t;
+    lam_out = lam;
+    mu_out = mu;
+    if (lam >= e_lam && mu >= e_mu && nu >= e_nu) return Verdict::Hit;
     return Verdict::Ambiguous;  // also reached when a bound is NaN or inf (a ray that grazes the plane)
 }
 
