@@ -40,6 +40,8 @@ from typing import Any
 
 import numpy as np
 
+from sensorsim.commands.arguments import positive_int
+
 #: Rays per case on which the float64 reference is also run on the kernels' float32 inputs.
 FLOAT_INPUT_SAMPLE = 4000
 QUICK_FLOAT_INPUT_SAMPLE = 1000
@@ -52,22 +54,12 @@ PROMISE_P99_M = 1e-4
 PROMISE_EXTENT_M = 1000.0
 
 
-def _positive(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        value = 0
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"must be a positive integer, got {text!r}")
-    return value
-
-
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--out", required=True, metavar="DIR", help="directory for numerics.json and numerics.png")
     parser.add_argument("--quick", action="store_true", help="smaller scenes and ray sets: a smoke run (~10 s)")
-    parser.add_argument("--threads", type=_positive, default=2, help="threads for every kernel (default 2)")
+    parser.add_argument("--threads", type=positive_int, default=2, help="threads for every kernel (default 2)")
     parser.add_argument(
-        "--repeat", type=_positive, default=None, help="timed casts per figure, best kept (default 7, quick 3)"
+        "--repeat", type=positive_int, default=None, help="timed casts per figure, best kept (default 7, quick 3)"
     )
     parser.add_argument(
         "--delft", metavar="FILE", default=None,

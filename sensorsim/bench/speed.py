@@ -23,6 +23,7 @@ from typing import Any
 import numpy as np
 
 from sensorsim.bench.engines import EMBREEX_CHUNK
+from sensorsim.commands.arguments import positive_int
 
 SCENE_TRIANGLES = {"street": 300_000, "terrain": 2_000_000}
 QUICK_SCENE_TRIANGLES = {"street": 20_000, "terrain": 100_000}
@@ -44,20 +45,10 @@ def _name_list(choices: tuple[str, ...]):
     return parse
 
 
-def _positive(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        value = 0
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"must be a positive integer, got {text!r}")
-    return value
-
-
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--threads", type=_positive, default=2, help="threads for every engine (default 2)")
+    parser.add_argument("--threads", type=positive_int, default=2, help="threads for every engine (default 2)")
     parser.add_argument(
-        "--repeat", type=_positive, default=3, help="timed runs per figure, best kept (default 3)"
+        "--repeat", type=positive_int, default=3, help="timed runs per figure, best kept (default 3)"
     )
     parser.add_argument(
         "--scenes", type=_name_list(tuple(SCENE_TRIANGLES)), default=list(SCENE_TRIANGLES),
