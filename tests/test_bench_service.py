@@ -7,6 +7,8 @@ the program's own checks (PCD read back, memory not growing, concurrent and load
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 
 from sensorsim.bench import service
@@ -14,9 +16,12 @@ from sensorsim.cli import main
 
 pytest.importorskip("pypcd4")
 
+# The test's own copy of the mesh (the installed package has no tests/ beside it).
+DELFT = str(Path(__file__).parent / "data" / "delft.obj")
+
 
 def test_quick_run_passes_every_check(capsys):
-    code = main(["bench", "service", "--quick"])
+    code = main(["bench", "service", "--quick", "--mesh", DELFT])
     printed = capsys.readouterr().out
     assert "FAIL" not in printed, printed
     assert code == 0, printed
@@ -34,7 +39,7 @@ def test_a_failing_check_makes_the_exit_code_non_zero(monkeypatch, capsys):
     monkeypatch.setattr(service, "QUICK", service.Plan(repeat=1, poses=(2, 3), concurrent=2, duration_s=0.2))
     monkeypatch.setattr(service, "LOAD_CLIENTS", (1,))
     monkeypatch.setattr(service, "MIN_PCD_POINTS", 10**9)
-    code = main(["bench", "service", "--quick"])
+    code = main(["bench", "service", "--quick", "--mesh", DELFT])
     printed = capsys.readouterr().out
     assert code == 1, printed
     assert "FAIL  pcd: pypcd4 reads" in printed

@@ -79,7 +79,10 @@ QUICK = Plan(repeat=1, poses=(3, 12), concurrent=CONCURRENT, duration_s=1.0)
 
 
 def _default_mesh() -> Path:
-    return Path(sensorsim.__file__).resolve().parent.parent / "tests" / "data" / "delft.obj"
+    # A checkout's tests/data/delft.obj: beside the package in a source tree, or under the
+    # working folder when the package is installed and the command runs from the checkout.
+    beside = Path(sensorsim.__file__).resolve().parent.parent / "tests" / "data" / "delft.obj"
+    return beside if beside.exists() else Path.cwd() / "tests" / "data" / "delft.obj"
 
 
 def _positive_seconds(text: str) -> float:
