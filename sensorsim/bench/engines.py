@@ -18,6 +18,7 @@ import gc
 import json
 import os
 import subprocess
+import tempfile
 import sys
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
@@ -225,7 +226,8 @@ def measure_build_rss(engine: str, scene: str, triangles_target: int, seed: int,
     args = [engine, scene, str(triangles_target), str(seed), str(threads)]
     try:
         done = subprocess.run(
-            [sys.executable, "-c", code, *args], env=env, capture_output=True, text=True, timeout=900
+            [sys.executable, "-c", code, *args], env=env, capture_output=True, text=True, timeout=900,
+            cwd=tempfile.gettempdir(),  # `-c` puts the working folder first on sys.path: not a checkout
         )
     except (OSError, subprocess.SubprocessError) as error:
         return {"error": str(error)}

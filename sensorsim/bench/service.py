@@ -158,6 +158,9 @@ class Server:
                 [sys.executable, "-m", "sensorsim.cli", "serve", "--host", "127.0.0.1", "--port", str(self.port),
                  "--data-dir", str(self.data_dir), "--workers", "1"],
                 env=env, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+                # not the caller's folder: `python -m` puts it first on sys.path, and a checkout's
+                # sensorsim/ there would shadow the installed package (and its native module)
+                cwd=str(self.data_dir.parent),
             )
         deadline = time.monotonic() + SERVER_START_S
         while time.monotonic() < deadline:
