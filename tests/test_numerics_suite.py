@@ -10,9 +10,6 @@ the resolution float32 can have there (a window W derived in each test from u = 
 size of the local coordinates, the distance along the ray and, when grazing, the angle): no
 float32 engine can know better. Each test also checks that most of its rays are determined.
 
-A known limit is a strict xfail whose reason names the cause: if the behaviour changes it
-starts passing, and pytest reports that until the marker goes.
-
 The last tests check the default kernel's promise on reduced versions of the numerics report's
 scenes (sensorsim.bench.numerics_cases) and that the plain record in world coordinates really
 shows the weakness the report contrasts it with.
@@ -816,16 +813,11 @@ def test_default_kernel_has_no_leaks_and_no_false_hits_on_the_report_scenes(repo
         )
 
 
-_ROAD_XFAIL = pytest.mark.xfail(
-    strict=True,
-    reason="float32: t carries ~1.7e-7 of relative error (a few roundings of num / den), i.e. > 0.1 mm "
-    "past ~600 m of range; this road is within 1 km of its anchor but its grazing rays reach 1.7 km",
-)
 
 
 @pytest.mark.parametrize(
     "name",
-    [pytest.param(n, marks={"road": _ROAD_XFAIL}.get(n, ())) for n in REPORT_SCENES],
+    list(REPORT_SCENES),
 )
 def test_default_kernel_p99_range_error_is_within_a_tenth_of_a_millimetre(report_runs, name):
     # Expected (the promise): p99 range error <= 0.1 mm against the truth, at 0 and 1e6

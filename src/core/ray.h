@@ -17,8 +17,13 @@ struct Ray {
     float d[3];
     float inv[3];
     float abs_o[3];  ///< |o|, for the error bounds of the record test
-    float t_min;
+    float t_min;     ///< the caller's interval in unit-direction units, widened (see make_ray)
     float t_max;
+    // The same ray in double, for the distance a hit is reported at (report_distance):
+    double od[3];           ///< origin in the local frame, before rounding
+    double dd[3];           ///< unit direction, before rounding
+    double length;          ///< |d| of the caller's direction
+    double t_lo, t_hi;      ///< the caller's interval, in the caller's units, exact
 };
 
 /// The largest float <= x and the smallest float >= x (x finite and >= 0, or +inf).
@@ -60,18 +65,25 @@ inline bool make_ray(const double o[3], const double d[3], double t_min, double 
         ray.abs_o[i] = std::fabs(ray.o[i]);
         if (!std::isfinite(ray.o[i])) return false;  // a local origin beyond float range
     }
-    // The interval in unit-direction units, rounded outwards to float: a hit the caller was
-    // told is at t (a float32) is found again with t_max = t or t_min = t whatever |d| is (the
-    // reported t is within u / (1 + u) of t_hit / |d|, so rounding the scaled bound outwards
-    // reaches the float t_hit itself), and with |d| = 1 a bound one float below a hit still
-    // excludes it. write_hit clamps reported distances into the caller's interval. t_max is
-    // capped at FLT_MAX in the caller's units, so a reported distance is always a finite
-    // float32 (a hit beyond that is a miss).
+    // The traversal's float interval is the caller's, in unit-direction units, widened by
+    // 2^-18 (many float steps: more than the float distance's own error) so that it never
+    // rejects a hit the exact test accepts; the exact test is report_distance's, on the
+    // distance as it will be reported. t_max is capped at FLT_MAX in the caller's units, so a
+    // reported distance is always a finite float32 (a hit beyond that is a miss).
     constexpr double kFar = std::numeric_limits<float>::max();
-    const double lo = t_min * len, hi = std::fmin(t_max, kFar) * len;
-    if (!(lo <= hi)) return false;
+    constexpr double kWiden = 1.0 / 262144.0;  // 2^-18
+    const double t_hi = std::fmin(t_max, kFar);
+    const double lo = t_min * len * (1.0 - kWiden), hi = t_hi * len * (1.0 + kWiden);
+    if (!(t_min <= t_hi)) return false;
     ray.t_min = float_down(lo);
     ray.t_max = std::fmin(float_up(hi), std::numeric_limits<float>::max());
+    for (int i = 0; i < 3; ++i) {
+        ray.od[i] = o[i];
+        ray.dd[i] = unit[i];
+    }
+    ray.length = len;
+    ray.t_lo = t_min;
+    ray.t_hi = t_hi;
     t_scale = len;
     return true;
 }

@@ -348,10 +348,11 @@ bool Scene::test_leaf(uint32_t first, uint32_t count, const Ray& ray, const RayL
                         Verdict::Hit)
                         continue;
                 }
-                if (t < s.best || r.prim < s.best_prim) {
+                double t_user;
+                if ((t < s.best || r.prim < s.best_prim) && accept<K>(r, ray, t, t_user)) {
                     s.best = t;
                     s.best_prim = r.prim;
-                    s.hit = {t, g + j, lam, mu};
+                    s.hit = {t, g + j, lam, mu, t_user};
                     s.found = true;
                     if (AnyHit) return true;
                 }
@@ -365,10 +366,11 @@ bool Scene::test_leaf(uint32_t first, uint32_t count, const Ray& ray, const RayL
         const TriRecord& r = recs[i];
         float t, lam, mu;
         const Verdict v = test_triangle<K>(r, ray, s.shear, s.shear_ready, s.best, t, lam, mu);
-        if (v == Verdict::Hit && (t < s.best || r.prim < s.best_prim)) {
+        double t_user;
+        if (v == Verdict::Hit && (t < s.best || r.prim < s.best_prim) && accept<K>(r, ray, t, t_user)) {
             s.best = t;
             s.best_prim = r.prim;
-            s.hit = {t, i, lam, mu};
+            s.hit = {t, i, lam, mu, t_user};
             s.found = true;
             if (AnyHit) return true;
         }
@@ -468,10 +470,11 @@ void Scene::trace4(const Ray rays[4], Hit hits[4], bool found[4]) const {
                                              mm) != Verdict::Hit)
                             continue;
                     }
-                    if (tt < best[l] || r.prim < best_prim[l]) {
+                    double t_user;
+                    if ((tt < best[l] || r.prim < best_prim[l]) && accept<Kernel::Record>(r, rays[l], tt, t_user)) {
                         best[l] = tt;
                         best_prim[l] = r.prim;
-                        hits[l] = {tt, i, ll, mm};
+                        hits[l] = {tt, i, ll, mm, t_user};
                         found[l] = true;
                         changed = true;
                     }
@@ -526,8 +529,7 @@ inline bool coherent(const Ray r[4]) {
 
 }  // namespace
 
-void Scene::write_hit(size_t i, bool found, const Hit& hit, double scale, double t_min, double t_max,
-                      const HitOutputs& out) const {
+void Scene::write_hit(size_t i, bool found, const Hit& hit, const HitOutputs& out) const {
     if (!found) {
         if (out.t) out.t[i] = std::numeric_limits<float>::infinity();
         if (out.prim) out.prim[i] = -1;
@@ -537,8 +539,7 @@ void Scene::write_hit(size_t i, bool found, const Hit& hit, double scale, double
         return;
     }
     const TriRecord& r = records_[hit.record];
-    // Clamped into the caller's interval: the traversal's was rounded outwards to float.
-    if (out.t) out.t[i] = static_cast<float>(std::fmin(std::fmax(static_cast<double>(hit.t) / scale, t_min), t_max));
+    if (out.t) out.t[i] = static_cast<float>(hit.t_user);  // already a float32 value (report_distance)
     if (out.prim) out.prim[i] = static_cast<int32_t>(r.prim);
     if (out.geom) out.geom[i] = static_cast<int32_t>(r.geom);
     if (out.uv) {
@@ -572,7 +573,7 @@ void Scene::cast_with(const T* origins, const T* directions, size_t n, double t_
             } else {
                 for (int l = 0; l < 4; ++l) found[l] = valid[l] && trace<false, K>(rays[l], hits[l]);
             }
-            for (int l = 0; l < 4; ++l) write_hit(i + l, found[l], hits[l], scale[l], t_min, t_max, out);
+            for (int l = 0; l < 4; ++l) write_hit(i + l, found[l], hits[l], out);
         }
 #endif
         for (; i < e; ++i) {
@@ -580,7 +581,7 @@ void Scene::cast_with(const T* origins, const T* directions, size_t n, double t_
             double scale = 1.0;
             Hit hit{};
             const bool found = load_ray(origins, directions, i, anchor, t_min, t_max, ray, scale) && trace<false, K>(ray, hit);
-            write_hit(i, found, hit, scale, t_min, t_max, out);
+            write_hit(i, found, hit, out);
         }
     });
 }

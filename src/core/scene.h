@@ -63,10 +63,19 @@ public:
 
 private:
     struct Hit {
-        float t;
-        uint32_t record;  // index into records_, valid when t is finite
+        float t;          // unit-direction distance of the float test (orders the hits)
+        uint32_t record;  // index into records_, valid when found
         float lam, mu;
+        double t_user;    // the distance reported to the caller (report_distance)
     };
+
+    /// report_distance with the kernel's own distance: the record's plane for the record
+    /// kernels, the float t for the others.
+    template <Kernel K>
+    static bool accept(const TriRecord& r, const Ray& ray, float t, double& t_user) {
+        if constexpr (K == Kernel::MollerTrumbore || K == Kernel::Watertight) return report_distance(t, ray, t_user);
+        else return report_distance(r, ray, t_user);
+    }
 
     /// The state of one ray's closest-hit search.
     struct Search {
@@ -102,8 +111,7 @@ private:
     void trace4(const Ray rays[4], Hit hits[4], bool found[4]) const;
 
     /// Writes ray i's results (or its miss values) into the requested outputs.
-    void write_hit(size_t i, bool found, const Hit& hit, double scale, double t_min, double t_max,
-                   const HitOutputs& out) const;
+    void write_hit(size_t i, bool found, const Hit& hit, const HitOutputs& out) const;
 
     std::vector<TriRecord> records_;  // leaf order
     std::vector<WideNode> nodes_;

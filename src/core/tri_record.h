@@ -143,6 +143,28 @@ inline Verdict intersect_record(const TriRecord& r, const Ray& ray, float t_far,
     return Verdict::Ambiguous;  // also reached when a bound is NaN or inf (a ray that grazes the plane)
 }
 
+/// The distance a record hit is reported at, in the caller's units, and whether it lies in
+/// the caller's interval. The float test found the hit; its distance is recomputed here in
+/// double from the record's plane and the ray before rounding (float32 distances carry a few
+/// roundings: 0.17 mm at 1.7 km), then rounded once to the float32 the caller will see, and
+/// that value is what the interval t_lo <= t <= t_hi (inclusive) is decided on — so casting
+/// again with t_max = a reported t_hit finds the same hit, and a bound one float below it does
+/// not. NaN (a ray parallel to the plane in double) fails.
+inline bool report_distance(const TriRecord& r, const Ray& ray, double& t_user) {
+    const int k = static_cast<int>(r.k_flags & 3u), u = kNext[k + 1], v = kNext[k + 2];
+    const double n_u = r.n_u, n_v = r.n_v;
+    const double den = ray.dd[k] + n_u * ray.dd[u] + n_v * ray.dd[v];
+    const double num = static_cast<double>(r.n_d) - ray.od[k] - n_u * ray.od[u] - n_v * ray.od[v];
+    t_user = static_cast<double>(static_cast<float>(num / den / ray.length));
+    return t_user >= ray.t_lo && t_user <= ray.t_hi;
+}
+
+/// The same decision for a kernel that has only its float distance t (unit-direction units).
+inline bool report_distance(float t, const Ray& ray, double& t_user) {
+    t_user = static_cast<double>(static_cast<float>(static_cast<double>(t) / ray.length));
+    return t_user >= ray.t_lo && t_user <= ray.t_hi;
+}
+
 /// Unit geometric normal (B - A) x (C - A) / |...| from a record (follows the winding).
 inline Vec3f record_normal(const TriRecord& r) {
     const int k = static_cast<int>(r.k_flags & 3u), u = kNext[k + 1], v = kNext[k + 2];
