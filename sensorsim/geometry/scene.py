@@ -34,6 +34,16 @@ KERNELS = {
 }
 
 
+#: What each kernel promises, as measured by ``sensorsim bench numerics`` (README, Accuracy).
+KERNEL_BOUNDS = {
+    "record": "no leaks, no false hits; p99 range error <= 0.1 mm within 1 km of the anchor, at any offset",
+    "record-unguarded": "p99 range error as record; rays through shared edges and vertices can leak",
+    "record-absolute": "error grows with the distance from the origin (cm at 1e6 m); can leak",
+    "moller-trumbore": "can leak at shared edges; poor distance on slivers",
+    "watertight": "no leaks; distance poorly conditioned on slivers (sub-mm)",
+}
+
+
 def choose_kernel(kernel: Any) -> tuple[str, str]:
     """The kernel to build with and why. ``"auto"`` picks ``"record"`` for every scene: it is the
     only fast kernel with zero leaks, and the anchor that keeps far scenes precise costs nothing,
@@ -146,6 +156,7 @@ class Scene:
         self._stats.pop("kernel_id", None)
         self._stats["kernel"] = kernel_name
         self._stats["kernel_reason"] = kernel_reason
+        self._stats["kernel_bound"] = KERNEL_BOUNDS[kernel_name]
         self._stats["geometries"] = len(arrays)
         self._stats["build_seconds"] = build_seconds
         self._stats["bytes_per_triangle"] = (
