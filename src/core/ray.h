@@ -41,9 +41,8 @@ inline float float_up(double x) {
 /// Builds a Ray from a caller's ray given in double in the local frame (origin already minus
 /// the anchor). Returns false — the ray misses everything — when o or d has a NaN or infinity,
 /// d has zero length, or the interval is empty after scaling to unit direction.
-/// t_scale receives |d|: a hit at unit-direction distance s is at s / |d| in the caller's units.
-inline bool make_ray(const double o[3], const double d[3], double t_min, double t_max, Ray& ray,
-                     double& t_scale) {
+/// ray.length receives |d|: a hit at unit-direction distance s is at s / |d| in the caller's units.
+inline bool make_ray(const double o[3], const double d[3], double t_min, double t_max, Ray& ray) {
     for (int i = 0; i < 3; ++i)
         if (!std::isfinite(o[i]) || !std::isfinite(d[i])) return false;
     // Scale by the largest component first so that the squared norm can neither overflow
@@ -84,7 +83,6 @@ inline bool make_ray(const double o[3], const double d[3], double t_min, double 
     ray.length = len;
     ray.t_lo = t_min;
     ray.t_hi = t_hi;
-    t_scale = len;
     return true;
 }
 

@@ -500,13 +500,13 @@ namespace {
 /// Reads ray i of a caller's arrays into the local frame and prepares it (see make_ray).
 template <typename T>
 inline bool load_ray(const T* origins, const T* directions, size_t i, Vec3d anchor, double t_min, double t_max,
-                     Ray& ray, double& scale) {
+                     Ray& ray) {
     const double o[3] = {static_cast<double>(origins[3 * i]) - anchor.x,
                          static_cast<double>(origins[3 * i + 1]) - anchor.y,
                          static_cast<double>(origins[3 * i + 2]) - anchor.z};
     const double d[3] = {static_cast<double>(directions[3 * i]), static_cast<double>(directions[3 * i + 1]),
                          static_cast<double>(directions[3 * i + 2])};
-    return make_ray(o, d, t_min, t_max, ray, scale);
+    return make_ray(o, d, t_min, t_max, ray);
 }
 
 /// Four rays are worth a packet when they leave within kPacketSpread of each other in nearly
@@ -563,9 +563,8 @@ void Scene::cast_with(const T* origins, const T* directions, size_t n, double t_
 #if defined(__SSE2__)
         for (; i + 4 <= e; i += 4) {
             Ray rays[4];
-            double scale[4] = {1.0, 1.0, 1.0, 1.0};
             bool valid[4];
-            for (int l = 0; l < 4; ++l) valid[l] = load_ray(origins, directions, i + l, anchor, t_min, t_max, rays[l], scale[l]);
+            for (int l = 0; l < 4; ++l) valid[l] = load_ray(origins, directions, i + l, anchor, t_min, t_max, rays[l]);
             Hit hits[4] = {};
             bool found[4] = {false, false, false, false};
             if (K == Kernel::Record && valid[0] && valid[1] && valid[2] && valid[3] && coherent(rays)) {
@@ -578,9 +577,8 @@ void Scene::cast_with(const T* origins, const T* directions, size_t n, double t_
 #endif
         for (; i < e; ++i) {
             Ray ray;
-            double scale = 1.0;
             Hit hit{};
-            const bool found = load_ray(origins, directions, i, anchor, t_min, t_max, ray, scale) && trace<false, K>(ray, hit);
+            const bool found = load_ray(origins, directions, i, anchor, t_min, t_max, ray) && trace<false, K>(ray, hit);
             write_hit(i, found, hit, out);
         }
     });
@@ -593,9 +591,8 @@ void Scene::occluded_with(const T* origins, const T* directions, size_t n, doubl
     parallel_for(n, n < kSerialBelow ? 1 : threads, kCastChunk, [&](size_t b, size_t e) {
         for (size_t i = b; i < e; ++i) {
             Ray ray;
-            double scale = 1.0;
             Hit hit{};
-            out[i] = (load_ray(origins, directions, i, anchor, t_min, t_max, ray, scale) && trace<true, K>(ray, hit)) ? 1 : 0;
+            out[i] = (load_ray(origins, directions, i, anchor, t_min, t_max, ray) && trace<true, K>(ray, hit)) ? 1 : 0;
         }
     });
 }
