@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "bbox.h"
+#include "huge_pages.h"
 
 namespace sensorsim {
 
@@ -28,7 +29,7 @@ static_assert(sizeof(WideNode) == 32 * kWidth, "a wide BVH node is 32 bytes per 
 /// The built hierarchy. nodes[0] is the root; order[i] is the input index of the primitive
 /// placed at leaf position i (records are permuted into this order after the build).
 struct Bvh {
-    std::vector<WideNode> nodes;
+    PageVector<WideNode> nodes;
     std::vector<uint32_t> order;
     uint32_t leaves = 0;
     uint32_t max_depth = 0;  ///< of the binary build tree

@@ -261,7 +261,7 @@ private:
     }
 
     // Emits the wide node standing for the binary subtree at `slot`; returns its index.
-    uint32_t collapse(uint32_t slot, std::vector<WideNode>& out) const {
+    uint32_t collapse(uint32_t slot, PageVector<WideNode>& out) const {
         uint32_t kids[kWidth];
         int n = 0;
         const BuildNode& root = nodes_[slot];

@@ -4,6 +4,15 @@
 
 #include <limits>
 
+/// The hot loop's small helpers are forced inline: the traversal is instantiated for five
+/// kernels, and GCC's unit-growth limits otherwise leave the node test and the leaf test as
+/// calls, re-broadcasting the ray's lanes at every node.
+#if defined(__GNUC__)
+#define SENSORSIM_INLINE inline __attribute__((always_inline))
+#else
+#define SENSORSIM_INLINE inline
+#endif
+
 namespace sensorsim {
 
 /// Unit roundoff of float32 round-to-nearest: half a unit in the last place of 1, 2^-24.

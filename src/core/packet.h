@@ -25,7 +25,7 @@ struct Packet4 {
     bool neg[3];
 };
 
-inline Packet4 make_packet(const Ray r[4]) {
+SENSORSIM_INLINE Packet4 make_packet(const Ray r[4]) {
     Packet4 p;
     for (int a = 0; a < 3; ++a) {
         p.o[a] = _mm_setr_ps(r[0].o[a], r[1].o[a], r[2].o[a], r[3].o[a]);
@@ -39,7 +39,7 @@ inline Packet4 make_packet(const Ray r[4]) {
 }
 
 /// intersect_record for four rays against one record (see record_lanes.h).
-inline void intersect_record4(const TriRecord& r, const Packet4& p, __m128 t_far, __m128& t_out, __m128& lam_out,
+SENSORSIM_INLINE void intersect_record4(const TriRecord& r, const Packet4& p, __m128 t_far, __m128& t_out, __m128& lam_out,
                               __m128& mu_out, int& hit, int& ambiguous) {
     const int k = static_cast<int>(r.k_flags & 3u), u = kNext[k + 1], v = kNext[k + 2];
     const RecordLanes rl{_mm_set1_ps(r.n_u),  _mm_set1_ps(r.n_v),  _mm_set1_ps(r.n_d),

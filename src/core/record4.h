@@ -25,7 +25,7 @@ struct RayLanes {
     __m128 t_min;
 };
 
-inline RayLanes make_ray_lanes(const Ray& ray) {
+SENSORSIM_INLINE RayLanes make_ray_lanes(const Ray& ray) {
     RayLanes r;
     for (int a = 0; a < 3; ++a) {
         r.o[a] = _mm_set1_ps(ray.o[a]);
@@ -37,7 +37,7 @@ inline RayLanes make_ray_lanes(const Ray& ray) {
 }
 
 namespace detail {
-inline __m128 select3(__m128 m0, __m128 m1, __m128 m2, __m128 a0, __m128 a1, __m128 a2) {
+SENSORSIM_INLINE __m128 select3(__m128 m0, __m128 m1, __m128 m2, __m128 a0, __m128 a1, __m128 a2) {
     return _mm_or_ps(_mm_or_ps(_mm_and_ps(m0, a0), _mm_and_ps(m1, a1)), _mm_and_ps(m2, a2));
 }
 }  // namespace detail
@@ -45,7 +45,7 @@ inline __m128 select3(__m128 m0, __m128 m1, __m128 m2, __m128 a0, __m128 a1, __m
 /// Tests records r[0..3] (all four are read: the record array is padded) against one ray.
 /// Lanes >= count are never reported. Writes the certain-hit lanes to hit and the ambiguous
 /// lanes (for the watertight fallback) to ambiguous; t, lam, mu are valid in both.
-inline void intersect_records4(const TriRecord* r, int count, const RayLanes& ray, __m128 t_far, __m128& t_out,
+SENSORSIM_INLINE void intersect_records4(const TriRecord* r, int count, const RayLanes& ray, __m128 t_far, __m128& t_out,
                                __m128& lam_out, __m128& mu_out, int& hit, int& ambiguous) {
     using detail::select3;
     const float* f = reinterpret_cast<const float*>(r);  // 12 floats a record, 16-byte aligned

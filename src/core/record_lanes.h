@@ -14,7 +14,7 @@
 
 namespace sensorsim {
 
-inline __m128 abs_ps(__m128 x) { return _mm_andnot_ps(_mm_set1_ps(-0.0f), x); }
+SENSORSIM_INLINE __m128 abs_ps(__m128 x) { return _mm_andnot_ps(_mm_set1_ps(-0.0f), x); }
 
 /// The nine record terms, one record per lane (or one record broadcast).
 struct RecordLanes {
@@ -29,7 +29,7 @@ struct FrameRayLanes {
 /// intersect_record in four lanes, restricted to the lanes in `lanes` (a bit mask). Writes the
 /// certain-hit lanes to hit and the ambiguous ones (for the watertight test) to ambiguous;
 /// t, lam, mu are valid in both.
-inline void intersect_lanes(const RecordLanes& r, const FrameRayLanes& y, __m128 t_far, int lanes, __m128& t_out,
+SENSORSIM_INLINE void intersect_lanes(const RecordLanes& r, const FrameRayLanes& y, __m128 t_far, int lanes, __m128& t_out,
                             __m128& lam_out, __m128& mu_out, int& hit, int& ambiguous) {
     const __m128 den = _mm_add_ps(_mm_add_ps(y.dk, _mm_mul_ps(r.n_u, y.du)), _mm_mul_ps(r.n_v, y.dv));
     const __m128 num = _mm_sub_ps(_mm_sub_ps(_mm_sub_ps(r.n_d, y.ok), _mm_mul_ps(r.n_u, y.ou)), _mm_mul_ps(r.n_v, y.ov));

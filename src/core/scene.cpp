@@ -43,7 +43,7 @@ struct NodeRay {
 };
 
 #if defined(__SSE2__)
-inline int slab_test(const WideNode& n, const NodeRay& r, float t_far, float t_enter[kWidth]) {
+SENSORSIM_INLINE int slab_test(const WideNode& n, const NodeRay& r, float t_far, float t_enter[kWidth]) {
     constexpr float kPad = 1.0f + 2.0f * gamma_f(3);
     const float* lo[3] = {n.lo_x, n.lo_y, n.lo_z};
     const float* hi[3] = {n.hi_x, n.hi_y, n.hi_z};
@@ -65,7 +65,7 @@ inline int slab_test(const WideNode& n, const NodeRay& r, float t_far, float t_e
     return mask;
 }
 #else
-inline int slab_test(const WideNode& n, const NodeRay& r, float t_far, float t_enter[kWidth]) {
+SENSORSIM_INLINE int slab_test(const WideNode& n, const NodeRay& r, float t_far, float t_enter[kWidth]) {
     constexpr float kPad = 1.0f + 2.0f * gamma_f(3);
     const float* lo[3] = {n.lo_x, n.lo_y, n.lo_z};
     const float* hi[3] = {n.hi_x, n.hi_y, n.hi_z};
@@ -94,7 +94,7 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 }
 /// Starts loading an entered child (an inner node's two cache lines, or a leaf's records), so
 /// that the cache misses of siblings overlap instead of queueing one after the other.
-inline void prefetch(const WideNode* nodes, const TriRecord* recs, uint32_t child, uint32_t count) {
+SENSORSIM_INLINE void prefetch(const WideNode* nodes, const TriRecord* recs, uint32_t child, uint32_t count) {
 #if defined(__SSE2__)
     const char* p = count == 0 ? reinterpret_cast<const char*>(nodes + child) : reinterpret_cast<const char*>(recs + child);
     const size_t bytes = count == 0 ? sizeof(WideNode) : count * sizeof(TriRecord);

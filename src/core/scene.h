@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "bvh.h"
+#include "huge_pages.h"
 #include "kernel.h"
 #include "record4.h"
 #include "tri_record.h"
@@ -113,8 +114,8 @@ private:
     /// Writes ray i's results (or its miss values) into the requested outputs.
     void write_hit(size_t i, bool found, const Hit& hit, const HitOutputs& out) const;
 
-    std::vector<TriRecord> records_;  // leaf order
-    std::vector<WideNode> nodes_;
+    PageVector<TriRecord> records_;  // leaf order
+    PageVector<WideNode> nodes_;
     std::vector<Vec3f> vertices_;     // local float frame, for the watertight fallback
     std::vector<int32_t> faces_;      // (nf, 3) as given, for the watertight fallback
     SceneStats stats_;

@@ -1,0 +1,58 @@
+// huge_pages.h — an allocator for the scene's two big read-mostly arrays (records and nodes).
+//
+// Rays that are not coherent touch the records and nodes of a large scene all over: on the
+// 2M-triangle terrain that is 150 MB, about 37,000 pages of 4 KiB, far more than a CPU's TLB
+// holds, so nearly every node visited costs a page walk besides its cache miss. Linux backs a
+// region with 2 MiB pages when asked (madvise MADV_HUGEPAGE; "madvise" is the usual setting of
+// /sys/kernel/mm/transparent_hugepage/enabled). Arrays of at least kHugeFrom bytes are
+// therefore allocated 2 MiB-aligned, rounded up to whole 2 MiB pages, and advised. Elsewhere,
+// or when the kernel declines, this is a plain aligned allocation: nothing but speed depends
+// on it.
+#pragma once
+
+#include <cstddef>
+#include <cstdlib>
+#include <new>
+#include <vector>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
+namespace sensorsim {
+
+constexpr size_t kHugePage = size_t(2) << 20;
+constexpr size_t kHugeFrom = size_t(4) << 20;  // smaller arrays fit the TLB's reach anyway
+
+template <typename T>
+struct HugePageAllocator {
+    using value_type = T;
+    HugePageAllocator() = default;
+    template <typename U>
+    HugePageAllocator(const HugePageAllocator<U>&) {}
+
+    T* allocate(size_t n) {
+        const size_t bytes = n * sizeof(T);
+        const bool huge = bytes >= kHugeFrom;
+        const size_t align = huge ? kHugePage : (alignof(T) > 64 ? alignof(T) : 64);
+        const size_t rounded = (bytes + align - 1) / align * align;
+        void* p = std::aligned_alloc(align, rounded == 0 ? align : rounded);
+        if (p == nullptr) throw std::bad_alloc();
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+        if (huge) madvise(p, rounded, MADV_HUGEPAGE);  // advice only: a refusal changes nothing
+#endif
+        return static_cast<T*>(p);
+    }
+    void deallocate(T* p, size_t) { std::free(p); }
+
+    template <typename U>
+    bool operator==(const HugePageAllocator<U>&) const { return true; }
+    template <typename U>
+    bool operator!=(const HugePageAllocator<U>&) const { return false; }
+};
+
+/// A vector whose storage may be backed by huge pages (see above).
+template <typename T>
+using PageVector = std::vector<T, HugePageAllocator<T>>;
+
+}  // namespace sensorsim
