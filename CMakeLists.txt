@@ -14,7 +14,13 @@ execute_process(
 find_package(nanobind CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 
-nanobind_add_module(_core NB_STATIC NOSTRIP
+# A nanobind domain of its own lets two builds of the module load into one process, so that
+# they can be timed side by side (development only; empty by default).
+set(SENSORSIM_NB_DOMAIN "" CACHE STRING "nanobind domain of the _core module (A/B timing of two builds)")
+if(SENSORSIM_NB_DOMAIN)
+  set(_domain NB_DOMAIN ${SENSORSIM_NB_DOMAIN})
+endif()
+nanobind_add_module(_core NB_STATIC NOSTRIP ${_domain}
   src/bindings/core_module.cpp
   src/core/scene.cpp
   src/core/bvh_build.cpp)
