@@ -533,6 +533,42 @@ def test_packets_of_coherent_rays_give_the_same_bits_as_single_rays():
         assert np.array_equal(a.view(np.uint8), b.view(np.uint8)), name
 
 
+def _available_simd():
+    from sensorsim.geometry.scene import SIMD, _core
+
+    return [name for name, i in SIMD.items() if _core().isa_available(i)]
+
+
+@pytest.mark.parametrize("kernel", ["record", "moller-trumbore", "watertight"])
+def test_every_instruction_set_gives_the_same_bits(spot_case, kernel):
+    # One build carries the traversal compiled for each instruction set the CPU may have; the
+    # contract is the same bits from each, packets and single rays, closest hit and any hit.
+    from sensorsim.bench.rays import lidar_sweep
+
+    vertices, faces, o, d, _ = spot_case
+    lo, hi = vertices.min(0), vertices.max(0)
+    sweep_o, sweep_d = lidar_sweep(0.5 * (lo + hi), channels=32, columns=256)  # packets
+    names = _available_simd()
+    assert "sse2" in names
+    scenes = {name: Scene(vertices, faces, kernel=kernel, simd=name) for name in names}
+    base = scenes["sse2"]
+    assert base.stats["simd"] == "sse2"
+    for name, scene in scenes.items():
+        assert scene.stats["simd"] == name
+        for rays_o, rays_d in ((o, d), (sweep_o, sweep_d)):
+            assert_bit_identical(scene.cast_rays(rays_o, rays_d), base.cast_rays(rays_o, rays_d), f"{name}: ")
+            np.testing.assert_array_equal(scene.test_occlusions(rays_o, rays_d), base.test_occlusions(rays_o, rays_d))
+
+
+def test_auto_takes_the_best_instruction_set_and_unknown_ones_are_refused(spot_case):
+    from sensorsim.errors import InvalidInputError
+
+    vertices, faces, *_ = spot_case
+    assert Scene(vertices, faces).stats["simd"] == _available_simd()[-1]
+    with pytest.raises(InvalidInputError, match="simd.*'neon'"):
+        Scene(vertices, faces, simd="neon")
+
+
 def _tessellated_cube(cells: int):
     """Closed cube [-1, 1]^3, each face a cells x cells grid of two triangles a cell (shared vertices)."""
     import trimesh

@@ -55,6 +55,24 @@ def choose_kernel(kernel: Any) -> tuple[str, str]:
     return kernel, "chosen by the caller"
 
 
+#: The instruction sets the native traversal is compiled for (src/core/trace.h). Every one returns
+#: the same bits; "auto" takes the fastest the CPU has.
+SIMD = {"sse2": 0, "avx2": 1}
+
+
+def choose_simd(simd: Any) -> int:
+    """The native instruction-set id for ``simd`` ("auto", "sse2" or "avx2"); one the CPU lacks
+    is refused rather than silently replaced."""
+    if simd is None or simd == "auto":
+        return 1 if _core().isa_available(1) else 0
+    if not isinstance(simd, str) or simd not in SIMD:
+        raise InvalidInputError("simd", f"unknown instruction set {simd!r}; known: auto, {', '.join(SIMD)}")
+    if not _core().isa_available(SIMD[simd]):
+        available = ", ".join(name for name, i in SIMD.items() if _core().isa_available(i))
+        raise InvalidInputError("simd", f"{simd!r} is not available on this CPU; available: {available}")
+    return SIMD[simd]
+
+
 #: More threads than this is a mistake, not a machine (each is a real OS thread per call).
 MAX_THREADS = 1024
 
@@ -85,11 +103,15 @@ class Scene:
     the origin keeps its precision.
     """
 
-    def __init__(self, vertices: Any, faces: Any, *, threads: int | None = None, kernel: str = "auto"):
-        self._build([validation.mesh_arrays(vertices, faces)], threads, kernel)
+    def __init__(
+        self, vertices: Any, faces: Any, *, threads: int | None = None, kernel: str = "auto", simd: str = "auto"
+    ):
+        self._build([validation.mesh_arrays(vertices, faces)], threads, kernel, simd)
 
     @classmethod
-    def from_meshes(cls, meshes: Iterable[Any], *, threads: int | None = None, kernel: str = "auto") -> "Scene":
+    def from_meshes(
+        cls, meshes: Iterable[Any], *, threads: int | None = None, kernel: str = "auto", simd: str = "auto"
+    ) -> "Scene":
         """One geometry per mesh, ids in the order given.
 
         meshes : iterable of ``(vertices, faces)`` pairs or objects with ``vertices`` and
@@ -111,23 +133,28 @@ class Scene:
             except InvalidInputError as error:
                 raise InvalidInputError(f"meshes[{index}].{error.field}", error.message) from None
         scene = cls.__new__(cls)
-        scene._build(arrays, threads, kernel)
+        scene._build(arrays, threads, kernel, simd)
         return scene
 
     @classmethod
-    def from_file(cls, path: Any, *, threads: int | None = None, kernel: str = "auto") -> "Scene":
+    def from_file(
+        cls, path: Any, *, threads: int | None = None, kernel: str = "auto", simd: str = "auto"
+    ) -> "Scene":
         """Load any mesh or scene file trimesh reads; each mesh in it becomes one geometry id."""
         from sensorsim.geometry.loading import load_meshes
 
         meshes = load_meshes(path)
-        scene = cls.from_meshes([(m.vertices, m.faces) for m in meshes], threads=threads, kernel=kernel)
+        scene = cls.from_meshes([(m.vertices, m.faces) for m in meshes], threads=threads, kernel=kernel, simd=simd)
         scene.geometry_names = [m.name for m in meshes]
         return scene
 
-    def _build(self, arrays: Sequence[tuple[np.ndarray, np.ndarray]], threads: Any, kernel: Any) -> None:
+    def _build(
+        self, arrays: Sequence[tuple[np.ndarray, np.ndarray]], threads: Any, kernel: Any, simd: Any = "auto"
+    ) -> None:
         core = _core()
         nthreads = _threads(threads)
         kernel_name, kernel_reason = choose_kernel(kernel)
+        isa = choose_simd(simd)
         offsets = np.zeros(len(arrays) + 1, dtype=np.int64)
         vertex_offset = 0
         faces_all = []
@@ -147,7 +174,7 @@ class Scene:
         )
         geometry_of_face = np.repeat(np.arange(len(arrays), dtype=np.int32), np.diff(offsets))
         start = time.perf_counter()
-        self._native = core.Scene(vertices, faces, geometry_of_face, nthreads, KERNELS[kernel_name])
+        self._native = core.Scene(vertices, faces, geometry_of_face, nthreads, KERNELS[kernel_name], isa)
         build_seconds = time.perf_counter() - start
         self._face_offsets = offsets[:-1].astype(np.int32)
         self.geometry_count = len(arrays)

@@ -45,18 +45,22 @@ static void occluded(const Scene& s, Rays o, Rays d, double t_min, double t_max,
 
 NB_MODULE(_core, m) {
     m.doc() = "sensorsim native ray caster (private; use sensorsim.Scene)";
+    m.def("isa_available", [](int isa) {
+        return (isa == 0 || isa == 1) && sensorsim::isa_available(static_cast<sensorsim::Isa>(isa));
+    });
     nb::class_<Scene>(m, "Scene")
         .def(
             "__init__",
             [](Scene* self, nb::ndarray<const double, nb::shape<-1, 3>, nb::c_contig, nb::device::cpu> vertices,
                nb::ndarray<const int32_t, nb::shape<-1, 3>, nb::c_contig, nb::device::cpu> faces,
                nb::ndarray<const int32_t, nb::shape<-1>, nb::c_contig, nb::device::cpu> geometry, int threads,
-               int kernel) {
+               int kernel, int isa) {
                 nb::gil_scoped_release release;
                 new (self) Scene(vertices.data(), vertices.shape(0), faces.data(), faces.shape(0), geometry.data(),
-                                 threads, static_cast<sensorsim::Kernel>(kernel));
+                                 threads, static_cast<sensorsim::Kernel>(kernel), static_cast<sensorsim::Isa>(isa));
             },
-            nb::arg("vertices"), nb::arg("faces"), nb::arg("geometry"), nb::arg("threads"), nb::arg("kernel"))
+            nb::arg("vertices"), nb::arg("faces"), nb::arg("geometry"), nb::arg("threads"), nb::arg("kernel"),
+            nb::arg("isa"))
         .def("cast", &cast<Rays32>, nb::arg("origins"), nb::arg("directions"), nb::arg("t_min"), nb::arg("t_max"),
              nb::arg("t").none(), nb::arg("prim").none(), nb::arg("geom").none(), nb::arg("uv").none(),
              nb::arg("normal").none(), nb::arg("threads"))
@@ -86,6 +90,7 @@ NB_MODULE(_core, m) {
             d["seconds_bvh"] = st.seconds_bvh;
             d["seconds_permute"] = st.seconds_permute;
             d["kernel_id"] = static_cast<int>(s.kernel());
+            d["simd"] = sensorsim::isa_name(s.isa());
             return d;
         });
 }

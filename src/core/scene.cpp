@@ -12,12 +12,7 @@
 #include <malloc.h>
 #endif
 
-#include "float_error.h"
 #include "parallel_for.h"
-#include "ray.h"
-#include "packet.h"
-#include "record4.h"
-#include "watertight.h"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -27,88 +22,16 @@ namespace sensorsim {
 namespace {
 
 constexpr size_t kBuildChunk = 4096;
-constexpr size_t kCastChunk = 256;       // consecutive rays stay together: scan order is coherent
-constexpr size_t kSerialBelow = 2048;    // fewer rays than this: not worth starting threads
-constexpr int kStackSize = 256;          // > (kWidth - 1) pending children x the tree's depth bound (bvh.h)
 
-/// Robust slab test of the child boxes of a wide node (T. Ize, "Robust BVH Ray
-/// Traversal", JCGT 2(2), 2013): near and far planes chosen by the sign of the direction; a NaN
-/// from 0 * inf (a ray lying in a slab plane) drops out of the max/min instead of poisoning it
-/// (max(a, b) = a > b ? a : b keeps b when a is NaN, exactly as SSE's maxps does); the far
-/// distance is padded by 1 + 2 gamma(3) so rounding never culls a box the ray touches.
-/// Writes each child's entry distance; returns a bit mask of the children entered.
-struct NodeRay {
-    bool neg[3];
-    float o[3], inv[3], t_min;
-};
-
-#if defined(__SSE2__)
-SENSORSIM_INLINE int slab_test(const WideNode& n, const NodeRay& r, float t_far, float t_enter[kWidth]) {
-    constexpr float kPad = 1.0f + 2.0f * gamma_f(3);
-    const float* lo[3] = {n.lo_x, n.lo_y, n.lo_z};
-    const float* hi[3] = {n.hi_x, n.hi_y, n.hi_z};
-    int mask = 0;
-    for (int g = 0; g < kWidth; g += 4) {
-        __m128 tn = _mm_set1_ps(r.t_min);
-        __m128 tf = _mm_set1_ps(std::numeric_limits<float>::infinity());
-        for (int a = 0; a < 3; ++a) {
-            const __m128 near_plane = _mm_load_ps((r.neg[a] ? hi[a] : lo[a]) + g);
-            const __m128 far_plane = _mm_load_ps((r.neg[a] ? lo[a] : hi[a]) + g);
-            const __m128 o = _mm_set1_ps(r.o[a]), inv = _mm_set1_ps(r.inv[a]);
-            tn = _mm_max_ps(_mm_mul_ps(_mm_sub_ps(near_plane, o), inv), tn);
-            tf = _mm_min_ps(_mm_mul_ps(_mm_sub_ps(far_plane, o), inv), tf);
-        }
-        tf = _mm_min_ps(_mm_mul_ps(tf, _mm_set1_ps(kPad)), _mm_set1_ps(t_far));
-        _mm_storeu_ps(t_enter + g, tn);
-        mask |= _mm_movemask_ps(_mm_cmple_ps(tn, tf)) << g;
-    }
-    return mask;
-}
-#else
-SENSORSIM_INLINE int slab_test(const WideNode& n, const NodeRay& r, float t_far, float t_enter[kWidth]) {
-    constexpr float kPad = 1.0f + 2.0f * gamma_f(3);
-    const float* lo[3] = {n.lo_x, n.lo_y, n.lo_z};
-    const float* hi[3] = {n.hi_x, n.hi_y, n.hi_z};
-    int mask = 0;
-    for (int j = 0; j < kWidth; ++j) {
-        float tn = r.t_min, tf = std::numeric_limits<float>::infinity();
-        for (int a = 0; a < 3; ++a) {
-            const float t0 = ((r.neg[a] ? hi[a] : lo[a])[j] - r.o[a]) * r.inv[a];
-            const float t1 = ((r.neg[a] ? lo[a] : hi[a])[j] - r.o[a]) * r.inv[a];
-            tn = t0 > tn ? t0 : tn;  // NaN compares false: dropped
-            tf = t1 < tf ? t1 : tf;
-        }
-        tf = std::min(tf * kPad, t_far);
-        t_enter[j] = tn;
-        if (tn <= tf) mask |= 1 << j;
-    }
-    return mask;
-}
-#endif
-
-}  // namespace
-
-namespace {
 double seconds_since(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-/// Starts loading an entered child (an inner node's two cache lines, or a leaf's records), so
-/// that the cache misses of siblings overlap instead of queueing one after the other.
-SENSORSIM_INLINE void prefetch(const WideNode* nodes, const TriRecord* recs, uint32_t child, uint32_t count) {
-#if defined(__SSE2__)
-    const char* p = count == 0 ? reinterpret_cast<const char*>(nodes + child) : reinterpret_cast<const char*>(recs + child);
-    const size_t bytes = count == 0 ? sizeof(WideNode) : count * sizeof(TriRecord);
-    for (size_t off = 0; off < bytes; off += 64) _mm_prefetch(p + off, _MM_HINT_T0);
-#else
-    (void)nodes, (void)recs, (void)child, (void)count;
-#endif
 }
 
 }  // namespace
 
 Scene::Scene(const double* vertices, size_t nv, const int32_t* faces, size_t nf, const int32_t* geometry, int threads,
-             Kernel kernel)
-    : kernel_(kernel) {
+             Kernel kernel, Isa isa)
+    : kernel_(kernel), isa_(isa_available(isa) ? isa : best_isa()) {
     auto clock = std::chrono::steady_clock::now();
     stats_.triangles_in = nf;
     // Anchor: centre of the finite vertices' bounds, in double.
@@ -201,334 +124,6 @@ Scene::Scene(const double* vertices, size_t nv, const int32_t* faces, size_t nf,
     stats_.bytes_fallback = vertices_.size() * sizeof(Vec3f) + faces_.size() * sizeof(int32_t);
 }
 
-template <Kernel K>
-Verdict Scene::test_triangle(const TriRecord& r, const Ray& ray, RayShear& shear, bool& shear_ready, float t_far,
-                             float& t, float& lam, float& mu) const {
-    if constexpr (K == Kernel::RecordUnguarded || K == Kernel::RecordAbsolute) {
-        return intersect_record_unguarded(r, ray, t_far, t, lam, mu);
-    } else {
-        const int32_t* f = faces_.data() + 3 * static_cast<size_t>(r.prim);
-        if constexpr (K == Kernel::Record) {
-            const Verdict v = intersect_record(r, ray, t_far, t, lam, mu);
-            if (v != Verdict::Ambiguous) return v;
-            if (!shear_ready) {
-                shear = make_shear(ray);
-                shear_ready = true;
-            }
-            return decide_ambiguous(vertices_[f[0]], vertices_[f[1]], vertices_[f[2]], ray, shear, lam, mu);
-        } else if constexpr (K == Kernel::MollerTrumbore) {
-            return intersect_moller_trumbore(vertices_[f[0]], vertices_[f[1]], vertices_[f[2]], ray, t_far, t, lam, mu);
-        } else {
-            if (!shear_ready) {
-                shear = make_shear(ray);
-                shear_ready = true;
-            }
-            return intersect_watertight(vertices_[f[0]], vertices_[f[1]], vertices_[f[2]], ray, shear, t_far, t, lam, mu);
-        }
-    }
-}
-
-template <bool AnyHit, Kernel K>
-bool Scene::trace(const Ray& ray, Hit& hit) const {
-    if (nodes_.empty()) return false;
-    const WideNode* nodes = nodes_.data();
-    const TriRecord* recs = records_.data();
-    NodeRay nr;
-    for (int a = 0; a < 3; ++a) {
-        nr.neg[a] = ray.inv[a] < 0.0f;
-        nr.o[a] = ray.o[a];
-        nr.inv[a] = ray.inv[a];
-    }
-    nr.t_min = ray.t_min;
-
-    Search search;
-    search.best = ray.t_max;
-    const float& best = search.best;
-#if defined(__SSE2__)
-    const RayLanes lanes = make_ray_lanes(ray);
-#else
-    const RayLanes lanes{};
-#endif
-
-    // The stack holds children not yet visited: an inner node (count 0) or a leaf, packed as
-    // child | count << 32, with its entry distance beside it (two plain arrays: no struct
-    // copies, so stores forward to the loads that follow). The nearest entered child is taken
-    // at once, without a trip through the stack.
-    uint64_t stack_ref[kStackSize];
-    float stack_t[kStackSize];
-    int sp = 0;
-    uint64_t ref = 0;  // the root
-    for (;;) {
-        uint32_t child = static_cast<uint32_t>(ref), count = static_cast<uint32_t>(ref >> 32);
-        if (count == 0) {
-            const WideNode& n = nodes[child];
-            float t_enter[kWidth];
-            int mask = slab_test(n, nr, best, t_enter);
-            if (mask != 0) {
-                int j = __builtin_ctz(static_cast<unsigned>(mask));
-                mask &= mask - 1;
-                uint64_t near_ref = static_cast<uint64_t>(n.child[j]) | (static_cast<uint64_t>(n.count[j]) << 32);
-                float near_t = t_enter[j];
-                prefetch(nodes, recs, n.child[j], n.count[j]);
-                // Other entered children go on the stack, ordered far to near among themselves
-                // (insertion sort of at most kWidth - 1); whichever is nearest overall is kept.
-                const int base = sp;
-                while (mask) {
-                    j = __builtin_ctz(static_cast<unsigned>(mask));
-                    mask &= mask - 1;
-                    uint64_t r = static_cast<uint64_t>(n.child[j]) | (static_cast<uint64_t>(n.count[j]) << 32);
-                    float t = t_enter[j];
-                    prefetch(nodes, recs, n.child[j], n.count[j]);
-                    if (t < near_t) {
-                        std::swap(r, near_ref);
-                        std::swap(t, near_t);
-                    }
-                    int p = sp++;
-                    while (p > base && stack_t[p - 1] < t) {
-                        stack_ref[p] = stack_ref[p - 1];
-                        stack_t[p] = stack_t[p - 1];
-                        --p;
-                    }
-                    stack_ref[p] = r;
-                    stack_t[p] = t;
-                }
-                ref = near_ref;
-                continue;
-            }
-        } else {
-            if (test_leaf<AnyHit, K>(child, count, ray, lanes, search)) {  // any hit: done
-                hit = search.hit;
-                return true;
-            }
-        }
-        // Pop the next child still in reach (inclusive: a tie at `best` may still win on id).
-        for (;;) {
-            if (sp == 0) {
-                hit = search.hit;
-                return search.found;
-            }
-            --sp;
-            if (stack_t[sp] <= best) break;
-        }
-        ref = stack_ref[sp];
-    }
-}
-
-template <bool AnyHit, Kernel K>
-bool Scene::test_leaf(uint32_t first, uint32_t count, const Ray& ray, const RayLanes& lanes, Search& s) const {
-    const TriRecord* recs = records_.data();
-    const uint32_t end = first + count;
-#if defined(__SSE2__)
-    if constexpr (K == Kernel::Record) {
-        // Four records at a time; lanes merged in record order (record4.h's contract).
-        for (uint32_t g = first; g < end; g += 4) {
-            const int n4 = static_cast<int>(std::min<uint32_t>(4, end - g));
-            __m128 t4, lam4, mu4;
-            int hits4, ambiguous4;
-            intersect_records4(recs + g, n4, lanes, _mm_set1_ps(s.best), t4, lam4, mu4, hits4, ambiguous4);
-            int todo = hits4 | ambiguous4;
-            if (todo == 0) continue;
-            alignas(16) float tl[4], ll[4], ml[4];
-            _mm_store_ps(tl, t4);
-            _mm_store_ps(ll, lam4);
-            _mm_store_ps(ml, mu4);
-            while (todo) {
-                const int j = __builtin_ctz(static_cast<unsigned>(todo));
-                todo &= todo - 1;
-                const TriRecord& r = recs[g + j];
-                float t = tl[j], lam = ll[j], mu = ml[j];
-                if (!(t <= s.best)) continue;  // what the scalar test checks against the current best
-                if (ambiguous4 & (1 << j)) {
-                    if (!s.shear_ready) {
-                        s.shear = make_shear(ray);
-                        s.shear_ready = true;
-                    }
-                    const int32_t* f = faces_.data() + 3 * static_cast<size_t>(r.prim);
-                    if (decide_ambiguous(vertices_[f[0]], vertices_[f[1]], vertices_[f[2]], ray, s.shear, lam, mu) !=
-                        Verdict::Hit)
-                        continue;
-                }
-                double t_user;
-                if ((t < s.best || r.prim < s.best_prim) && accept<K>(r, ray, t, t_user)) {
-                    s.best = t;
-                    s.best_prim = r.prim;
-                    s.hit = {t, g + j, lam, mu, t_user};
-                    s.found = true;
-                    if (AnyHit) return true;
-                }
-            }
-        }
-        return false;
-    }
-#endif
-    (void)lanes;
-    for (uint32_t i = first; i < end; ++i) {
-        const TriRecord& r = recs[i];
-        float t, lam, mu;
-        const Verdict v = test_triangle<K>(r, ray, s.shear, s.shear_ready, s.best, t, lam, mu);
-        double t_user;
-        if (v == Verdict::Hit && (t < s.best || r.prim < s.best_prim) && accept<K>(r, ray, t, t_user)) {
-            s.best = t;
-            s.best_prim = r.prim;
-            s.hit = {t, i, lam, mu, t_user};
-            s.found = true;
-            if (AnyHit) return true;
-        }
-    }
-    return false;
-}
-
-#if defined(__SSE2__)
-void Scene::trace4(const Ray rays[4], Hit hits[4], bool found[4]) const {
-    for (int l = 0; l < 4; ++l) found[l] = false;
-    if (nodes_.empty()) return;
-    const WideNode* nodes = nodes_.data();
-    const TriRecord* recs = records_.data();
-    const Packet4 p = make_packet(rays);
-
-    alignas(16) float best[4] = {rays[0].t_max, rays[1].t_max, rays[2].t_max, rays[3].t_max};
-    uint32_t best_prim[4] = {~0u, ~0u, ~0u, ~0u};
-    __m128 best4 = _mm_load_ps(best);
-    float best_max = std::max(std::max(best[0], best[1]), std::max(best[2], best[3]));
-    bool shear_ready[4] = {false, false, false, false};
-    RayShear shear[4];
-    constexpr float kPad = 1.0f + 2.0f * gamma_f(3);
-    const __m128 inf = _mm_set1_ps(std::numeric_limits<float>::infinity());
-
-    // Same stack discipline as trace(): entry distance = the nearest lane's entry.
-    uint64_t stack_ref[kStackSize];
-    float stack_t[kStackSize];
-    int sp = 0;
-    uint64_t ref = 0;
-    for (;;) {
-        const uint32_t child = static_cast<uint32_t>(ref), count = static_cast<uint32_t>(ref >> 32);
-        if (count == 0) {
-            const WideNode& n = nodes[child];
-            const float* lo[3] = {n.lo_x, n.lo_y, n.lo_z};
-            const float* hi[3] = {n.hi_x, n.hi_y, n.hi_z};
-            uint64_t entered_ref[kWidth];
-            float entered_t[kWidth];
-            int k = 0;
-            for (int j = 0; j < kWidth; ++j) {
-                __m128 tn = p.t_min, tf = inf;
-                for (int a = 0; a < 3; ++a) {
-                    const __m128 near_plane = _mm_set1_ps((p.neg[a] ? hi[a] : lo[a])[j]);
-                    const __m128 far_plane = _mm_set1_ps((p.neg[a] ? lo[a] : hi[a])[j]);
-                    tn = _mm_max_ps(_mm_mul_ps(_mm_sub_ps(near_plane, p.o[a]), p.inv[a]), tn);
-                    tf = _mm_min_ps(_mm_mul_ps(_mm_sub_ps(far_plane, p.o[a]), p.inv[a]), tf);
-                }
-                tf = _mm_min_ps(_mm_mul_ps(tf, _mm_set1_ps(kPad)), best4);
-                const __m128 in = _mm_cmple_ps(tn, tf);
-                if (_mm_movemask_ps(in) == 0) continue;
-                // the nearest entry among the lanes that enter
-                alignas(16) float tl[4];
-                _mm_store_ps(tl, _mm_or_ps(_mm_and_ps(in, tn), _mm_andnot_ps(in, inf)));
-                const float t_enter = std::min(std::min(tl[0], tl[1]), std::min(tl[2], tl[3]));
-                const uint64_t r = static_cast<uint64_t>(n.child[j]) | (static_cast<uint64_t>(n.count[j]) << 32);
-                prefetch(nodes, recs, n.child[j], n.count[j]);
-                int q = k++;
-                while (q > 0 && entered_t[q - 1] < t_enter) {  // far to near
-                    entered_ref[q] = entered_ref[q - 1];
-                    entered_t[q] = entered_t[q - 1];
-                    --q;
-                }
-                entered_ref[q] = r;
-                entered_t[q] = t_enter;
-            }
-            if (k > 0) {
-                for (int q = 0; q < k - 1; ++q) {
-                    stack_ref[sp] = entered_ref[q];
-                    stack_t[sp++] = entered_t[q];
-                }
-                ref = entered_ref[k - 1];
-                continue;
-            }
-        } else {
-            const uint32_t end = child + count;
-            for (uint32_t i = child; i < end; ++i) {
-                const TriRecord& r = recs[i];
-                __m128 t4, lam4, mu4;
-                int hit, ambiguous;
-                intersect_record4(r, p, best4, t4, lam4, mu4, hit, ambiguous);
-                if ((hit | ambiguous) == 0) continue;
-                alignas(16) float t[4], lam[4], mu[4];
-                _mm_store_ps(t, t4);
-                _mm_store_ps(lam, lam4);
-                _mm_store_ps(mu, mu4);
-                bool changed = false;
-                for (int l = 0; l < 4; ++l) {
-                    const int bit = 1 << l;
-                    if (!((hit | ambiguous) & bit)) continue;
-                    float tt = t[l], ll = lam[l], mm = mu[l];
-                    if (ambiguous & bit) {
-                        if (!shear_ready[l]) {
-                            shear[l] = make_shear(rays[l]);
-                            shear_ready[l] = true;
-                        }
-                        const int32_t* f = faces_.data() + 3 * static_cast<size_t>(r.prim);
-                        if (decide_ambiguous(vertices_[f[0]], vertices_[f[1]], vertices_[f[2]], rays[l], shear[l], ll,
-                                             mm) != Verdict::Hit)
-                            continue;
-                    }
-                    double t_user;
-                    if ((tt < best[l] || r.prim < best_prim[l]) && accept<Kernel::Record>(r, rays[l], tt, t_user)) {
-                        best[l] = tt;
-                        best_prim[l] = r.prim;
-                        hits[l] = {tt, i, ll, mm, t_user};
-                        found[l] = true;
-                        changed = true;
-                    }
-                }
-                if (changed) {
-                    best4 = _mm_load_ps(best);
-                    best_max = std::max(std::max(best[0], best[1]), std::max(best[2], best[3]));
-                }
-            }
-        }
-        for (;;) {
-            if (sp == 0) return;
-            --sp;
-            if (stack_t[sp] <= best_max) break;
-        }
-        ref = stack_ref[sp];
-    }
-}
-#endif
-
-namespace {
-
-/// Reads ray i of a caller's arrays into the local frame and prepares it (see make_ray).
-template <typename T>
-inline bool load_ray(const T* origins, const T* directions, size_t i, Vec3d anchor, double t_min, double t_max,
-                     Ray& ray) {
-    const double o[3] = {static_cast<double>(origins[3 * i]) - anchor.x,
-                         static_cast<double>(origins[3 * i + 1]) - anchor.y,
-                         static_cast<double>(origins[3 * i + 2]) - anchor.z};
-    const double d[3] = {static_cast<double>(directions[3 * i]), static_cast<double>(directions[3 * i + 1]),
-                         static_cast<double>(directions[3 * i + 2])};
-    return make_ray(o, d, t_min, t_max, ray);
-}
-
-/// Four rays are worth a packet when they leave within kPacketSpread of each other in nearly
-/// the same direction (a LiDAR sweep or a camera frame) and share direction signs (one set of
-/// near planes). Anything else is traced ray by ray: same results, no wasted lanes.
-constexpr float kPacketSpread = 0.5f;    // metres between origins
-constexpr float kPacketCosine = 0.999f;  // about 2.6 degrees between directions
-inline bool coherent(const Ray r[4]) {
-    for (int l = 1; l < 4; ++l) {
-        float dot = 0.0f;
-        for (int a = 0; a < 3; ++a) {
-            if ((r[l].inv[a] < 0.0f) != (r[0].inv[a] < 0.0f)) return false;
-            if (std::fabs(r[l].o[a] - r[0].o[a]) > kPacketSpread) return false;
-            dot += r[l].d[a] * r[0].d[a];
-        }
-        if (!(dot >= kPacketCosine)) return false;
-    }
-    return true;
-}
-
-}  // namespace
-
 void Scene::write_hit(size_t i, bool found, const Hit& hit, const HitOutputs& out) const {
     if (!found) {
         if (out.t) out.t[i] = std::numeric_limits<float>::infinity();
@@ -554,78 +149,43 @@ void Scene::write_hit(size_t i, bool found, const Hit& hit, const HitOutputs& ou
     }
 }
 
-template <Kernel K, typename T>
-void Scene::cast_with(const T* origins, const T* directions, size_t n, double t_min, double t_max, const HitOutputs& out,
-                 int threads) const {
-    const Vec3d anchor = stats_.anchor;
-    parallel_for(n, n < kSerialBelow ? 1 : threads, kCastChunk, [&](size_t b, size_t e) {
-        size_t i = b;
-#if defined(__SSE2__)
-        for (; i + 4 <= e; i += 4) {
-            Ray rays[4];
-            bool valid[4];
-            for (int l = 0; l < 4; ++l) valid[l] = load_ray(origins, directions, i + l, anchor, t_min, t_max, rays[l]);
-            Hit hits[4] = {};
-            bool found[4] = {false, false, false, false};
-            if (K == Kernel::Record && valid[0] && valid[1] && valid[2] && valid[3] && coherent(rays)) {
-                trace4(rays, hits, found);  // packets are written for the default kernel only
-            } else {
-                for (int l = 0; l < 4; ++l) found[l] = valid[l] && trace<false, K>(rays[l], hits[l]);
-            }
-            for (int l = 0; l < 4; ++l) write_hit(i + l, found[l], hits[l], out);
-        }
+bool isa_available(Isa isa) {
+    switch (isa) {
+        case Isa::Sse2: return true;  // the baseline: SSE2 on x86-64, scalar code elsewhere
+        case Isa::Avx2:
+#if defined(__x86_64__) || defined(__i386__)
+            __builtin_cpu_init();
+            return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("bmi") &&
+                   __builtin_cpu_supports("bmi2") && __builtin_cpu_supports("popcnt");
+#else
+            return false;
 #endif
-        for (; i < e; ++i) {
-            Ray ray;
-            Hit hit{};
-            const bool found = load_ray(origins, directions, i, anchor, t_min, t_max, ray) && trace<false, K>(ray, hit);
-            write_hit(i, found, hit, out);
-        }
-    });
+    }
+    return false;
 }
 
-template <Kernel K, typename T>
-void Scene::occluded_with(const T* origins, const T* directions, size_t n, double t_min, double t_max, uint8_t* out,
-                     int threads) const {
-    const Vec3d anchor = stats_.anchor;
-    parallel_for(n, n < kSerialBelow ? 1 : threads, kCastChunk, [&](size_t b, size_t e) {
-        for (size_t i = b; i < e; ++i) {
-            Ray ray;
-            Hit hit{};
-            out[i] = (load_ray(origins, directions, i, anchor, t_min, t_max, ray) && trace<true, K>(ray, hit)) ? 1 : 0;
-        }
-    });
+Isa best_isa() { return isa_available(Isa::Avx2) ? Isa::Avx2 : Isa::Sse2; }
+
+const char* isa_name(Isa isa) {
+    switch (isa) {
+        case Isa::Sse2: return "sse2";
+        case Isa::Avx2: return "avx2";
+    }
+    return "?";
 }
 
 template <typename T>
 void Scene::cast(const T* origins, const T* directions, size_t n, double t_min, double t_max, const HitOutputs& out,
                  int threads) const {
-    switch (kernel_) {
-        case Kernel::Record: return cast_with<Kernel::Record>(origins, directions, n, t_min, t_max, out, threads);
-        case Kernel::RecordUnguarded:
-            return cast_with<Kernel::RecordUnguarded>(origins, directions, n, t_min, t_max, out, threads);
-        case Kernel::RecordAbsolute:
-            return cast_with<Kernel::RecordAbsolute>(origins, directions, n, t_min, t_max, out, threads);
-        case Kernel::MollerTrumbore:
-            return cast_with<Kernel::MollerTrumbore>(origins, directions, n, t_min, t_max, out, threads);
-        case Kernel::Watertight: return cast_with<Kernel::Watertight>(origins, directions, n, t_min, t_max, out, threads);
-    }
+    if (isa_ == Isa::Avx2) cast_isa<simd::Avx2>(origins, directions, n, t_min, t_max, out, threads);
+    else cast_isa<simd::Sse2>(origins, directions, n, t_min, t_max, out, threads);
 }
 
 template <typename T>
 void Scene::occluded(const T* origins, const T* directions, size_t n, double t_min, double t_max, uint8_t* out,
                      int threads) const {
-    switch (kernel_) {
-        case Kernel::Record: return occluded_with<Kernel::Record>(origins, directions, n, t_min, t_max, out, threads);
-        case Kernel::RecordUnguarded:
-            return occluded_with<Kernel::RecordUnguarded>(origins, directions, n, t_min, t_max, out, threads);
-        case Kernel::RecordAbsolute:
-            return occluded_with<Kernel::RecordAbsolute>(origins, directions, n, t_min, t_max, out, threads);
-        case Kernel::MollerTrumbore:
-            return occluded_with<Kernel::MollerTrumbore>(origins, directions, n, t_min, t_max, out, threads);
-        case Kernel::Watertight:
-            return occluded_with<Kernel::Watertight>(origins, directions, n, t_min, t_max, out, threads);
-    }
+    if (isa_ == Isa::Avx2) occluded_isa<simd::Avx2>(origins, directions, n, t_min, t_max, out, threads);
+    else occluded_isa<simd::Sse2>(origins, directions, n, t_min, t_max, out, threads);
 }
 
 template void Scene::cast<float>(const float*, const float*, size_t, double, double, const HitOutputs&, int) const;

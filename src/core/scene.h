@@ -17,6 +17,20 @@
 
 namespace sensorsim {
 
+/// The instruction sets the traversal is compiled for (trace.h, one trace_<isa>.cpp each). One
+/// build carries them all; a scene uses the best the CPU has unless asked for another, and every
+/// one returns the same bits.
+enum class Isa : int { Sse2 = 0, Avx2 = 1 };
+bool isa_available(Isa isa);  ///< Sse2 always (the portable baseline); Avx2 when the CPU has AVX2, BMI1/2
+Isa best_isa();
+const char* isa_name(Isa isa);
+
+/// Tag types that instantiate the traversal once per instruction set.
+namespace simd {
+struct Sse2;
+struct Avx2;
+}  // namespace simd
+
 /// What the build kept and left out, and what the scene costs.
 struct SceneStats {
     size_t triangles_in = 0;
@@ -45,8 +59,9 @@ public:
     /// caller); geometry (nf) int32 geometry id of each face. The anchor is the centre of the
     /// bounds of the finite vertices, in double; everything is stored relative to it in float.
     /// kernel: the ray/triangle test (kernel.h); RecordAbsolute puts the anchor at the origin.
+    /// isa: the instruction set to trace with; one the CPU lacks falls back to best_isa().
     Scene(const double* vertices, size_t nv, const int32_t* faces, size_t nf, const int32_t* geometry, int threads,
-          Kernel kernel = Kernel::Record);
+          Kernel kernel = Kernel::Record, Isa isa = best_isa());
 
     /// Closest hit for n rays (origins, directions: (n, 3) of T in world coordinates) with
     /// t_min <= t <= t_max in units of |direction|. Deterministic at any thread count.
@@ -61,6 +76,7 @@ public:
 
     const SceneStats& stats() const { return stats_; }
     Kernel kernel() const { return kernel_; }
+    Isa isa() const { return isa_; }
 
 private:
     struct Hit {
@@ -69,14 +85,6 @@ private:
         float lam, mu;
         double t_user;    // the distance reported to the caller (report_distance)
     };
-
-    /// report_distance with the kernel's own distance: the record's plane for the record
-    /// kernels, the float t for the others.
-    template <Kernel K>
-    static bool accept(const TriRecord& r, const Ray& ray, float t, double& t_user) {
-        if constexpr (K == Kernel::MollerTrumbore || K == Kernel::Watertight) return report_distance(t, ray, t_user);
-        else return report_distance(r, ray, t_user);
-    }
 
     /// The state of one ray's closest-hit search.
     struct Search {
@@ -88,28 +96,38 @@ private:
         Hit hit{};
     };
 
-    template <bool AnyHit, Kernel K>
+    // The traversal (trace.h), instantiated once per instruction-set tag Simd.
+    template <typename Simd, bool AnyHit, Kernel K>
     bool trace(const Ray& ray, Hit& hit) const;
 
     /// Tests the records [first, first + count) of a leaf; true when AnyHit found one.
-    template <bool AnyHit, Kernel K>
+    template <typename Simd, bool AnyHit, Kernel K>
     bool test_leaf(uint32_t first, uint32_t count, const Ray& ray, const RayLanes& lanes, Search& s) const;
 
     /// One triangle of a leaf, with kernel K (may call the watertight fallback for Record).
-    template <Kernel K>
+    template <typename Simd, Kernel K>
     Verdict test_triangle(const TriRecord& r, const Ray& ray, RayShear& shear, bool& shear_ready, float t_far,
                           float& t, float& lam, float& mu) const;
 
-    template <Kernel K, typename T>
+    template <typename Simd, Kernel K, typename T>
     void cast_with(const T* origins, const T* directions, size_t n, double t_min, double t_max, const HitOutputs& out,
                    int threads) const;
-    template <Kernel K, typename T>
+    template <typename Simd, Kernel K, typename T>
     void occluded_with(const T* origins, const T* directions, size_t n, double t_min, double t_max, uint8_t* out,
                        int threads) const;
 
     /// Closest hits of four rays that share direction signs, traced as one packet (SSE2).
     /// found[l] says whether ray l hit; the results equal trace<false> ray by ray.
+    template <typename Simd>
     void trace4(const Ray rays[4], Hit hits[4], bool found[4]) const;
+
+    /// The kernel switch of one instruction set (defined in its trace_<isa>.cpp).
+    template <typename Simd, typename T>
+    void cast_isa(const T* origins, const T* directions, size_t n, double t_min, double t_max, const HitOutputs& out,
+                  int threads) const;
+    template <typename Simd, typename T>
+    void occluded_isa(const T* origins, const T* directions, size_t n, double t_min, double t_max, uint8_t* out,
+                      int threads) const;
 
     /// Writes ray i's results (or its miss values) into the requested outputs.
     void write_hit(size_t i, bool found, const Hit& hit, const HitOutputs& out) const;
@@ -120,6 +138,7 @@ private:
     std::vector<int32_t> faces_;      // (nf, 3) as given, for the watertight fallback
     SceneStats stats_;
     Kernel kernel_ = Kernel::Record;
+    Isa isa_ = Isa::Sse2;
 };
 
 }  // namespace sensorsim
