@@ -514,15 +514,21 @@ def test_triangles_degenerate_in_the_stored_float32_frame_are_left_out():
     assert (stats["triangles_kept"], stats["left_out_zero_area"]) == (0, 1)
 
 
-def test_packets_of_coherent_rays_give_the_same_bits_as_single_rays():
-    # A LiDAR sweep is traced in packets of four (neighbouring beams, one origin); the same
-    # rays shuffled are not coherent and go one by one. The contract is bit-identical results.
+@pytest.mark.parametrize("columns", [512, 2048], ids=["packets-of-4", "packets-of-8"])
+@pytest.mark.parametrize("simd", ["sse2", "avx2"])
+def test_packets_of_coherent_rays_give_the_same_bits_as_single_rays(simd, columns):
+    # A LiDAR sweep is traced in packets (neighbouring columns, one origin): of four when 4
+    # neighbours lie within 2.6 degrees (512 columns: 0.7 degrees apart), of eight in the AVX2
+    # variant when 8 do (2048 columns: 0.18 degrees apart). The same rays shuffled are not
+    # coherent and go one by one. The contract is bit-identical results.
     from sensorsim.bench.rays import lidar_sweep
     from sensorsim.scenes import street
 
+    if simd not in _available_simd():
+        pytest.skip(f"this CPU has no {simd}")
     mesh = street(triangles_target=20_000, seed=3)
-    scene = Scene(mesh.vertices, mesh.faces)
-    o, d = lidar_sweep(mesh.sensor_origin, channels=32, columns=512)
+    scene = Scene(mesh.vertices, mesh.faces, simd=simd)
+    o, d = lidar_sweep(mesh.sensor_origin, channels=32, columns=columns)
     together = scene.cast_rays(o, d)
     order = np.random.default_rng(0).permutation(len(o))
     alone = scene.cast_rays(o[order], d[order])
@@ -547,7 +553,7 @@ def test_every_instruction_set_gives_the_same_bits(spot_case, kernel):
 
     vertices, faces, o, d, _ = spot_case
     lo, hi = vertices.min(0), vertices.max(0)
-    sweep_o, sweep_d = lidar_sweep(0.5 * (lo + hi), channels=32, columns=256)  # packets
+    sweep_o, sweep_d = lidar_sweep(0.5 * (lo + hi), channels=16, columns=2048)  # packets of 4 and 8
     names = _available_simd()
     assert "sse2" in names
     scenes = {name: Scene(vertices, faces, kernel=kernel, simd=name) for name in names}
@@ -595,14 +601,20 @@ def _tessellated_cube(cells: int):
     return mesh
 
 
-@pytest.mark.parametrize("shuffle", [False, True], ids=["packets", "single-rays"])
-def test_no_leaks_through_vertices_and_edges_of_a_dense_grid(shuffle):
+@pytest.mark.parametrize("simd", ["sse2", "avx2"])
+@pytest.mark.parametrize(
+    "cells, shuffle", [(128, False), (256, False), (128, True)], ids=["packets-128", "packets-256", "single-rays"]
+)
+def test_no_leaks_through_vertices_and_edges_of_a_dense_grid(cells, shuffle, simd):
     # Rays from inside the cube aimed exactly at every grid vertex and every edge midpoint of
-    # one face, in scan order (neighbours 0.45 degrees apart: traced as packets) or shuffled
-    # (traced one by one). Every ray must hit.
-    mesh = _tessellated_cube(128)
-    scene = Scene(mesh.vertices, mesh.faces)
-    g = np.linspace(-1.0, 1.0, 257)  # vertices at even indices, edge midpoints at odd ones
+    # one face, in scan order (neighbours at most 0.45 degrees apart with 128 cells, 0.22 with
+    # 256: traced as packets, of four or, in the AVX2 variant, of eight where eight neighbours
+    # lie within 2.6 degrees) or shuffled (traced one by one). Every ray must hit.
+    if simd not in _available_simd():
+        pytest.skip(f"this CPU has no {simd}")
+    mesh = _tessellated_cube(cells)
+    scene = Scene(mesh.vertices, mesh.faces, simd=simd)
+    g = np.linspace(-1.0, 1.0, 2 * cells + 1)  # vertices at even indices, edge midpoints at odd ones
     y, z = np.meshgrid(g, g, indexing="ij")
     targets = np.column_stack([np.ones(y.size), y.ravel(), z.ravel()])
     origin = np.array([-0.1, 0.05, 0.02])

@@ -103,8 +103,8 @@ Scene::Scene(const double* vertices, size_t nv, const int32_t* faces, size_t nf,
         stats_.seconds_bvh = seconds_since(clock);
         clock = std::chrono::steady_clock::now();
         nodes_ = std::move(bvh.nodes);
-        // Three zero records of padding: a leaf's last group of four may read past its end.
-        records_.assign(kept.size() + 3, TriRecord{});
+        // Seven zero records of padding: a leaf's last group of eight may read past its end.
+        records_.assign(kept.size() + 7, TriRecord{});
         parallel_for(kept.size(), threads, kBuildChunk, [&](size_t b, size_t e) {
             for (size_t i = b; i < e; ++i) records_[i] = records[kept[bvh.order[i]]];
         });

@@ -10,7 +10,6 @@
 #include "bvh.h"
 #include "huge_pages.h"
 #include "kernel.h"
-#include "record4.h"
 #include "tri_record.h"
 #include "watertight.h"
 #include "vec.h"
@@ -101,8 +100,8 @@ private:
     bool trace(const Ray& ray, Hit& hit) const;
 
     /// Tests the records [first, first + count) of a leaf; true when AnyHit found one.
-    template <typename Simd, bool AnyHit, Kernel K>
-    bool test_leaf(uint32_t first, uint32_t count, const Ray& ray, const RayLanes& lanes, Search& s) const;
+    template <typename Simd, bool AnyHit, Kernel K, typename Lanes>
+    bool test_leaf(uint32_t first, uint32_t count, const Ray& ray, const Lanes& lanes, Search& s) const;
 
     /// One triangle of a leaf, with kernel K (may call the watertight fallback for Record).
     template <typename Simd, Kernel K>
@@ -116,10 +115,11 @@ private:
     void occluded_with(const T* origins, const T* directions, size_t n, double t_min, double t_max, uint8_t* out,
                        int threads) const;
 
-    /// Closest hits of four rays that share direction signs, traced as one packet (SSE2).
-    /// found[l] says whether ray l hit; the results equal trace<false> ray by ray.
-    template <typename Simd>
-    void trace4(const Ray rays[4], Hit hits[4], bool found[4]) const;
+    /// Closest hits of V::kLanes rays that share direction signs, traced as one packet in the
+    /// lanes of V (trace.h). found[l] says whether ray l hit; the results equal trace<false>
+    /// ray by ray.
+    template <typename Simd, typename V>
+    void trace_packet(const Ray* rays, Hit* hits, bool* found) const;
 
     /// The kernel switch of one instruction set (defined in its trace_<isa>.cpp).
     template <typename Simd, typename T>

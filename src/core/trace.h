@@ -21,10 +21,8 @@
 
 #include "float_error.h"
 #include "kernel.h"
-#include "packet.h"
 #include "parallel_for.h"
 #include "ray.h"
-#include "record4.h"
 #include "scene.h"
 #include "tri_record.h"
 #include "watertight.h"
@@ -32,12 +30,17 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
 
 #if !defined(SENSORSIM_TRACE_BEGIN) || !defined(SENSORSIM_TRACE_END)
 #error "trace.h is included by trace_<isa>.cpp, which defines SENSORSIM_TRACE_BEGIN and SENSORSIM_TRACE_END"
 #endif
 
 SENSORSIM_TRACE_BEGIN
+
+#include "lanes.h"
 
 namespace sensorsim {
 namespace {
@@ -133,13 +136,13 @@ inline bool load_ray(const T* origins, const T* directions, size_t i, Vec3d anch
     return make_ray(o, d, t_min, t_max, ray);
 }
 
-/// Four rays are worth a packet when they leave within kPacketSpread of each other in nearly
-/// the same direction (a LiDAR sweep or a camera frame) and share direction signs (one set of
-/// near planes). Anything else is traced ray by ray: same results, no wasted lanes.
+/// Rays are worth a packet when they leave within kPacketSpread of each other in nearly the same
+/// direction (a LiDAR sweep or a camera frame) and share direction signs (one set of near
+/// planes). Anything else is traced ray by ray: same results, no wasted lanes.
 constexpr float kPacketSpread = 0.5f;    // metres between origins
 constexpr float kPacketCosine = 0.999f;  // about 2.6 degrees between directions
-inline bool coherent(const Ray r[4]) {
-    for (int l = 1; l < 4; ++l) {
+inline bool coherent(const Ray* r, int n) {
+    for (int l = 1; l < n; ++l) {
         float dot = 0.0f;
         for (int a = 0; a < 3; ++a) {
             if ((r[l].inv[a] < 0.0f) != (r[0].inv[a] < 0.0f)) return false;
@@ -150,6 +153,23 @@ inline bool coherent(const Ray r[4]) {
     }
     return true;
 }
+
+#if defined(__SSE2__)
+/// The lane types of each variant: the leaf test's (one ray, several records) and the
+/// packets' (several rays, one record).
+template <typename Simd>
+struct LaneTypes {
+    using Leaf = F4;
+    using Packet = F4;
+};
+#if defined(SENSORSIM_TRACE_AVX2)
+template <>
+struct LaneTypes<simd::Avx2> {
+    using Leaf = F8;
+    using Packet = F8;
+};
+#endif
+#endif
 
 }  // namespace
 
@@ -197,9 +217,9 @@ bool Scene::trace(const Ray& ray, Hit& hit) const {
     search.best = ray.t_max;
     const float& best = search.best;
 #if defined(__SSE2__)
-    const RayLanes lanes = make_ray_lanes(ray);
+    const RayLanes<typename LaneTypes<Simd>::Leaf> lanes = make_ray_lanes<typename LaneTypes<Simd>::Leaf>(ray);
 #else
-    const RayLanes lanes{};
+    const int lanes = 0;  // the scalar build tests records one by one
 #endif
 
     // The stack holds children not yet visited: an inner node (count 0) or a leaf, packed as
@@ -266,31 +286,49 @@ bool Scene::trace(const Ray& ray, Hit& hit) const {
     }
 }
 
-template <typename Simd, bool AnyHit, Kernel K>
-bool Scene::test_leaf(uint32_t first, uint32_t count, const Ray& ray, const RayLanes& lanes, Search& s) const {
+template <typename Simd, bool AnyHit, Kernel K, typename Lanes>
+bool Scene::test_leaf(uint32_t first, uint32_t count, const Ray& ray, const Lanes& lanes, Search& s) const {
     const TriRecord* recs = records_.data();
     const uint32_t end = first + count;
 #if defined(__SSE2__)
     if constexpr (K == Kernel::Record) {
-        // Four records at a time; lanes merged in record order (record4.h's contract).
-        for (uint32_t g = first; g < end; g += 4) {
-            const int n4 = static_cast<int>(std::min<uint32_t>(4, end - g));
-            __m128 t4, lam4, mu4;
-            int hits4, ambiguous4;
-            intersect_records4(recs + g, n4, lanes, _mm_set1_ps(s.best), t4, lam4, mu4, hits4, ambiguous4);
-            int todo = hits4 | ambiguous4;
-            if (todo == 0) continue;
-            alignas(16) float tl[4], ll[4], ml[4];
-            _mm_store_ps(tl, t4);
-            _mm_store_ps(ll, lam4);
-            _mm_store_ps(ml, mu4);
+        // A group of records at a time (eight lanes in the AVX2 variant, four when no more than
+        // four are left); lanes merged in record order (lanes.h's contract).
+        constexpr uint32_t W = decltype(lanes.t_min)::kLanes;
+        for (uint32_t g = first; g < end; g += W) {
+            const uint32_t n = std::min<uint32_t>(W, end - g);
+            alignas(32) float tl[8], ll[8], ml[8];
+            int hits, ambiguous;
+            if constexpr (W == 4) {
+                F4 t, lam, mu;
+                intersect_records(recs + g, static_cast<int>(n), lanes, F4::splat(s.best), t, lam, mu, hits, ambiguous);
+                if ((hits | ambiguous) == 0) continue;
+                store(tl, t), store(ll, lam), store(ml, mu);
+            } else {
+#if defined(SENSORSIM_TRACE_AVX2)
+                if (n <= 4) {  // half the records read, the same bits
+                    F4 t, lam, mu;
+                    intersect_records(recs + g, static_cast<int>(n), lower_half(lanes), F4::splat(s.best), t, lam, mu,
+                                      hits, ambiguous);
+                    if ((hits | ambiguous) == 0) continue;
+                    store(tl, t), store(ll, lam), store(ml, mu);
+                } else {
+                    F8 t, lam, mu;
+                    intersect_records(recs + g, static_cast<int>(n), lanes, F8::splat(s.best), t, lam, mu, hits,
+                                      ambiguous);
+                    if ((hits | ambiguous) == 0) continue;
+                    store(tl, t), store(ll, lam), store(ml, mu);
+                }
+#endif
+            }
+            int todo = hits | ambiguous;
             while (todo) {
                 const int j = __builtin_ctz(static_cast<unsigned>(todo));
                 todo &= todo - 1;
                 const TriRecord& r = recs[g + j];
                 float t = tl[j], lam = ll[j], mu = ml[j];
                 if (!(t <= s.best)) continue;  // what the scalar test checks against the current best
-                if (ambiguous4 & (1 << j)) {
+                if (ambiguous & (1 << j)) {
                     if (!s.shear_ready) {
                         s.shear = make_shear(ray);
                         s.shear_ready = true;
@@ -331,22 +369,28 @@ bool Scene::test_leaf(uint32_t first, uint32_t count, const Ray& ray, const RayL
 }
 
 #if defined(__SSE2__)
-template <typename Simd>
-void Scene::trace4(const Ray rays[4], Hit hits[4], bool found[4]) const {
-    for (int l = 0; l < 4; ++l) found[l] = false;
+template <typename Simd, typename V>
+void Scene::trace_packet(const Ray* rays, Hit* hits, bool* found) const {
+    constexpr int W = V::kLanes;
+    for (int l = 0; l < W; ++l) found[l] = false;
     if (nodes_.empty()) return;
     const WideNode* nodes = nodes_.data();
     const TriRecord* recs = records_.data();
-    const Packet4 p = make_packet(rays);
+    const Packet<V> p = make_packet<V>(rays);
 
-    alignas(16) float best[4] = {rays[0].t_max, rays[1].t_max, rays[2].t_max, rays[3].t_max};
-    uint32_t best_prim[4] = {~0u, ~0u, ~0u, ~0u};
-    __m128 best4 = _mm_load_ps(best);
-    float best_max = std::max(std::max(best[0], best[1]), std::max(best[2], best[3]));
-    bool shear_ready[4] = {false, false, false, false};
-    RayShear shear[4];
+    alignas(32) float best[W];
+    uint32_t best_prim[W];
+    bool shear_ready[W];
+    RayShear shear[W];
+    for (int l = 0; l < W; ++l) {
+        best[l] = rays[l].t_max;
+        best_prim[l] = ~0u;
+        shear_ready[l] = false;
+    }
+    V best_v = V::load(best);
+    float best_max = *std::max_element(best, best + W);
     constexpr float kPad = 1.0f + 2.0f * gamma_f(3);
-    const __m128 inf = _mm_set1_ps(std::numeric_limits<float>::infinity());
+    const V inf = V::splat(std::numeric_limits<float>::infinity());
 
     // Same stack discipline as trace(): entry distance = the nearest lane's entry.
     uint64_t stack_ref[kStackSize];
@@ -363,20 +407,20 @@ void Scene::trace4(const Ray rays[4], Hit hits[4], bool found[4]) const {
             float entered_t[kWidth];
             int k = 0;
             for (int j = 0; j < kWidth; ++j) {
-                __m128 tn = p.t_min, tf = inf;
+                V tn = p.t_min, tf = inf;
                 for (int a = 0; a < 3; ++a) {
-                    const __m128 near_plane = _mm_set1_ps((p.neg[a] ? hi[a] : lo[a])[j]);
-                    const __m128 far_plane = _mm_set1_ps((p.neg[a] ? lo[a] : hi[a])[j]);
-                    tn = _mm_max_ps(_mm_mul_ps(_mm_sub_ps(near_plane, p.o[a]), p.inv[a]), tn);
-                    tf = _mm_min_ps(_mm_mul_ps(_mm_sub_ps(far_plane, p.o[a]), p.inv[a]), tf);
+                    const V near_plane = V::splat((p.neg[a] ? hi[a] : lo[a])[j]);
+                    const V far_plane = V::splat((p.neg[a] ? lo[a] : hi[a])[j]);
+                    tn = vmax((near_plane - p.o[a]) * p.inv[a], tn);
+                    tf = vmin((far_plane - p.o[a]) * p.inv[a], tf);
                 }
-                tf = _mm_min_ps(_mm_mul_ps(tf, _mm_set1_ps(kPad)), best4);
-                const __m128 in = _mm_cmple_ps(tn, tf);
-                if (_mm_movemask_ps(in) == 0) continue;
+                tf = vmin(tf * V::splat(kPad), best_v);
+                const V in = le(tn, tf);
+                if (movemask(in) == 0) continue;
                 // the nearest entry among the lanes that enter
-                alignas(16) float tl[4];
-                _mm_store_ps(tl, _mm_or_ps(_mm_and_ps(in, tn), _mm_andnot_ps(in, inf)));
-                const float t_enter = std::min(std::min(tl[0], tl[1]), std::min(tl[2], tl[3]));
+                alignas(32) float tl[W];
+                store(tl, (in & tn) | andnot(in, inf));
+                const float t_enter = *std::min_element(tl, tl + W);
                 const uint64_t r = static_cast<uint64_t>(n.child[j]) | (static_cast<uint64_t>(n.count[j]) << 32);
                 prefetch(nodes, recs, n.child[j], n.count[j]);
                 int q = k++;
@@ -400,20 +444,21 @@ void Scene::trace4(const Ray rays[4], Hit hits[4], bool found[4]) const {
             const uint32_t end = child + count;
             for (uint32_t i = child; i < end; ++i) {
                 const TriRecord& r = recs[i];
-                __m128 t4, lam4, mu4;
+                V t_v, lam_v, mu_v;
                 int hit, ambiguous;
-                intersect_record4(r, p, best4, t4, lam4, mu4, hit, ambiguous);
+                intersect_record_packet(r, p, best_v, t_v, lam_v, mu_v, hit, ambiguous);
                 if ((hit | ambiguous) == 0) continue;
-                alignas(16) float t[4], lam[4], mu[4];
-                _mm_store_ps(t, t4);
-                _mm_store_ps(lam, lam4);
-                _mm_store_ps(mu, mu4);
+                alignas(32) float t[W], lam[W], mu[W];
+                store(t, t_v);
+                store(lam, lam_v);
+                store(mu, mu_v);
                 bool changed = false;
-                for (int l = 0; l < 4; ++l) {
-                    const int bit = 1 << l;
-                    if (!((hit | ambiguous) & bit)) continue;
+                int todo = hit | ambiguous;
+                while (todo) {
+                    const int l = __builtin_ctz(static_cast<unsigned>(todo));
+                    todo &= todo - 1;
                     float tt = t[l], ll = lam[l], mm = mu[l];
-                    if (ambiguous & bit) {
+                    if (ambiguous & (1 << l)) {
                         if (!shear_ready[l]) {
                             shear[l] = make_shear(rays[l]);
                             shear_ready[l] = true;
@@ -433,8 +478,8 @@ void Scene::trace4(const Ray rays[4], Hit hits[4], bool found[4]) const {
                     }
                 }
                 if (changed) {
-                    best4 = _mm_load_ps(best);
-                    best_max = std::max(std::max(best[0], best[1]), std::max(best[2], best[3]));
+                    best_v = V::load(best);
+                    best_max = *std::max_element(best, best + W);
                 }
             }
         }
@@ -450,29 +495,46 @@ void Scene::trace4(const Ray rays[4], Hit hits[4], bool found[4]) const {
 
 template <typename Simd, Kernel K, typename T>
 void Scene::cast_with(const T* origins, const T* directions, size_t n, double t_min, double t_max, const HitOutputs& out,
-                 int threads) const {
+                      int threads) const {
     const Vec3d anchor = stats_.anchor;
     parallel_for(n, n < kSerialBelow ? 1 : threads, kCastChunk, [&](size_t b, size_t e) {
         size_t i = b;
 #if defined(__SSE2__)
-        for (; i + 4 <= e; i += 4) {
-            Ray rays[4];
-            bool valid[4];
-            for (int l = 0; l < 4; ++l) valid[l] = load_ray(origins, directions, i + l, anchor, t_min, t_max, rays[l]);
-            Hit hits[4] = {};
-            bool found[4] = {false, false, false, false};
-            if (K == Kernel::Record && valid[0] && valid[1] && valid[2] && valid[3] && coherent(rays)) {
-                trace4<Simd>(rays, hits, found);  // packets are written for the default kernel only
-            } else {
-                for (int l = 0; l < 4; ++l) found[l] = valid[l] && trace<Simd, false, K>(rays[l], hits[l]);
+        // Groups of as many rays as the variant's packet lanes; a group that is not coherent
+        // as a whole is tried as packets of four, and what is left goes ray by ray. Packets
+        // are written for the default kernel only.
+        using V = typename LaneTypes<Simd>::Packet;
+        constexpr int W = V::kLanes;
+        for (; i + W <= e; i += W) {
+            Ray rays[W];
+            bool valid[W];
+            bool all_valid = true;
+            for (int l = 0; l < W; ++l) {
+                valid[l] = load_ray(origins, directions, i + l, anchor, t_min, t_max, rays[l]);
+                all_valid = all_valid && valid[l];
             }
-            for (int l = 0; l < 4; ++l) write_hit(i + l, found[l], hits[l], out);
+            Hit hits[W] = {};
+            bool found[W] = {};
+            if (K == Kernel::Record && all_valid && coherent(rays, W)) {
+                trace_packet<Simd, V>(rays, hits, found);
+            } else {
+                for (int q = 0; q < W; q += 4) {
+                    const bool quad_valid = valid[q] && valid[q + 1] && valid[q + 2] && valid[q + 3];
+                    if (W > 4 && K == Kernel::Record && quad_valid && coherent(rays + q, 4)) {
+                        trace_packet<Simd, F4>(rays + q, hits + q, found + q);
+                    } else {
+                        for (int l = q; l < q + 4; ++l) found[l] = valid[l] && trace<Simd, false, K>(rays[l], hits[l]);
+                    }
+                }
+            }
+            for (int l = 0; l < W; ++l) write_hit(i + l, found[l], hits[l], out);
         }
 #endif
         for (; i < e; ++i) {
             Ray ray;
             Hit hit{};
-            const bool found = load_ray(origins, directions, i, anchor, t_min, t_max, ray) && trace<Simd, false, K>(ray, hit);
+            const bool found =
+                load_ray(origins, directions, i, anchor, t_min, t_max, ray) && trace<Simd, false, K>(ray, hit);
             write_hit(i, found, hit, out);
         }
     });

@@ -1,8 +1,9 @@
 // trace_avx2.cpp — the traversal compiled for AVX2 (with BMI1/2, LZCNT, POPCNT), used when the
-// CPU has them (isa_available in scene.cpp). The same source as trace_sse2.cpp: the SSE lane
-// code is encoded with VEX (three-operand forms, fewer register copies); the results are the
-// same bits. On CPUs other than x86 this file compiles to nothing and the dispatch never asks
-// for it.
+// CPU has them (isa_available in scene.cpp). The same source as trace_sse2.cpp, with eight-lane
+// AVX types (lanes.h) for the leaf test (one ray against up to eight records) and for packets
+// of eight coherent rays; everything else is the SSE code encoded with VEX. The results are
+// the same bits. On CPUs other than x86 this file compiles to nothing and the dispatch never
+// asks for it.
 #if defined(__x86_64__) || defined(__i386__)
 #if defined(__clang__)
 #define SENSORSIM_TRACE_BEGIN \
@@ -14,6 +15,7 @@
 #else
 #error "an AVX2 variant needs GCC or Clang target pragmas"
 #endif
+#define SENSORSIM_TRACE_AVX2 1  // lanes.h: the eight-lane types
 #include "trace.h"
 
 namespace sensorsim {
