@@ -13,17 +13,22 @@ namespace sensorsim {
 constexpr int kWidth = 4;  // 8 (two SSE halves) measured no faster on 2M triangles, with 16% more bytes
 
 /// A wide node, 128 bytes for 4 children (two cache lines), its children's boxes stored by
-/// axis so that SIMD slab tests cover them four at a time (see slab_test in scene.cpp).
-/// Child j: count[j] == 0 -> child[j] is the index of an inner node (or the slot is empty:
-/// an empty slot has lo = +inf, hi = -inf and can never be entered); count[j] > 0 -> a leaf,
-/// records [child[j], child[j] + count[j]) of the scene's leaf-ordered record array.
+/// axis so that SIMD slab tests cover them four at a time (see slab_test in trace.h).
+/// Child j is ref[j] = index | count << 32: count == 0 -> index is an inner node's (or the
+/// slot is empty: an empty slot has lo = +inf, hi = -inf and can never be entered); count > 0
+/// -> a leaf, records [index, index + count) of the scene's leaf-ordered record array. One
+/// 64-bit word is what the traversal stack holds, so a child is pushed without repacking.
 struct alignas(64) WideNode {
-    float lo_x[kWidth], hi_x[kWidth];  // 64 B
-    float lo_y[kWidth], hi_y[kWidth];  // 64 B
-    float lo_z[kWidth], hi_z[kWidth];  // 64 B
-    uint32_t child[kWidth];            // 32 B
-    uint32_t count[kWidth];            // 32 B
+    float lo_x[kWidth], hi_x[kWidth];  // 32 B
+    float lo_y[kWidth], hi_y[kWidth];  // 32 B
+    float lo_z[kWidth], hi_z[kWidth];  // 32 B
+    uint64_t ref[kWidth];              // 32 B
 };
+constexpr uint64_t make_ref(uint32_t index, uint32_t count) {
+    return static_cast<uint64_t>(index) | (static_cast<uint64_t>(count) << 32);
+}
+constexpr uint32_t ref_index(uint64_t ref) { return static_cast<uint32_t>(ref); }
+constexpr uint32_t ref_count(uint64_t ref) { return static_cast<uint32_t>(ref >> 32); }
 static_assert(sizeof(WideNode) == 32 * kWidth, "a wide BVH node is 32 bytes per child");
 
 /// The built hierarchy. nodes[0] is the root; order[i] is the input index of the primitive

@@ -298,8 +298,7 @@ private:
             w.hi_x[j] = k.hi.x;
             w.hi_y[j] = k.hi.y;
             w.hi_z[j] = k.hi.z;
-            w.child[j] = child;
-            w.count[j] = k.leaf ? k.count : 0;
+            w.ref[j] = make_ref(child, k.leaf ? k.count : 0);
         }
         return index;
     }
@@ -314,8 +313,7 @@ private:
             w.hi_x[j] = empty.hi.x;
             w.hi_y[j] = empty.hi.y;
             w.hi_z[j] = empty.hi.z;
-            w.child[j] = 0;
-            w.count[j] = 0;
+            w.ref[j] = 0;
         }
         return w;
     }

@@ -47,7 +47,11 @@ inline bool make_ray(const double o[3], const double d[3], double t_min, double 
         if (!std::isfinite(o[i]) || !std::isfinite(d[i])) return false;
     // Scale by the largest component first so that the squared norm can neither overflow
     // nor underflow (directions of 1e-200 or 1e200 are legal).
-    const double m = std::fmax(std::fabs(d[0]), std::fmax(std::fabs(d[1]), std::fabs(d[2])));
+    // (Comparisons, not std::fmax/fmin: those are library calls without fast-math, and every
+    // value here is finite or +inf, where the two agree.)
+    const double a0 = std::fabs(d[0]), a1 = std::fabs(d[1]), a2 = std::fabs(d[2]);
+    const double m01 = a0 > a1 ? a0 : a1;
+    const double m = m01 > a2 ? m01 : a2;
     if (!(m > 0.0)) return false;
     // (Reciprocals, then products: two divisions a ray instead of six; the unit vector is
     // rounded to float below, far coarser than the double rounding this changes.)
@@ -71,11 +75,12 @@ inline bool make_ray(const double o[3], const double d[3], double t_min, double 
     // reported distance is always a finite float32 (a hit beyond that is a miss).
     constexpr double kFar = std::numeric_limits<float>::max();
     constexpr double kWiden = 1.0 / 262144.0;  // 2^-18
-    const double t_hi = std::fmin(t_max, kFar);
+    const double t_hi = t_max < kFar ? t_max : kFar;  // a NaN t_max gives kFar, as fmin would
     const double lo = t_min * len * (1.0 - kWiden), hi = t_hi * len * (1.0 + kWiden);
     if (!(t_min <= t_hi)) return false;
     ray.t_min = float_down(lo);
-    ray.t_max = std::fmin(float_up(hi), std::numeric_limits<float>::max());
+    const float t_up = float_up(hi);
+    ray.t_max = t_up < std::numeric_limits<float>::max() ? t_up : std::numeric_limits<float>::max();
     for (int i = 0; i < 3; ++i) {
         ray.od[i] = o[i];
         ray.dd[i] = unit[i];

@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <utility>
@@ -55,32 +56,46 @@ constexpr int kStackSize = 256;          // > (kWidth - 1) pending children x th
 /// (max(a, b) = a > b ? a : b keeps b when a is NaN, exactly as SSE's maxps does); the far
 /// distance is padded by 1 + 2 gamma(3) so rounding never culls a box the ray touches.
 /// Writes each child's entry distance; returns a bit mask of the children entered.
+/// near_off / far_off: byte offsets in a WideNode of the four near and far planes of each axis
+/// (lo or hi by the sign of the direction), so that the test loads them without a select.
 struct NodeRay {
     bool neg[3];
     float o[3], inv[3], t_min;
+    uint32_t near_off[3], far_off[3];
 };
 
+inline NodeRay make_node_ray(const Ray& ray) {
+    NodeRay nr;
+    const uint32_t lo_off[3] = {offsetof(WideNode, lo_x), offsetof(WideNode, lo_y), offsetof(WideNode, lo_z)};
+    const uint32_t hi_off[3] = {offsetof(WideNode, hi_x), offsetof(WideNode, hi_y), offsetof(WideNode, hi_z)};
+    for (int a = 0; a < 3; ++a) {
+        nr.neg[a] = ray.inv[a] < 0.0f;
+        nr.o[a] = ray.o[a];
+        nr.inv[a] = ray.inv[a];
+        nr.near_off[a] = nr.neg[a] ? hi_off[a] : lo_off[a];
+        nr.far_off[a] = nr.neg[a] ? lo_off[a] : hi_off[a];
+    }
+    nr.t_min = ray.t_min;
+    return nr;
+}
+
 #if defined(__SSE2__)
+static_assert(kWidth == 4, "the SSE slab test covers four children");
 SENSORSIM_INLINE int slab_test(const WideNode& n, const NodeRay& r, float t_far, float t_enter[kWidth]) {
     constexpr float kPad = 1.0f + 2.0f * gamma_f(3);
-    const float* lo[3] = {n.lo_x, n.lo_y, n.lo_z};
-    const float* hi[3] = {n.hi_x, n.hi_y, n.hi_z};
-    int mask = 0;
-    for (int g = 0; g < kWidth; g += 4) {
-        __m128 tn = _mm_set1_ps(r.t_min);
-        __m128 tf = _mm_set1_ps(std::numeric_limits<float>::infinity());
-        for (int a = 0; a < 3; ++a) {
-            const __m128 near_plane = _mm_load_ps((r.neg[a] ? hi[a] : lo[a]) + g);
-            const __m128 far_plane = _mm_load_ps((r.neg[a] ? lo[a] : hi[a]) + g);
-            const __m128 o = _mm_set1_ps(r.o[a]), inv = _mm_set1_ps(r.inv[a]);
-            tn = _mm_max_ps(_mm_mul_ps(_mm_sub_ps(near_plane, o), inv), tn);
-            tf = _mm_min_ps(_mm_mul_ps(_mm_sub_ps(far_plane, o), inv), tf);
-        }
-        tf = _mm_min_ps(_mm_mul_ps(tf, _mm_set1_ps(kPad)), _mm_set1_ps(t_far));
-        _mm_storeu_ps(t_enter + g, tn);
-        mask |= _mm_movemask_ps(_mm_cmple_ps(tn, tf)) << g;
+    const char* base = reinterpret_cast<const char*>(&n);
+    __m128 tn = _mm_set1_ps(r.t_min);
+    __m128 tf = _mm_set1_ps(std::numeric_limits<float>::infinity());
+    for (int a = 0; a < 3; ++a) {
+        const __m128 near_plane = _mm_load_ps(reinterpret_cast<const float*>(base + r.near_off[a]));
+        const __m128 far_plane = _mm_load_ps(reinterpret_cast<const float*>(base + r.far_off[a]));
+        const __m128 o = _mm_set1_ps(r.o[a]), inv = _mm_set1_ps(r.inv[a]);
+        tn = _mm_max_ps(_mm_mul_ps(_mm_sub_ps(near_plane, o), inv), tn);
+        tf = _mm_min_ps(_mm_mul_ps(_mm_sub_ps(far_plane, o), inv), tf);
     }
-    return mask;
+    tf = _mm_min_ps(_mm_mul_ps(tf, _mm_set1_ps(kPad)), _mm_set1_ps(t_far));
+    _mm_storeu_ps(t_enter, tn);
+    return _mm_movemask_ps(_mm_cmple_ps(tn, tf));
 }
 #else
 SENSORSIM_INLINE int slab_test(const WideNode& n, const NodeRay& r, float t_far, float t_enter[kWidth]) {
@@ -106,13 +121,14 @@ SENSORSIM_INLINE int slab_test(const WideNode& n, const NodeRay& r, float t_far,
 
 /// Starts loading an entered child (an inner node's two cache lines, or a leaf's records), so
 /// that the cache misses of siblings overlap instead of queueing one after the other.
-SENSORSIM_INLINE void prefetch(const WideNode* nodes, const TriRecord* recs, uint32_t child, uint32_t count) {
+SENSORSIM_INLINE void prefetch(const WideNode* nodes, const TriRecord* recs, uint64_t ref) {
 #if defined(__SSE2__)
-    const char* p = count == 0 ? reinterpret_cast<const char*>(nodes + child) : reinterpret_cast<const char*>(recs + child);
+    const uint32_t index = ref_index(ref), count = ref_count(ref);
+    const char* p = count == 0 ? reinterpret_cast<const char*>(nodes + index) : reinterpret_cast<const char*>(recs + index);
     const size_t bytes = count == 0 ? sizeof(WideNode) : count * sizeof(TriRecord);
     for (size_t off = 0; off < bytes; off += 64) _mm_prefetch(p + off, _MM_HINT_T0);
 #else
-    (void)nodes, (void)recs, (void)child, (void)count;
+    (void)nodes, (void)recs, (void)ref;
 #endif
 }
 
@@ -205,13 +221,7 @@ bool Scene::trace(const Ray& ray, Hit& hit) const {
     if (nodes_.empty()) return false;
     const WideNode* nodes = nodes_.data();
     const TriRecord* recs = records_.data();
-    NodeRay nr;
-    for (int a = 0; a < 3; ++a) {
-        nr.neg[a] = ray.inv[a] < 0.0f;
-        nr.o[a] = ray.o[a];
-        nr.inv[a] = ray.inv[a];
-    }
-    nr.t_min = ray.t_min;
+    const NodeRay nr = make_node_ray(ray);
 
     Search search;
     search.best = ray.t_max;
@@ -239,18 +249,18 @@ bool Scene::trace(const Ray& ray, Hit& hit) const {
             if (mask != 0) {
                 int j = __builtin_ctz(static_cast<unsigned>(mask));
                 mask &= mask - 1;
-                uint64_t near_ref = static_cast<uint64_t>(n.child[j]) | (static_cast<uint64_t>(n.count[j]) << 32);
+                uint64_t near_ref = n.ref[j];
                 float near_t = t_enter[j];
-                prefetch(nodes, recs, n.child[j], n.count[j]);
+                prefetch(nodes, recs, n.ref[j]);
                 // Other entered children go on the stack, ordered far to near among themselves
                 // (insertion sort of at most kWidth - 1); whichever is nearest overall is kept.
                 const int base = sp;
                 while (mask) {
                     j = __builtin_ctz(static_cast<unsigned>(mask));
                     mask &= mask - 1;
-                    uint64_t r = static_cast<uint64_t>(n.child[j]) | (static_cast<uint64_t>(n.count[j]) << 32);
+                    uint64_t r = n.ref[j];
                     float t = t_enter[j];
-                    prefetch(nodes, recs, n.child[j], n.count[j]);
+                    prefetch(nodes, recs, n.ref[j]);
                     if (t < near_t) {
                         std::swap(r, near_ref);
                         std::swap(t, near_t);
@@ -421,8 +431,8 @@ void Scene::trace_packet(const Ray* rays, Hit* hits, bool* found) const {
                 alignas(32) float tl[W];
                 store(tl, (in & tn) | andnot(in, inf));
                 const float t_enter = *std::min_element(tl, tl + W);
-                const uint64_t r = static_cast<uint64_t>(n.child[j]) | (static_cast<uint64_t>(n.count[j]) << 32);
-                prefetch(nodes, recs, n.child[j], n.count[j]);
+                const uint64_t r = n.ref[j];
+                prefetch(nodes, recs, n.ref[j]);
                 int q = k++;
                 while (q > 0 && entered_t[q - 1] < t_enter) {  // far to near
                     entered_ref[q] = entered_ref[q - 1];
