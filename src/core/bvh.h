@@ -9,20 +9,22 @@
 
 namespace sensorsim {
 
-/// Children per node of the traversal BVH.
-constexpr int kWidth = 4;  // 8 (two SSE halves) measured no faster on 2M triangles, with 16% more bytes
+/// Children per node of the traversal BVH. 8: one AVX slab test covers a node (two SSE tests
+/// in the baseline variant); against 4-wide nodes, 1.04-1.18x on five of the six bench rows
+/// and 0.96x on the street camera (AVX2 variant, 2 threads, same process), with fewer bytes.
+constexpr int kWidth = 8;
 
-/// A wide node, 128 bytes for 4 children (two cache lines), its children's boxes stored by
-/// axis so that SIMD slab tests cover them four at a time (see slab_test in trace.h).
+/// A wide node, 256 bytes for 8 children (four cache lines), its children's boxes stored by
+/// axis so that SIMD slab tests cover them together (see slab_test in trace.h).
 /// Child j is ref[j] = index | count << 32: count == 0 -> index is an inner node's (or the
 /// slot is empty: an empty slot has lo = +inf, hi = -inf and can never be entered); count > 0
 /// -> a leaf, records [index, index + count) of the scene's leaf-ordered record array. One
 /// 64-bit word is what the traversal stack holds, so a child is pushed without repacking.
 struct alignas(64) WideNode {
-    float lo_x[kWidth], hi_x[kWidth];  // 32 B
-    float lo_y[kWidth], hi_y[kWidth];  // 32 B
-    float lo_z[kWidth], hi_z[kWidth];  // 32 B
-    uint64_t ref[kWidth];              // 32 B
+    float lo_x[kWidth], hi_x[kWidth];  // 64 B
+    float lo_y[kWidth], hi_y[kWidth];  // 64 B
+    float lo_z[kWidth], hi_z[kWidth];  // 64 B
+    uint64_t ref[kWidth];              // 64 B
 };
 constexpr uint64_t make_ref(uint32_t index, uint32_t count) {
     return static_cast<uint64_t>(index) | (static_cast<uint64_t>(count) << 32);
@@ -52,12 +54,17 @@ struct BuildOptions {
     float traversal_cost = 4.0f;
     float intersect_cost = 1.0f;
     int threads = 1;
+    // Binary subtrees of at most this many primitives become one leaf of the wide tree
+    // (bvh_build.cpp). 12 rather than 8: 74.7 / 76.5 instead of 80.7 / 80.2 bytes per triangle
+    // on the street / terrain (8-wide nodes are otherwise half empty at the bottom), the
+    // same speed on random rays, 0.93-1.0x on packets.
+    uint32_t collapse_leaf = 12;
 };
 
 /// Builds a BVH over n >= 1 primitives given only their bounds (finite, non-empty; the builder
 /// never sees triangles). Deterministic: the same input gives the same tree at any thread count.
 /// The binary build tree's depth is bounded (past depth 48 splits are by index, balanced), so
-/// the wide tree is at most 80 levels deep and a traversal stack of 256 entries cannot overflow.
+/// the wide tree is at most 80 levels deep and a traversal stack of 576 entries (7 pending children a level) cannot overflow.
 Bvh build_bvh(const std::vector<Bounds3f>& bounds, const BuildOptions& options);
 
 }  // namespace sensorsim

@@ -116,7 +116,7 @@ public:
         collapse(0, bvh.nodes);
         bvh.order.resize(refs_.size());
         for (size_t i = 0; i < refs_.size(); ++i) bvh.order[i] = refs_[i].id;
-        bvh.leaves = leaves_.load();
+        bvh.leaves = wide_leaves_;
         bvh.max_depth = max_depth_.load();
         return bvh;
     }
@@ -261,11 +261,17 @@ private:
     }
 
     // Emits the wide node standing for the binary subtree at `slot`; returns its index.
-    uint32_t collapse(uint32_t slot, PageVector<WideNode>& out) const {
+    // A binary subtree of at most opt_.collapse_leaf primitives becomes one leaf of the wide
+    // tree (its primitives are one contiguous range): the SIMD leaf test covers that many
+    // records in one or two groups, and the small wide nodes it would otherwise make are
+    // mostly empty slots.
+    bool wide_leaf(const BuildNode& k) const { return k.leaf || k.count <= opt_.collapse_leaf; }
+
+    uint32_t collapse(uint32_t slot, PageVector<WideNode>& out) {
         uint32_t kids[kWidth];
         int n = 0;
         const BuildNode& root = nodes_[slot];
-        if (root.leaf) {
+        if (wide_leaf(root)) {
             kids[n++] = slot;  // a whole scene in one leaf: a root with a single child
         } else {
             kids[n++] = root.children;
@@ -275,7 +281,7 @@ private:
                 float open_area = -1.0f;
                 for (int j = 0; j < n; ++j) {
                     const BuildNode& k = nodes_[kids[j]];
-                    if (!k.leaf && k.box().half_area() > open_area) {
+                    if (!wide_leaf(k) && k.box().half_area() > open_area) {
                         open = j;
                         open_area = k.box().half_area();
                     }
@@ -290,7 +296,9 @@ private:
         out.push_back(empty_node());
         for (int j = 0; j < n; ++j) {
             const BuildNode& k = nodes_[kids[j]];
-            const uint32_t child = k.leaf ? k.begin : collapse(kids[j], out);
+            const bool leaf = wide_leaf(k);
+            if (leaf) ++wide_leaves_;
+            const uint32_t child = leaf ? k.begin : collapse(kids[j], out);
             WideNode& w = out[index];  // re-fetched: collapse() may have grown `out`
             w.lo_x[j] = k.lo.x;
             w.lo_y[j] = k.lo.y;
@@ -298,7 +306,7 @@ private:
             w.hi_x[j] = k.hi.x;
             w.hi_y[j] = k.hi.y;
             w.hi_z[j] = k.hi.z;
-            w.ref[j] = make_ref(child, k.leaf ? k.count : 0);
+            w.ref[j] = make_ref(child, leaf ? k.count : 0);
         }
         return index;
     }
@@ -322,7 +330,8 @@ private:
     std::vector<PrimRef> refs_;
     std::unique_ptr<BuildNode[]> nodes_;
     std::atomic<int> spare_threads_{0};
-    std::atomic<uint32_t> leaves_{0};
+    std::atomic<uint32_t> leaves_{0};  // of the binary build tree
+    uint32_t wide_leaves_ = 0;         // of the wide tree
     std::atomic<uint32_t> max_depth_{0};
 };
 

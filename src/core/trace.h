@@ -48,7 +48,7 @@ namespace {
 
 constexpr size_t kCastChunk = 256;       // consecutive rays stay together: scan order is coherent
 constexpr size_t kSerialBelow = 2048;    // fewer rays than this: not worth starting threads
-constexpr int kStackSize = 256;          // > (kWidth - 1) pending children x the tree's depth bound (bvh.h)
+constexpr int kStackSize = 576;          // > (kWidth - 1) pending children x the tree's depth bound (bvh.h)
 
 /// Robust slab test of the child boxes of a wide node (T. Ize, "Robust BVH Ray
 /// Traversal", JCGT 2(2), 2013): near and far planes chosen by the sign of the direction; a NaN
@@ -79,25 +79,7 @@ inline NodeRay make_node_ray(const Ray& ray) {
     return nr;
 }
 
-#if defined(__SSE2__)
-static_assert(kWidth == 4, "the SSE slab test covers four children");
-SENSORSIM_INLINE int slab_test(const WideNode& n, const NodeRay& r, float t_far, float t_enter[kWidth]) {
-    constexpr float kPad = 1.0f + 2.0f * gamma_f(3);
-    const char* base = reinterpret_cast<const char*>(&n);
-    __m128 tn = _mm_set1_ps(r.t_min);
-    __m128 tf = _mm_set1_ps(std::numeric_limits<float>::infinity());
-    for (int a = 0; a < 3; ++a) {
-        const __m128 near_plane = _mm_load_ps(reinterpret_cast<const float*>(base + r.near_off[a]));
-        const __m128 far_plane = _mm_load_ps(reinterpret_cast<const float*>(base + r.far_off[a]));
-        const __m128 o = _mm_set1_ps(r.o[a]), inv = _mm_set1_ps(r.inv[a]);
-        tn = _mm_max_ps(_mm_mul_ps(_mm_sub_ps(near_plane, o), inv), tn);
-        tf = _mm_min_ps(_mm_mul_ps(_mm_sub_ps(far_plane, o), inv), tf);
-    }
-    tf = _mm_min_ps(_mm_mul_ps(tf, _mm_set1_ps(kPad)), _mm_set1_ps(t_far));
-    _mm_storeu_ps(t_enter, tn);
-    return _mm_movemask_ps(_mm_cmple_ps(tn, tf));
-}
-#else
+#if !defined(__SSE2__)
 SENSORSIM_INLINE int slab_test(const WideNode& n, const NodeRay& r, float t_far, float t_enter[kWidth]) {
     constexpr float kPad = 1.0f + 2.0f * gamma_f(3);
     const float* lo[3] = {n.lo_x, n.lo_y, n.lo_z};
@@ -187,6 +169,126 @@ struct LaneTypes<simd::Avx2> {
 #endif
 #endif
 
+#if defined(__SSE2__)
+/// The slab test above in lanes of V, as many children at a time as V has lanes.
+template <typename V>
+SENSORSIM_INLINE int slab_test_lanes(const WideNode& n, const NodeRay& r, float t_far, float t_enter[kWidth]) {
+    static_assert(kWidth % V::kLanes == 0, "a node's children fill whole lane groups");
+    constexpr float kPad = 1.0f + 2.0f * gamma_f(3);
+    const char* base = reinterpret_cast<const char*>(&n);
+    int mask = 0;
+    for (int g = 0; g < kWidth; g += V::kLanes) {
+        V tn = V::splat(r.t_min);
+        V tf = V::splat(std::numeric_limits<float>::infinity());
+        for (int a = 0; a < 3; ++a) {
+            const V near_plane = V::load(reinterpret_cast<const float*>(base + r.near_off[a]) + g);
+            const V far_plane = V::load(reinterpret_cast<const float*>(base + r.far_off[a]) + g);
+            const V o = V::splat(r.o[a]), inv = V::splat(r.inv[a]);
+            tn = vmax((near_plane - o) * inv, tn);
+            tf = vmin((far_plane - o) * inv, tf);
+        }
+        tf = vmin(tf * V::splat(kPad), V::splat(t_far));
+        store(t_enter + g, tn);
+        mask |= movemask(le(tn, tf)) << g;
+    }
+    return mask;
+}
+
+/// The node test's lanes: the variant's widest that a node's children fill.
+template <typename Simd>
+SENSORSIM_INLINE int slab_test(const WideNode& n, const NodeRay& r, float t_far, float t_enter[kWidth]) {
+    using Wide = typename LaneTypes<Simd>::Leaf;
+    if constexpr (Wide::kLanes <= kWidth) return slab_test_lanes<Wide>(n, r, t_far, t_enter);
+    else return slab_test_lanes<F4>(n, r, t_far, t_enter);
+}
+
+/// The box of a packet's rays for the node test: per axis, the range of the origins and of the
+/// reciprocal directions (one sign for the whole packet), and the lowest t_min.
+///
+/// The frustum test is conservative: a child it rejects is rejected by the slab test of every
+/// ray of the packet. Each ray's near-plane distance fl(fl(p - o) * inv) is monotone in o for
+/// a fixed inv and in inv for a fixed o (rounding is monotone), so over the box its minimum is
+/// at one of the four corners (o_lo | o_hi, inv_lo | inv_hi), evaluated with the same float
+/// operations; likewise the maximum of the far-plane distance. The lower bound of the entry
+/// distance is therefore <= every ray's own, and the upper bound of the exit >= every ray's,
+/// also after the padding and against the packet's largest closest hit so far. An axis on
+/// which some ray's direction is exactly zero (inv = inf, where 0 * inf gives NaN) is left
+/// out of the bounds, which only loosens them. The child's entry distance is the lower bound.
+struct Frustum {
+    float o_lo[3], o_hi[3], inv_lo[3], inv_hi[3];
+    bool bounded[3];
+    uint32_t near_off[3], far_off[3];
+    float t_min;
+};
+
+inline Frustum make_frustum(const Ray* r, int n) {
+    Frustum f;
+    const uint32_t lo_off[3] = {offsetof(WideNode, lo_x), offsetof(WideNode, lo_y), offsetof(WideNode, lo_z)};
+    const uint32_t hi_off[3] = {offsetof(WideNode, hi_x), offsetof(WideNode, hi_y), offsetof(WideNode, hi_z)};
+    f.t_min = r[0].t_min;
+    for (int l = 1; l < n; ++l) f.t_min = std::min(f.t_min, r[l].t_min);
+    for (int a = 0; a < 3; ++a) {
+        f.o_lo[a] = f.o_hi[a] = r[0].o[a];
+        f.inv_lo[a] = f.inv_hi[a] = r[0].inv[a];
+        bool finite = std::isfinite(r[0].inv[a]);
+        for (int l = 1; l < n; ++l) {
+            f.o_lo[a] = std::min(f.o_lo[a], r[l].o[a]);
+            f.o_hi[a] = std::max(f.o_hi[a], r[l].o[a]);
+            f.inv_lo[a] = std::min(f.inv_lo[a], r[l].inv[a]);
+            f.inv_hi[a] = std::max(f.inv_hi[a], r[l].inv[a]);
+            finite = finite && std::isfinite(r[l].inv[a]);
+        }
+        f.bounded[a] = finite;
+        const bool neg = r[0].inv[a] < 0.0f;  // shared by the packet (coherent())
+        f.near_off[a] = neg ? hi_off[a] : lo_off[a];
+        f.far_off[a] = neg ? lo_off[a] : hi_off[a];
+    }
+    return f;
+}
+
+template <typename V>
+SENSORSIM_INLINE int frustum_test_lanes(const WideNode& n, const Frustum& f, float t_far, float t_enter[kWidth]) {
+    constexpr float kPad = 1.0f + 2.0f * gamma_f(3);
+    const char* base = reinterpret_cast<const char*>(&n);
+    int mask = 0;
+    for (int g = 0; g < kWidth; g += V::kLanes) {
+        V tn = V::splat(f.t_min);
+        V tf = V::splat(std::numeric_limits<float>::infinity());
+        for (int a = 0; a < 3; ++a) {
+            if (!f.bounded[a]) continue;
+            const V near_plane = V::load(reinterpret_cast<const float*>(base + f.near_off[a]) + g);
+            const V far_plane = V::load(reinterpret_cast<const float*>(base + f.far_off[a]) + g);
+            const V o_lo = V::splat(f.o_lo[a]), o_hi = V::splat(f.o_hi[a]);
+            const V inv_lo = V::splat(f.inv_lo[a]), inv_hi = V::splat(f.inv_hi[a]);
+            const V n0 = near_plane - o_lo, n1 = near_plane - o_hi;
+            const V f0 = far_plane - o_lo, f1 = far_plane - o_hi;
+            const V t_near = vmin(vmin(n0 * inv_lo, n0 * inv_hi), vmin(n1 * inv_lo, n1 * inv_hi));
+            const V t_far_a = vmax(vmax(f0 * inv_lo, f0 * inv_hi), vmax(f1 * inv_lo, f1 * inv_hi));
+            tn = vmax(t_near, tn);
+            tf = vmin(t_far_a, tf);
+        }
+        tf = vmin(tf * V::splat(kPad), V::splat(t_far));
+        store(t_enter + g, tn);
+        mask |= movemask(le(tn, tf)) << g;
+    }
+    return mask;
+}
+
+/// The children of n that are leaves, as a bit mask.
+SENSORSIM_INLINE int leaf_mask(const WideNode& n) {
+    int m = 0;
+    for (int j = 0; j < kWidth; ++j) m |= (ref_count(n.ref[j]) != 0) << j;
+    return m;
+}
+
+template <typename Simd>
+SENSORSIM_INLINE int frustum_test(const WideNode& n, const Frustum& f, float t_far, float t_enter[kWidth]) {
+    using Wide = typename LaneTypes<Simd>::Leaf;
+    if constexpr (Wide::kLanes <= kWidth) return frustum_test_lanes<Wide>(n, f, t_far, t_enter);
+    else return frustum_test_lanes<F4>(n, f, t_far, t_enter);
+}
+#endif
+
 }  // namespace
 
 template <typename Simd, Kernel K>
@@ -244,8 +346,12 @@ bool Scene::trace(const Ray& ray, Hit& hit) const {
         uint32_t child = static_cast<uint32_t>(ref), count = static_cast<uint32_t>(ref >> 32);
         if (count == 0) {
             const WideNode& n = nodes[child];
-            float t_enter[kWidth];
+            alignas(32) float t_enter[kWidth];
+#if defined(__SSE2__)
+            int mask = slab_test<Simd>(n, nr, best, t_enter);
+#else
             int mask = slab_test(n, nr, best, t_enter);
+#endif
             if (mask != 0) {
                 int j = __builtin_ctz(static_cast<unsigned>(mask));
                 mask &= mask - 1;
@@ -399,10 +505,11 @@ void Scene::trace_packet(const Ray* rays, Hit* hits, bool* found) const {
     }
     V best_v = V::load(best);
     float best_max = *std::max_element(best, best + W);
+    const Frustum frustum = make_frustum(rays, W);
     constexpr float kPad = 1.0f + 2.0f * gamma_f(3);
     const V inf = V::splat(std::numeric_limits<float>::infinity());
 
-    // Same stack discipline as trace(): entry distance = the nearest lane's entry.
+    // Same stack discipline as trace(); a child's entry distance is the frustum's lower bound.
     uint64_t stack_ref[kStackSize];
     float stack_t[kStackSize];
     int sp = 0;
@@ -411,12 +518,14 @@ void Scene::trace_packet(const Ray* rays, Hit* hits, bool* found) const {
         const uint32_t child = static_cast<uint32_t>(ref), count = static_cast<uint32_t>(ref >> 32);
         if (count == 0) {
             const WideNode& n = nodes[child];
+            alignas(32) float t_enter[kWidth];
+            int mask = frustum_test<Simd>(n, frustum, best_max, t_enter);
+            // Leaves the frustum enters are checked ray by ray: testing a leaf's records
+            // for the whole packet costs far more than this test of one box.
             const float* lo[3] = {n.lo_x, n.lo_y, n.lo_z};
             const float* hi[3] = {n.hi_x, n.hi_y, n.hi_z};
-            uint64_t entered_ref[kWidth];
-            float entered_t[kWidth];
-            int k = 0;
-            for (int j = 0; j < kWidth; ++j) {
+            for (int leaves = mask & leaf_mask(n); leaves; leaves &= leaves - 1) {
+                const int j = __builtin_ctz(static_cast<unsigned>(leaves));
                 V tn = p.t_min, tf = inf;
                 for (int a = 0; a < 3; ++a) {
                     const V near_plane = V::splat((p.neg[a] ? hi[a] : lo[a])[j]);
@@ -425,29 +534,36 @@ void Scene::trace_packet(const Ray* rays, Hit* hits, bool* found) const {
                     tf = vmin((far_plane - p.o[a]) * p.inv[a], tf);
                 }
                 tf = vmin(tf * V::splat(kPad), best_v);
-                const V in = le(tn, tf);
-                if (movemask(in) == 0) continue;
-                // the nearest entry among the lanes that enter
-                alignas(32) float tl[W];
-                store(tl, (in & tn) | andnot(in, inf));
-                const float t_enter = *std::min_element(tl, tl + W);
-                const uint64_t r = n.ref[j];
-                prefetch(nodes, recs, n.ref[j]);
-                int q = k++;
-                while (q > 0 && entered_t[q - 1] < t_enter) {  // far to near
-                    entered_ref[q] = entered_ref[q - 1];
-                    entered_t[q] = entered_t[q - 1];
-                    --q;
-                }
-                entered_ref[q] = r;
-                entered_t[q] = t_enter;
+                if (movemask(le(tn, tf)) == 0) mask &= ~(1 << j);
             }
-            if (k > 0) {
-                for (int q = 0; q < k - 1; ++q) {
-                    stack_ref[sp] = entered_ref[q];
-                    stack_t[sp++] = entered_t[q];
+            if (mask != 0) {
+                // As in trace(): the nearest entered child next, the others on the stack.
+                int j = __builtin_ctz(static_cast<unsigned>(mask));
+                mask &= mask - 1;
+                uint64_t near_ref = n.ref[j];
+                float near_t = t_enter[j];
+                prefetch(nodes, recs, near_ref);
+                const int base = sp;
+                while (mask) {
+                    j = __builtin_ctz(static_cast<unsigned>(mask));
+                    mask &= mask - 1;
+                    uint64_t r = n.ref[j];
+                    float t = t_enter[j];
+                    prefetch(nodes, recs, r);
+                    if (t < near_t) {
+                        std::swap(r, near_ref);
+                        std::swap(t, near_t);
+                    }
+                    int q = sp++;
+                    while (q > base && stack_t[q - 1] < t) {
+                        stack_ref[q] = stack_ref[q - 1];
+                        stack_t[q] = stack_t[q - 1];
+                        --q;
+                    }
+                    stack_ref[q] = r;
+                    stack_t[q] = t;
                 }
-                ref = entered_ref[k - 1];
+                ref = near_ref;
                 continue;
             }
         } else {
