@@ -13,7 +13,7 @@ import pytest
 from sensorsim.bench import engines
 from sensorsim.cli import main
 
-FOUND_ANCHORS = [name for name in engines.ANCHORS if importlib.util.find_spec(name) is not None]
+FOUND_ANCHORS = [name for name in engines.ANCHORS if importlib.util.find_spec(engines.ANCHOR_MODULES[name]) is not None]
 
 
 def _core_built() -> bool:

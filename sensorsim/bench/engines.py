@@ -164,8 +164,74 @@ class EmbreexEngine(Engine):
             self._pool = None
 
 
-ENGINE_CLASSES = {"sensorsim": SensorsimEngine, "open3d": Open3DEngine, "embreex": EmbreexEngine}
-ANCHORS = ("open3d", "embreex")
+class MitsubaEngine(Engine):
+    """Mitsuba 3's LLVM variant (Dr.Jit; Embree 3 inside): ``scene.ray_intersect_preliminary``.
+
+    ``coherent=False`` is Mitsuba's default (Embree's one-ray path over Dr.Jit's wide lanes);
+    ``coherent=True`` asks Embree for its packet traversal. Dr.Jit compiles the kernel on the
+    first cast and caches it, so the best of repeated casts leaves the compilation out.
+    """
+
+    name = "mitsuba"
+    build_note = "mi.Mesh + mi.load_dict + first cast of 1 ray, Dr.Jit's pool at N threads"
+    coherent = False
+
+    def __init__(self) -> None:
+        import drjit
+        import mitsuba
+
+        mitsuba.set_variant("llvm_ad_rgb")  # raises when the LLVM backend is not usable here
+        self._mi = mitsuba
+        self._dr = drjit
+
+    def _threads(self, threads: int) -> None:
+        if self._dr.thread_count() != threads:
+            self._dr.set_thread_count(threads)
+
+    def build(self, vertices, faces, threads):
+        mi = self._mi
+        self._threads(threads)
+        v = np.ascontiguousarray(vertices, dtype=np.float32)
+        f = np.ascontiguousarray(faces, dtype=np.uint32)
+        mesh = mi.Mesh("mesh", len(v), len(f), has_vertex_normals=False, has_vertex_texcoords=False)
+        params = mi.traverse(mesh)
+        params["vertex_positions"] = mi.Float(v.ravel())
+        params["faces"] = mi.UInt32(f.ravel())
+        params.update()
+        scene = mi.load_dict({"type": "scene", "mesh": mesh})
+        self.cast(scene, *_PROBE_RAY, threads)
+        return scene
+
+    def cast(self, scene, origins, directions, threads):
+        mi = self._mi
+        self._threads(threads)
+        o = np.ascontiguousarray(origins, dtype=np.float32)
+        d = np.ascontiguousarray(directions, dtype=np.float32)
+        ray = mi.Ray3f(mi.Point3f(o[:, 0], o[:, 1], o[:, 2]), mi.Vector3f(d[:, 0], d[:, 1], d[:, 2]))
+        hit = scene.ray_intersect_preliminary(ray, coherent=self.coherent)
+        t_hit = np.array(hit.t, dtype=np.float32)
+        primitive_ids = np.array(hit.prim_index).astype(np.int32)
+        missed = ~np.isfinite(t_hit)
+        t_hit[missed] = np.inf
+        primitive_ids[missed] = -1
+        return t_hit, primitive_ids
+
+
+class MitsubaCoherentEngine(MitsubaEngine):
+    name = "mitsuba-coherent"
+    coherent = True
+
+
+ENGINE_CLASSES = {
+    "sensorsim": SensorsimEngine,
+    "open3d": Open3DEngine,
+    "embreex": EmbreexEngine,
+    "mitsuba": MitsubaEngine,
+    "mitsuba-coherent": MitsubaCoherentEngine,
+}
+ANCHORS = ("open3d", "embreex", "mitsuba", "mitsuba-coherent")
+#: The module each anchor needs (its install hint names the extra that brings it).
+ANCHOR_MODULES = {"open3d": "open3d", "embreex": "embreex", "mitsuba": "mitsuba", "mitsuba-coherent": "mitsuba"}
 
 
 def load_engine(name: str) -> tuple[Engine | None, str]:
@@ -175,12 +241,16 @@ def load_engine(name: str) -> tuple[Engine | None, str]:
     except ImportError as error:
         if name == "sensorsim":
             return None, f"not available ({error})"
-        if isinstance(error, ModuleNotFoundError) and (error.name or "").split(".")[0] == name:
+        missing = (error.name or "").split(".")[0] if isinstance(error, ModuleNotFoundError) else ""
+        if missing and missing in (ANCHOR_MODULES.get(name), "drjit"):
             return None, INSTALL_HINT
         first_line = str(error).splitlines()[0] if str(error) else type(error).__name__
         return None, f"not importable ({first_line})"
     except OSError as error:  # a shared library the anchor needs is missing
         return None, f"not importable ({error})"
+    except Exception as error:  # e.g. Mitsuba without a usable LLVM backend
+        first_line = str(error).splitlines()[0] if str(error) else type(error).__name__
+        return None, f"not usable ({first_line})"
 
 
 # --- memory: RSS growth around one build, measured in a fresh interpreter ------------------------

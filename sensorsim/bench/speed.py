@@ -28,7 +28,7 @@ from sensorsim.commands.arguments import positive_int
 SCENE_TRIANGLES = {"street": 300_000, "terrain": 2_000_000}
 QUICK_SCENE_TRIANGLES = {"street": 20_000, "terrain": 100_000}
 WORKLOADS = ("lidar", "camera", "random")
-ANCHOR_NAMES = ("open3d", "embreex")
+ANCHOR_NAMES = ("open3d", "embreex", "mitsuba", "mitsuba-coherent")
 SEED = 0
 
 
@@ -60,7 +60,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument(
         "--anchors", type=_name_list(ANCHOR_NAMES), default=list(ANCHOR_NAMES),
-        help="comma-separated: open3d,embreex (default both)",
+        help="comma-separated: open3d,embreex,mitsuba,mitsuba-coherent (default all; missing ones are reported)",
     )
     parser.add_argument("--quick", action="store_true", help="small scenes and ray sets: a smoke run")
     parser.add_argument(
@@ -400,14 +400,23 @@ def _report(args, status, reference, build_rows, cast_rows, targets) -> str:
         "pose, random rays with origins inside the scene's bounds."
     )
     if anchors:
-        notes.append("  * build s of the anchors = construct + first cast of 1 ray: both build lazily.")
+        notes.append("  * build s of the anchors = construct + first cast of 1 ray: they build lazily.")
     if "embreex" in present:
         notes.append(
             "  embreex: run(O, D, output=1) on N Python threads pulling chunks of "
             f"{EMBREEX_CHUNK:,} rays (it releases the GIL); its build uses Embree's default thread count."
         )
+    if "mitsuba" in present or "mitsuba-coherent" in present:
+        notes.append(
+            "  mitsuba: Mitsuba 3 llvm_ad_rgb (Embree 3 inside), scene.ray_intersect_preliminary(ray, "
+            "coherent=False | True), Dr.Jit's thread pool at N threads; the kernel is compiled on the first "
+            "cast and cached, so the best of the repeats leaves the compilation out."
+        )
     if "sensorsim" in present:
-        notes.append("  B/tri: sensorsim's own count, scene.stats['bytes_per_triangle'].")
+        notes.append(
+            "  B/tri: sensorsim's own count, scene.stats['bytes_per_triangle']; sensorsim traces with "
+            "scene.stats['simd'] (the best instruction set of this CPU)."
+        )
     if args.rss:
         notes.append(
             "  RSS B/tri: growth of the resident set (/proc/self/statm) across build + first cast, in a "

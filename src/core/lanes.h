@@ -194,10 +194,20 @@ SENSORSIM_INLINE RayLanes<V> make_ray_lanes(const Ray& ray) {
     return r;
 }
 
+/// a0, a1 or a2 by lane, as the lane's mask m0, m1 or m2 (exactly one set) says; a pure
+/// selection, no arithmetic: the same bits however it is done.
 template <typename V>
 SENSORSIM_INLINE V select3(V m0, V m1, V m2, V a0, V a1, V a2) {
     return ((m0 & a0) | (m1 & a1)) | (m2 & a2);
 }
+#if defined(SENSORSIM_TRACE_AVX2)
+SENSORSIM_INLINE F4 select3(F4, F4 m1, F4 m2, F4 a0, F4 a1, F4 a2) {
+    return {_mm_blendv_ps(_mm_blendv_ps(a0.v, a1.v, m1.v), a2.v, m2.v)};
+}
+SENSORSIM_INLINE F8 select3(F8, F8 m1, F8 m2, F8 a0, F8 a1, F8 a2) {
+    return {_mm256_blendv_ps(_mm256_blendv_ps(a0.v, a1.v, m1.v), a2.v, m2.v)};
+}
+#endif
 
 /// Tests records r[0 .. V::kLanes) against one ray (all are read: the record array is padded);
 /// lanes >= count are never reported.
