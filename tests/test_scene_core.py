@@ -539,6 +539,23 @@ def test_packets_of_coherent_rays_give_the_same_bits_as_single_rays(simd, column
         assert np.array_equal(a.view(np.uint8), b.view(np.uint8)), name
 
 
+@pytest.mark.parametrize("simd", ["sse2", "avx2"])
+def test_interleaved_walks_give_the_same_bits_as_one_ray_at_a_time(spot_case, simd):
+    # In a batch, incoherent rays are walked several at a time, step by step interleaved; a
+    # batch of one ray goes through the plain single-ray walk. Same bits either way.
+    if simd not in _available_simd():
+        pytest.skip(f"this CPU has no {simd}")
+    vertices, faces, o, d, _ = spot_case
+    scene = Scene(vertices, faces, simd=simd)
+    batch = scene.cast_rays(o[:301], d[:301])
+    assert batch.hit.any() and not batch.hit.all()
+    for i in range(301):
+        one = scene.cast_rays(o[i : i + 1], d[i : i + 1])
+        for name in FIELDS:
+            a, b = getattr(batch, name)[i : i + 1], getattr(one, name)
+            assert np.array_equal(a.view(np.uint8), b.view(np.uint8)), f"ray {i}: {name}"
+
+
 def _available_simd():
     from sensorsim.geometry.scene import SIMD, _core
 

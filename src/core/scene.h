@@ -99,6 +99,12 @@ private:
     template <typename Simd, bool AnyHit, Kernel K>
     bool trace(const Ray& ray, Hit& hit) const;
 
+    /// Closest hits of the rays l < N with valid[l] (found[l] and hits[l] of the others are left
+    /// alone), their walks interleaved step by step so that their cache misses overlap; the
+    /// results equal trace<false> ray by ray.
+    template <typename Simd, Kernel K, int N>
+    void trace_interleaved(const Ray* rays, const bool* valid, Hit* hits, bool* found) const;
+
     /// Tests the records [first, first + count) of a leaf; true when AnyHit found one.
     template <typename Simd, bool AnyHit, Kernel K, typename Lanes>
     bool test_leaf(uint32_t first, uint32_t count, const Ray& ray, const Lanes& lanes, Search& s) const;

@@ -402,6 +402,118 @@ bool Scene::trace(const Ray& ray, Hit& hit) const {
     }
 }
 
+template <typename Simd, Kernel K, int N>
+void Scene::trace_interleaved(const Ray* rays, const bool* valid, Hit* hits, bool* found) const {
+    // trace<Simd, false, K> for N independent rays, one step (a node or a leaf) of each in
+    // turn: while one ray works on its node, the prefetches of the others' next nodes are in
+    // flight, so the cache misses of incoherent rays overlap instead of queueing. Each ray's own
+    // walk is exactly trace()'s, so are its results.
+    const WideNode* nodes = nodes_.data();
+    const TriRecord* recs = records_.data();
+#if defined(__SSE2__)
+    using Leaf = typename LaneTypes<Simd>::Leaf;
+#endif
+    struct Walk {
+        NodeRay nr;
+#if defined(__SSE2__)
+        RayLanes<Leaf> lanes;
+#else
+        int lanes;
+#endif
+        Search search;
+        uint64_t ref;
+        int sp;
+        uint64_t stack_ref[kStackSize];
+        float stack_t[kStackSize];
+    };
+    Walk walks[N];
+    int active[N];
+    int n_active = 0;
+    for (int l = 0; l < N; ++l) {
+        if (!valid[l] || nodes_.empty()) continue;  // found[l] and hits[l] left as they are
+        Walk& w = walks[l];
+        w.nr = make_node_ray(rays[l]);
+#if defined(__SSE2__)
+        w.lanes = make_ray_lanes<Leaf>(rays[l]);
+#else
+        w.lanes = 0;
+#endif
+        w.search.best = rays[l].t_max;
+        w.ref = 0;  // the root
+        w.sp = 0;
+        prefetch(nodes, recs, 0);
+        active[n_active++] = l;
+    }
+    while (n_active > 0) {
+        for (int a = 0; a < n_active;) {
+            const int l = active[a];
+            Walk& w = walks[l];
+            const float& best = w.search.best;
+            bool descended = false;
+            const uint32_t child = ref_index(w.ref), count = ref_count(w.ref);
+            if (count == 0) {
+                const WideNode& n = nodes[child];
+                alignas(32) float t_enter[kWidth];
+#if defined(__SSE2__)
+                int mask = slab_test<Simd>(n, w.nr, best, t_enter);
+#else
+                int mask = slab_test(n, w.nr, best, t_enter);
+#endif
+                if (mask != 0) {
+                    int j = __builtin_ctz(static_cast<unsigned>(mask));
+                    mask &= mask - 1;
+                    uint64_t near_ref = n.ref[j];
+                    float near_t = t_enter[j];
+                    prefetch(nodes, recs, near_ref);
+                    const int base = w.sp;
+                    while (mask) {
+                        j = __builtin_ctz(static_cast<unsigned>(mask));
+                        mask &= mask - 1;
+                        uint64_t r = n.ref[j];
+                        float t = t_enter[j];
+                        prefetch(nodes, recs, r);
+                        if (t < near_t) {
+                            std::swap(r, near_ref);
+                            std::swap(t, near_t);
+                        }
+                        int q = w.sp++;
+                        while (q > base && w.stack_t[q - 1] < t) {
+                            w.stack_ref[q] = w.stack_ref[q - 1];
+                            w.stack_t[q] = w.stack_t[q - 1];
+                            --q;
+                        }
+                        w.stack_ref[q] = r;
+                        w.stack_t[q] = t;
+                    }
+                    w.ref = near_ref;
+                    descended = true;
+                }
+            } else {
+                test_leaf<Simd, false, K>(child, count, rays[l], w.lanes, w.search);
+            }
+            if (!descended) {
+                // Pop the next child still in reach (inclusive: a tie at `best` may still win on id).
+                bool done = true;
+                while (w.sp > 0) {
+                    --w.sp;
+                    if (w.stack_t[w.sp] <= best) {
+                        w.ref = w.stack_ref[w.sp];
+                        done = false;
+                        break;
+                    }
+                }
+                if (done) {
+                    found[l] = w.search.found;
+                    if (w.search.found) hits[l] = w.search.hit;
+                    active[a] = active[--n_active];
+                    continue;
+                }
+            }
+            ++a;
+        }
+    }
+}
+
 template <typename Simd, bool AnyHit, Kernel K, typename Lanes>
 bool Scene::test_leaf(uint32_t first, uint32_t count, const Ray& ray, const Lanes& lanes, Search& s) const {
     const TriRecord* recs = records_.data();
@@ -644,14 +756,17 @@ void Scene::cast_with(const T* origins, const T* directions, size_t n, double t_
             if (K == Kernel::Record && all_valid && coherent(rays, W)) {
                 trace_packet<Simd, V>(rays, hits, found);
             } else {
-                for (int q = 0; q < W; q += 4) {
-                    const bool quad_valid = valid[q] && valid[q + 1] && valid[q + 2] && valid[q + 3];
-                    if (W > 4 && K == Kernel::Record && quad_valid && coherent(rays + q, 4)) {
+                // Quads that are coherent by themselves go as packets of four; every other
+                // valid ray is traced alone, all of them interleaved.
+                bool alone[W];
+                for (int l = 0; l < W; ++l) alone[l] = valid[l];
+                for (int q = 0; W > 4 && K == Kernel::Record && q < W; q += 4) {
+                    if (valid[q] && valid[q + 1] && valid[q + 2] && valid[q + 3] && coherent(rays + q, 4)) {
                         trace_packet<Simd, F4>(rays + q, hits + q, found + q);
-                    } else {
-                        for (int l = q; l < q + 4; ++l) found[l] = valid[l] && trace<Simd, false, K>(rays[l], hits[l]);
+                        alone[q] = alone[q + 1] = alone[q + 2] = alone[q + 3] = false;
                     }
                 }
+                trace_interleaved<Simd, K, W>(rays, alone, hits, found);
             }
             for (int l = 0; l < W; ++l) write_hit(i + l, found[l], hits[l], out);
         }
