@@ -514,13 +514,14 @@ def test_triangles_degenerate_in_the_stored_float32_frame_are_left_out():
     assert (stats["triangles_kept"], stats["left_out_zero_area"]) == (0, 1)
 
 
-@pytest.mark.parametrize("columns", [512, 2048], ids=["packets-of-4", "packets-of-8"])
+@pytest.mark.parametrize("columns", [512, 1024, 2048], ids=["packets-of-4", "packets-of-8", "packets-of-16"])
 @pytest.mark.parametrize("simd", ["sse2", "avx2"])
 def test_packets_of_coherent_rays_give_the_same_bits_as_single_rays(simd, columns):
-    # A LiDAR sweep is traced in packets (neighbouring columns, one origin): of four when 4
-    # neighbours lie within 2.6 degrees (512 columns: 0.7 degrees apart), of eight in the AVX2
-    # variant when 8 do (2048 columns: 0.18 degrees apart). The same rays shuffled are not
-    # coherent and go one by one. The contract is bit-identical results.
+    # A LiDAR sweep is traced in packets of neighbouring columns (one origin) that lie within
+    # 3.6 degrees: 512 columns, 0.7 degrees apart, give packets of four; 1024 (0.35 degrees),
+    # packets of eight and 2048 (0.18 degrees) packets of sixteen in the AVX2 variant (the SSE2
+    # one packs four at most). The same rays shuffled are not coherent and go one by one. The
+    # contract is bit-identical results.
     from sensorsim.bench.rays import lidar_sweep
     from sensorsim.scenes import street
 

@@ -109,6 +109,47 @@ SENSORSIM_INLINE F8 axis_is(F8 k_flags, int k) {
 #endif  // SENSORSIM_TRACE_AVX2
 
 #if defined(__SSE2__)
+/// Twice the lanes of V, as two halves: packets wider than one register. Every operation is
+/// V's on each half, so each lane computes exactly what it would in V.
+template <typename V>
+struct Pair {
+    V lo, hi;
+    static constexpr int kLanes = 2 * V::kLanes;
+    static SENSORSIM_INLINE Pair splat(float x) { return {V::splat(x), V::splat(x)}; }
+    static SENSORSIM_INLINE Pair load(const float* p) { return {V::load(p), V::load(p + V::kLanes)}; }
+    static SENSORSIM_INLINE Pair loadu(const float* p) { return {V::loadu(p), V::loadu(p + V::kLanes)}; }
+};
+template <typename V>
+SENSORSIM_INLINE Pair<V> operator+(Pair<V> a, Pair<V> b) { return {a.lo + b.lo, a.hi + b.hi}; }
+template <typename V>
+SENSORSIM_INLINE Pair<V> operator-(Pair<V> a, Pair<V> b) { return {a.lo - b.lo, a.hi - b.hi}; }
+template <typename V>
+SENSORSIM_INLINE Pair<V> operator*(Pair<V> a, Pair<V> b) { return {a.lo * b.lo, a.hi * b.hi}; }
+template <typename V>
+SENSORSIM_INLINE Pair<V> operator/(Pair<V> a, Pair<V> b) { return {a.lo / b.lo, a.hi / b.hi}; }
+template <typename V>
+SENSORSIM_INLINE Pair<V> operator&(Pair<V> a, Pair<V> b) { return {a.lo & b.lo, a.hi & b.hi}; }
+template <typename V>
+SENSORSIM_INLINE Pair<V> operator|(Pair<V> a, Pair<V> b) { return {a.lo | b.lo, a.hi | b.hi}; }
+template <typename V>
+SENSORSIM_INLINE Pair<V> operator^(Pair<V> a, Pair<V> b) { return {a.lo ^ b.lo, a.hi ^ b.hi}; }
+template <typename V>
+SENSORSIM_INLINE Pair<V> andnot(Pair<V> a, Pair<V> b) { return {andnot(a.lo, b.lo), andnot(a.hi, b.hi)}; }
+template <typename V>
+SENSORSIM_INLINE Pair<V> vmax(Pair<V> a, Pair<V> b) { return {vmax(a.lo, b.lo), vmax(a.hi, b.hi)}; }
+template <typename V>
+SENSORSIM_INLINE Pair<V> vmin(Pair<V> a, Pair<V> b) { return {vmin(a.lo, b.lo), vmin(a.hi, b.hi)}; }
+template <typename V>
+SENSORSIM_INLINE Pair<V> lt(Pair<V> a, Pair<V> b) { return {lt(a.lo, b.lo), lt(a.hi, b.hi)}; }
+template <typename V>
+SENSORSIM_INLINE Pair<V> le(Pair<V> a, Pair<V> b) { return {le(a.lo, b.lo), le(a.hi, b.hi)}; }
+template <typename V>
+SENSORSIM_INLINE Pair<V> ge(Pair<V> a, Pair<V> b) { return {ge(a.lo, b.lo), ge(a.hi, b.hi)}; }
+template <typename V>
+SENSORSIM_INLINE int movemask(Pair<V> a) { return movemask(a.lo) | (movemask(a.hi) << V::kLanes); }
+template <typename V>
+SENSORSIM_INLINE void store(float* p, Pair<V> a) { store(p, a.lo), store(p + V::kLanes, a.hi); }
+
 template <typename V>
 SENSORSIM_INLINE V abs_v(V x) {
     return andnot(V::splat(-0.0f), x);

@@ -138,7 +138,7 @@ inline bool load_ray(const T* origins, const T* directions, size_t i, Vec3d anch
 /// direction (a LiDAR sweep or a camera frame) and share direction signs (one set of near
 /// planes). Anything else is traced ray by ray: same results, no wasted lanes.
 constexpr float kPacketSpread = 0.5f;    // metres between origins
-constexpr float kPacketCosine = 0.999f;  // about 2.6 degrees between directions
+constexpr float kPacketCosine = 0.998f;  // about 3.6 degrees between directions
 inline bool coherent(const Ray* r, int n) {
     for (int l = 1; l < n; ++l) {
         float dot = 0.0f;
@@ -164,7 +164,7 @@ struct LaneTypes {
 template <>
 struct LaneTypes<simd::Avx2> {
     using Leaf = F8;
-    using Packet = F8;
+    using Packet = Pair<F8>;  // sixteen rays
 };
 #endif
 #endif
@@ -756,17 +756,28 @@ void Scene::cast_with(const T* origins, const T* directions, size_t n, double t_
             if (K == Kernel::Record && all_valid && coherent(rays, W)) {
                 trace_packet<Simd, V>(rays, hits, found);
             } else {
-                // Quads that are coherent by themselves go as packets of four; every other
-                // valid ray is traced alone, all of them interleaved.
+                // Parts that are coherent by themselves go as narrower packets (eight, then
+                // four rays); every other valid ray is traced alone, interleaved with the rest.
                 bool alone[W];
                 for (int l = 0; l < W; ++l) alone[l] = valid[l];
-                for (int q = 0; W > 4 && K == Kernel::Record && q < W; q += 4) {
-                    if (valid[q] && valid[q + 1] && valid[q + 2] && valid[q + 3] && coherent(rays + q, 4)) {
-                        trace_packet<Simd, F4>(rays + q, hits + q, found + q);
-                        alone[q] = alone[q + 1] = alone[q + 2] = alone[q + 3] = false;
+#if defined(SENSORSIM_TRACE_AVX2)
+                if constexpr (W > 8) {
+                    for (int h = 0; K == Kernel::Record && h < W; h += 8) {
+                        if (std::all_of(alone + h, alone + h + 8, [](bool b) { return b; }) && coherent(rays + h, 8)) {
+                            trace_packet<Simd, F8>(rays + h, hits + h, found + h);
+                            std::fill(alone + h, alone + h + 8, false);
+                        }
                     }
                 }
-                trace_interleaved<Simd, K, W>(rays, alone, hits, found);
+#endif
+                for (int q = 0; W > 4 && K == Kernel::Record && q < W; q += 4) {
+                    if (std::all_of(alone + q, alone + q + 4, [](bool b) { return b; }) && coherent(rays + q, 4)) {
+                        trace_packet<Simd, F4>(rays + q, hits + q, found + q);
+                        std::fill(alone + q, alone + q + 4, false);
+                    }
+                }
+                constexpr int kAlone = W < 8 ? W : 8;  // walks interleaved at a time
+                for (int h = 0; h < W; h += kAlone) trace_interleaved<Simd, K, kAlone>(rays + h, alone + h, hits + h, found + h);
             }
             for (int l = 0; l < W; ++l) write_hit(i + l, found[l], hits[l], out);
         }
