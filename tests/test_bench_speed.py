@@ -80,3 +80,26 @@ def test_unknown_names_are_rejected_by_the_parser(capsys):
         main(["bench", "speed", "--scenes", "street,moon"])
     assert exit_info.value.code == 2
     assert "moon" in capsys.readouterr().err
+
+
+def test_several_thread_counts_run_the_table_at_each(tmp_path, capsys):
+    if not _core_built():
+        pytest.skip("needs sensorsim._core")
+    out = tmp_path / "speed.json"
+    code = main(
+        ["bench", "speed", "--quick", "--repeat", "1", "--no-rss", "--scenes", "street", "--workloads", "random",
+         "--anchors", "open3d", "--threads", "1,2", "--json", str(out)]
+    )
+    printed = capsys.readouterr().out
+    assert code == 0
+    assert "1 thread(s)" in printed and "2 thread(s)" in printed
+    runs = json.loads(out.read_text())["runs"]
+    assert [run["threads"] for run in runs] == [1, 2]
+    assert all(run["cast"][0]["engines"]["sensorsim"]["mrays_s"] > 0 for run in runs)
+
+
+def test_a_bad_thread_count_is_rejected_naming_it(capsys):
+    with pytest.raises(SystemExit) as exit_info:
+        main(["bench", "speed", "--threads", "1,zero"])
+    assert exit_info.value.code == 2
+    assert "--threads" in capsys.readouterr().err

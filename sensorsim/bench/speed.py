@@ -45,8 +45,17 @@ def _name_list(choices: tuple[str, ...]):
     return parse
 
 
+def _thread_counts(text: str) -> list[int]:
+    counts = [positive_int(part) for part in text.split(",")]
+    return list(dict.fromkeys(counts))
+
+
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--threads", type=positive_int, default=2, help="threads for every engine (default 2)")
+    parser.add_argument(
+        "--threads", type=_thread_counts, default=[2],
+        help="threads for every engine; several, comma-separated (1,2), run the whole table at each "
+        "(default 2)",
+    )
     parser.add_argument(
         "--repeat", type=positive_int, default=3, help="timed runs per figure, best kept (default 3)"
     )
@@ -119,6 +128,22 @@ def _agreement(reference: tuple[np.ndarray, np.ndarray], other: tuple[np.ndarray
 
 
 def run(args: argparse.Namespace) -> int:
+    """The whole table at each thread count asked for, one after the other in this process."""
+    counts = args.threads if isinstance(args.threads, list) else [args.threads]
+    documents = []
+    for threads in counts:
+        one = argparse.Namespace(**{**vars(args), "threads": threads, "json": None})
+        code, document = _run_once(one)
+        if code != 0:
+            return code
+        documents.append(document)
+    if args.json:
+        with open(args.json, "w") as out:
+            json.dump(documents[0] if len(documents) == 1 else {"runs": documents}, out, indent=2, default=float)
+    return 0
+
+
+def _run_once(args: argparse.Namespace) -> tuple[int, dict]:
     from sensorsim.bench import engines as engine_module
     from sensorsim.scenes import SCENES
 
@@ -135,7 +160,7 @@ def run(args: argparse.Namespace) -> int:
         for name in wanted:
             print(f"{name}: {status[name]}")
         print("sensorsim bench speed: no engine to measure", file=sys.stderr)
-        return 1
+        return 1, {}
     reference = "sensorsim" if "sensorsim" in loaded else next(iter(loaded))
     targets = QUICK_SCENE_TRIANGLES if args.quick else SCENE_TRIANGLES
 
@@ -195,21 +220,18 @@ def run(args: argparse.Namespace) -> int:
             engine.close()
 
     report = _report(args, status, reference, build_rows, cast_rows, targets)
-    print(report)
-    if args.json:
-        document = {
-            "threads": threads,
-            "repeat": repeat,
-            "quick": bool(args.quick),
-            "seed": SEED,
-            "engines": status,
-            "agreement_reference": reference,
-            "build": build_rows,
-            "cast": cast_rows,
-        }
-        with open(args.json, "w") as out:
-            json.dump(document, out, indent=2, default=float)
-    return 0
+    print(report, flush=True)
+    document = {
+        "threads": threads,
+        "repeat": repeat,
+        "quick": bool(args.quick),
+        "seed": SEED,
+        "engines": status,
+        "agreement_reference": reference,
+        "build": build_rows,
+        "cast": cast_rows,
+    }
+    return 0, document
 
 
 def _measure_workload(scene_name, triangles, workload, label, origins, directions,
