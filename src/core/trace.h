@@ -164,7 +164,7 @@ struct LaneTypes {
 template <>
 struct LaneTypes<simd::Avx2> {
     using Leaf = F8;
-    using Packet = Pair<F8>;  // sixteen rays
+    using Packet = Pair<F8>;  // sixteen rays (thirty-two measured 0.86-0.99x)
 };
 #endif
 #endif
@@ -756,26 +756,26 @@ void Scene::cast_with(const T* origins, const T* directions, size_t n, double t_
             if (K == Kernel::Record && all_valid && coherent(rays, W)) {
                 trace_packet<Simd, V>(rays, hits, found);
             } else {
-                // Parts that are coherent by themselves go as narrower packets (eight, then
-                // four rays); every other valid ray is traced alone, interleaved with the rest.
+                // Parts that are coherent by themselves go as narrower packets (halving the
+                // width down to four rays); every other valid ray is traced alone, interleaved
+                // with the rest.
                 bool alone[W];
                 for (int l = 0; l < W; ++l) alone[l] = valid[l];
-#if defined(SENSORSIM_TRACE_AVX2)
-                if constexpr (W > 8) {
-                    for (int h = 0; K == Kernel::Record && h < W; h += 8) {
-                        if (std::all_of(alone + h, alone + h + 8, [](bool b) { return b; }) && coherent(rays + h, 8)) {
-                            trace_packet<Simd, F8>(rays + h, hits + h, found + h);
-                            std::fill(alone + h, alone + h + 8, false);
+                auto packets_of = [&](auto lanes) {
+                    using P = decltype(lanes);
+                    constexpr int PW = P::kLanes;
+                    for (int h = 0; K == Kernel::Record && h + PW <= W; h += PW) {
+                        if (std::all_of(alone + h, alone + h + PW, [](bool b) { return b; }) && coherent(rays + h, PW)) {
+                            trace_packet<Simd, P>(rays + h, hits + h, found + h);
+                            std::fill(alone + h, alone + h + PW, false);
                         }
                     }
-                }
+                };
+#if defined(SENSORSIM_TRACE_AVX2)
+                if constexpr (W > 16) packets_of(Pair<F8>{});
+                if constexpr (W > 8) packets_of(F8{});
 #endif
-                for (int q = 0; W > 4 && K == Kernel::Record && q < W; q += 4) {
-                    if (std::all_of(alone + q, alone + q + 4, [](bool b) { return b; }) && coherent(rays + q, 4)) {
-                        trace_packet<Simd, F4>(rays + q, hits + q, found + q);
-                        std::fill(alone + q, alone + q + 4, false);
-                    }
-                }
+                if constexpr (W > 4) packets_of(F4{});
                 constexpr int kAlone = W < 8 ? W : 8;  // walks interleaved at a time
                 for (int h = 0; h < W; h += kAlone) trace_interleaved<Simd, K, kAlone>(rays + h, alone + h, hits + h, found + h);
             }
