@@ -177,15 +177,19 @@ const char* isa_name(Isa isa) {
 template <typename T>
 void Scene::cast(const T* origins, const T* directions, size_t n, double t_min, double t_max, const HitOutputs& out,
                  int threads) const {
-    if (isa_ == Isa::Avx2) cast_isa<simd::Avx2>(origins, directions, n, t_min, t_max, out, threads);
-    else cast_isa<simd::Sse2>(origins, directions, n, t_min, t_max, out, threads);
+#if defined(__x86_64__) || defined(__i386__)  // trace_avx2.cpp is empty elsewhere
+    if (isa_ == Isa::Avx2) return cast_isa<simd::Avx2>(origins, directions, n, t_min, t_max, out, threads);
+#endif
+    cast_isa<simd::Sse2>(origins, directions, n, t_min, t_max, out, threads);
 }
 
 template <typename T>
 void Scene::occluded(const T* origins, const T* directions, size_t n, double t_min, double t_max, uint8_t* out,
                      int threads) const {
-    if (isa_ == Isa::Avx2) occluded_isa<simd::Avx2>(origins, directions, n, t_min, t_max, out, threads);
-    else occluded_isa<simd::Sse2>(origins, directions, n, t_min, t_max, out, threads);
+#if defined(__x86_64__) || defined(__i386__)
+    if (isa_ == Isa::Avx2) return occluded_isa<simd::Avx2>(origins, directions, n, t_min, t_max, out, threads);
+#endif
+    occluded_isa<simd::Sse2>(origins, directions, n, t_min, t_max, out, threads);
 }
 
 template void Scene::cast<float>(const float*, const float*, size_t, double, double, const HitOutputs&, int) const;
