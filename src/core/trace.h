@@ -18,6 +18,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 #include <utility>
 
 #include "float_error.h"
@@ -194,12 +195,13 @@ SENSORSIM_INLINE int slab_test_lanes(const WideNode& n, const NodeRay& r, float 
     return mask;
 }
 
-/// The node test's lanes: the variant's widest that a node's children fill.
+/// The node tests' lanes: the variant's widest that a node's children fill.
+template <typename Simd>
+using NodeLanes = std::conditional_t<(LaneTypes<Simd>::Leaf::kLanes <= kWidth), typename LaneTypes<Simd>::Leaf, F4>;
+
 template <typename Simd>
 SENSORSIM_INLINE int slab_test(const WideNode& n, const NodeRay& r, float t_far, float t_enter[kWidth]) {
-    using Wide = typename LaneTypes<Simd>::Leaf;
-    if constexpr (Wide::kLanes <= kWidth) return slab_test_lanes<Wide>(n, r, t_far, t_enter);
-    else return slab_test_lanes<F4>(n, r, t_far, t_enter);
+    return slab_test_lanes<NodeLanes<Simd>>(n, r, t_far, t_enter);
 }
 
 /// The box of a packet's rays for the node test: per axis, the range of the origins and of the
@@ -283,11 +285,64 @@ SENSORSIM_INLINE int leaf_mask(const WideNode& n) {
 
 template <typename Simd>
 SENSORSIM_INLINE int frustum_test(const WideNode& n, const Frustum& f, float t_far, float t_enter[kWidth]) {
-    using Wide = typename LaneTypes<Simd>::Leaf;
-    if constexpr (Wide::kLanes <= kWidth) return frustum_test_lanes<Wide>(n, f, t_far, t_enter);
-    else return frustum_test_lanes<F4>(n, f, t_far, t_enter);
+    return frustum_test_lanes<NodeLanes<Simd>>(n, f, t_far, t_enter);
 }
 #endif
+
+/// The traversal stack of one walk: children not yet visited, an inner node (count 0) or a
+/// leaf as its 64-bit ref, with its entry distance beside it (two plain arrays: no struct
+/// copies, so stores forward to the loads that follow).
+struct Stack {
+    uint64_t ref[kStackSize];
+    float t[kStackSize];
+    int size = 0;
+};
+
+/// The children of n in `mask` were entered at distances t_enter: the nearest is returned, to
+/// be visited next without a trip through the stack; the others are pushed, ordered far to
+/// near among themselves (insertion sort of at most kWidth - 1). Each is prefetched.
+SENSORSIM_INLINE uint64_t descend(const WideNode& n, int mask, const float* t_enter, const WideNode* nodes,
+                                  const TriRecord* recs, Stack& stack) {
+    int j = __builtin_ctz(static_cast<unsigned>(mask));
+    mask &= mask - 1;
+    uint64_t near_ref = n.ref[j];
+    float near_t = t_enter[j];
+    prefetch(nodes, recs, near_ref);
+    const int base = stack.size;
+    while (mask) {
+        j = __builtin_ctz(static_cast<unsigned>(mask));
+        mask &= mask - 1;
+        uint64_t r = n.ref[j];
+        float t = t_enter[j];
+        prefetch(nodes, recs, r);
+        if (t < near_t) {
+            std::swap(r, near_ref);
+            std::swap(t, near_t);
+        }
+        int q = stack.size++;
+        while (q > base && stack.t[q - 1] < t) {
+            stack.ref[q] = stack.ref[q - 1];
+            stack.t[q] = stack.t[q - 1];
+            --q;
+        }
+        stack.ref[q] = r;
+        stack.t[q] = t;
+    }
+    return near_ref;
+}
+
+/// Pops the next child still in reach of `best` (inclusive: a tie at best may still win on
+/// id) into ref; false when none is left.
+SENSORSIM_INLINE bool pop_within(Stack& stack, float best, uint64_t& ref) {
+    while (stack.size > 0) {
+        --stack.size;
+        if (stack.t[stack.size] <= best) {
+            ref = stack.ref[stack.size];
+            return true;
+        }
+    }
+    return false;
+}
 
 }  // namespace
 
@@ -334,71 +389,30 @@ bool Scene::trace(const Ray& ray, Hit& hit) const {
     const int lanes = 0;  // the scalar build tests records one by one
 #endif
 
-    // The stack holds children not yet visited: an inner node (count 0) or a leaf, packed as
-    // child | count << 32, with its entry distance beside it (two plain arrays: no struct
-    // copies, so stores forward to the loads that follow). The nearest entered child is taken
-    // at once, without a trip through the stack.
-    uint64_t stack_ref[kStackSize];
-    float stack_t[kStackSize];
-    int sp = 0;
+    Stack stack;
     uint64_t ref = 0;  // the root
     for (;;) {
-        uint32_t child = static_cast<uint32_t>(ref), count = static_cast<uint32_t>(ref >> 32);
+        const uint32_t child = ref_index(ref), count = ref_count(ref);
         if (count == 0) {
             const WideNode& n = nodes[child];
             alignas(32) float t_enter[kWidth];
 #if defined(__SSE2__)
-            int mask = slab_test<Simd>(n, nr, best, t_enter);
+            const int mask = slab_test<Simd>(n, nr, best, t_enter);
 #else
-            int mask = slab_test(n, nr, best, t_enter);
+            const int mask = slab_test(n, nr, best, t_enter);
 #endif
             if (mask != 0) {
-                int j = __builtin_ctz(static_cast<unsigned>(mask));
-                mask &= mask - 1;
-                uint64_t near_ref = n.ref[j];
-                float near_t = t_enter[j];
-                prefetch(nodes, recs, n.ref[j]);
-                // Other entered children go on the stack, ordered far to near among themselves
-                // (insertion sort of at most kWidth - 1); whichever is nearest overall is kept.
-                const int base = sp;
-                while (mask) {
-                    j = __builtin_ctz(static_cast<unsigned>(mask));
-                    mask &= mask - 1;
-                    uint64_t r = n.ref[j];
-                    float t = t_enter[j];
-                    prefetch(nodes, recs, n.ref[j]);
-                    if (t < near_t) {
-                        std::swap(r, near_ref);
-                        std::swap(t, near_t);
-                    }
-                    int p = sp++;
-                    while (p > base && stack_t[p - 1] < t) {
-                        stack_ref[p] = stack_ref[p - 1];
-                        stack_t[p] = stack_t[p - 1];
-                        --p;
-                    }
-                    stack_ref[p] = r;
-                    stack_t[p] = t;
-                }
-                ref = near_ref;
+                ref = descend(n, mask, t_enter, nodes, recs, stack);
                 continue;
             }
-        } else {
-            if (test_leaf<Simd, AnyHit, K>(child, count, ray, lanes, search)) {  // any hit: done
-                hit = search.hit;
-                return true;
-            }
+        } else if (test_leaf<Simd, AnyHit, K>(child, count, ray, lanes, search)) {  // any hit: done
+            hit = search.hit;
+            return true;
         }
-        // Pop the next child still in reach (inclusive: a tie at `best` may still win on id).
-        for (;;) {
-            if (sp == 0) {
-                hit = search.hit;
-                return search.found;
-            }
-            --sp;
-            if (stack_t[sp] <= best) break;
+        if (!pop_within(stack, best, ref)) {
+            if (search.found) hit = search.hit;
+            return search.found;
         }
-        ref = stack_ref[sp];
     }
 }
 
@@ -422,9 +436,7 @@ void Scene::trace_interleaved(const Ray* rays, const bool* valid, Hit* hits, boo
 #endif
         Search search;
         uint64_t ref;
-        int sp;
-        uint64_t stack_ref[kStackSize];
-        float stack_t[kStackSize];
+        Stack stack;
     };
     Walk walks[N];
     int active[N];
@@ -440,7 +452,6 @@ void Scene::trace_interleaved(const Ray* rays, const bool* valid, Hit* hits, boo
 #endif
         w.search.best = rays[l].t_max;
         w.ref = 0;  // the root
-        w.sp = 0;
         prefetch(nodes, recs, 0);
         active[n_active++] = l;
     }
@@ -448,68 +459,31 @@ void Scene::trace_interleaved(const Ray* rays, const bool* valid, Hit* hits, boo
         for (int a = 0; a < n_active;) {
             const int l = active[a];
             Walk& w = walks[l];
-            const float& best = w.search.best;
-            bool descended = false;
+            const float best = w.search.best;
             const uint32_t child = ref_index(w.ref), count = ref_count(w.ref);
             if (count == 0) {
                 const WideNode& n = nodes[child];
                 alignas(32) float t_enter[kWidth];
 #if defined(__SSE2__)
-                int mask = slab_test<Simd>(n, w.nr, best, t_enter);
+                const int mask = slab_test<Simd>(n, w.nr, best, t_enter);
 #else
-                int mask = slab_test(n, w.nr, best, t_enter);
+                const int mask = slab_test(n, w.nr, best, t_enter);
 #endif
                 if (mask != 0) {
-                    int j = __builtin_ctz(static_cast<unsigned>(mask));
-                    mask &= mask - 1;
-                    uint64_t near_ref = n.ref[j];
-                    float near_t = t_enter[j];
-                    prefetch(nodes, recs, near_ref);
-                    const int base = w.sp;
-                    while (mask) {
-                        j = __builtin_ctz(static_cast<unsigned>(mask));
-                        mask &= mask - 1;
-                        uint64_t r = n.ref[j];
-                        float t = t_enter[j];
-                        prefetch(nodes, recs, r);
-                        if (t < near_t) {
-                            std::swap(r, near_ref);
-                            std::swap(t, near_t);
-                        }
-                        int q = w.sp++;
-                        while (q > base && w.stack_t[q - 1] < t) {
-                            w.stack_ref[q] = w.stack_ref[q - 1];
-                            w.stack_t[q] = w.stack_t[q - 1];
-                            --q;
-                        }
-                        w.stack_ref[q] = r;
-                        w.stack_t[q] = t;
-                    }
-                    w.ref = near_ref;
-                    descended = true;
+                    w.ref = descend(n, mask, t_enter, nodes, recs, w.stack);
+                    ++a;
+                    continue;
                 }
             } else {
                 test_leaf<Simd, false, K>(child, count, rays[l], w.lanes, w.search);
             }
-            if (!descended) {
-                // Pop the next child still in reach (inclusive: a tie at `best` may still win on id).
-                bool done = true;
-                while (w.sp > 0) {
-                    --w.sp;
-                    if (w.stack_t[w.sp] <= best) {
-                        w.ref = w.stack_ref[w.sp];
-                        done = false;
-                        break;
-                    }
-                }
-                if (done) {
-                    found[l] = w.search.found;
-                    if (w.search.found) hits[l] = w.search.hit;
-                    active[a] = active[--n_active];
-                    continue;
-                }
+            if (pop_within(w.stack, w.search.best, w.ref)) {
+                ++a;
+                continue;
             }
-            ++a;
+            found[l] = w.search.found;
+            if (w.search.found) hits[l] = w.search.hit;
+            active[a] = active[--n_active];  // done: its slot goes to the last active walk
         }
     }
 }
@@ -622,12 +596,10 @@ void Scene::trace_packet(const Ray* rays, Hit* hits, bool* found) const {
     const V inf = V::splat(std::numeric_limits<float>::infinity());
 
     // Same stack discipline as trace(); a child's entry distance is the frustum's lower bound.
-    uint64_t stack_ref[kStackSize];
-    float stack_t[kStackSize];
-    int sp = 0;
+    Stack stack;
     uint64_t ref = 0;
     for (;;) {
-        const uint32_t child = static_cast<uint32_t>(ref), count = static_cast<uint32_t>(ref >> 32);
+        const uint32_t child = ref_index(ref), count = ref_count(ref);
         if (count == 0) {
             const WideNode& n = nodes[child];
             alignas(32) float t_enter[kWidth];
@@ -649,33 +621,7 @@ void Scene::trace_packet(const Ray* rays, Hit* hits, bool* found) const {
                 if (movemask(le(tn, tf)) == 0) mask &= ~(1 << j);
             }
             if (mask != 0) {
-                // As in trace(): the nearest entered child next, the others on the stack.
-                int j = __builtin_ctz(static_cast<unsigned>(mask));
-                mask &= mask - 1;
-                uint64_t near_ref = n.ref[j];
-                float near_t = t_enter[j];
-                prefetch(nodes, recs, near_ref);
-                const int base = sp;
-                while (mask) {
-                    j = __builtin_ctz(static_cast<unsigned>(mask));
-                    mask &= mask - 1;
-                    uint64_t r = n.ref[j];
-                    float t = t_enter[j];
-                    prefetch(nodes, recs, r);
-                    if (t < near_t) {
-                        std::swap(r, near_ref);
-                        std::swap(t, near_t);
-                    }
-                    int q = sp++;
-                    while (q > base && stack_t[q - 1] < t) {
-                        stack_ref[q] = stack_ref[q - 1];
-                        stack_t[q] = stack_t[q - 1];
-                        --q;
-                    }
-                    stack_ref[q] = r;
-                    stack_t[q] = t;
-                }
-                ref = near_ref;
+                ref = descend(n, mask, t_enter, nodes, recs, stack);
                 continue;
             }
         } else {
@@ -721,12 +667,7 @@ void Scene::trace_packet(const Ray* rays, Hit* hits, bool* found) const {
                 }
             }
         }
-        for (;;) {
-            if (sp == 0) return;
-            --sp;
-            if (stack_t[sp] <= best_max) break;
-        }
-        ref = stack_ref[sp];
+        if (!pop_within(stack, best_max, ref)) return;
     }
 }
 #endif
