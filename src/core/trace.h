@@ -679,9 +679,9 @@ void Scene::cast_with(const T* origins, const T* directions, size_t n, double t_
     parallel_for(n, n < kSerialBelow ? 1 : threads, kCastChunk, [&](size_t b, size_t e) {
         size_t i = b;
 #if defined(__SSE2__)
-        // Groups of as many rays as the variant's packet lanes; a group that is not coherent
-        // as a whole is tried as packets of four, and what is left goes ray by ray. Packets
-        // are written for the default kernel only.
+        // Groups of as many rays as the variant's packet lanes (16 in AVX2, 4 in SSE2); a group
+        // that is not coherent as a whole is tried in narrower packets, and what is left is
+        // walked ray by ray, interleaved. Packets are written for the default kernel only.
         using V = typename LaneTypes<Simd>::Packet;
         constexpr int W = V::kLanes;
         for (; i + W <= e; i += W) {
