@@ -1,7 +1,7 @@
 // trace_avx2.cpp — the traversal compiled for AVX2 (with BMI1/2, LZCNT, POPCNT), used when the
 // CPU has them (isa_available in scene.cpp). The same source as trace_sse2.cpp, with eight-lane
-// AVX types (lanes.h) for the leaf test (one ray against up to eight records) and for packets
-// of eight coherent rays; everything else is the SSE code encoded with VEX. The results are
+// AVX types (lanes.h) for the node tests, the leaf test (one ray against up to eight records)
+// and packets of up to sixteen coherent rays; everything else is the SSE code encoded with VEX. The results are
 // the same bits. On CPUs other than x86 this file compiles to nothing and the dispatch never
 // asks for it.
 #if defined(__x86_64__) || defined(__i386__)
