@@ -530,14 +530,21 @@ def test_packets_of_coherent_rays_give_the_same_bits_as_single_rays(simd, column
     mesh = street(triangles_target=20_000, seed=3)
     scene = Scene(mesh.vertices, mesh.faces, simd=simd)
     o, d = lidar_sweep(mesh.sensor_origin, channels=32, columns=columns)
-    together = scene.cast_rays(o, d)
     order = np.random.default_rng(0).permutation(len(o))
-    alone = scene.cast_rays(o[order], d[order])
     inverse = np.argsort(order)
-    assert np.isfinite(together.t_hit).mean() > 0.5  # the case exercises hits
-    for name in ("t_hit", "primitive_ids", "geometry_ids", "primitive_uvs", "primitive_normals"):
-        a, b = getattr(together, name), getattr(alone, name)[inverse]
-        assert np.array_equal(a.view(np.uint8), b.view(np.uint8)), name
+    # the whole ray, and an interval that clips both ends (hits before 4 m and after 25 m dropped)
+    for t_min, t_max in ((0.0, np.inf), (4.0, 25.0)):
+        together = scene.cast_rays(o, d, t_min, t_max)
+        alone = scene.cast_rays(o[order], d[order], t_min, t_max)
+        assert np.isfinite(together.t_hit).mean() > 0.3  # the case exercises hits
+        for name in ("t_hit", "primitive_ids", "geometry_ids", "primitive_uvs", "primitive_normals"):
+            a, b = getattr(together, name), getattr(alone, name)[inverse]
+            assert np.array_equal(a.view(np.uint8), b.view(np.uint8)), (t_min, t_max, name)
+        hit = together.t_hit[np.isfinite(together.t_hit)]
+        assert hit.min() >= t_min and hit.max() <= t_max
+    occluded = scene.test_occlusions(o, d, 4.0, 25.0)
+    np.testing.assert_array_equal(occluded, scene.test_occlusions(o[order], d[order], 4.0, 25.0)[inverse])
+    np.testing.assert_array_equal(occluded, np.isfinite(together.t_hit))
 
 
 @pytest.mark.parametrize("simd", ["sse2", "avx2"])
