@@ -532,8 +532,10 @@ def test_packets_of_coherent_rays_give_the_same_bits_as_single_rays(simd, column
     o, d = lidar_sweep(mesh.sensor_origin, channels=32, columns=columns)
     order = np.random.default_rng(0).permutation(len(o))
     inverse = np.argsort(order)
-    # the whole ray, and an interval that clips both ends (hits before 4 m and after 25 m dropped)
-    for t_min, t_max in ((0.0, np.inf), (4.0, 25.0)):
+    # the whole ray, an interval that clips both ends (hits before 4 m and after 25 m dropped),
+    # and origins a few millimetres apart (a moving sensor: the packets' origins differ)
+    jitter = np.random.default_rng(1).uniform(-0.005, 0.005, o.shape)
+    for t_min, t_max, o in ((0.0, np.inf, o), (4.0, 25.0, o), (0.0, np.inf, o + jitter)):
         together = scene.cast_rays(o, d, t_min, t_max)
         alone = scene.cast_rays(o[order], d[order], t_min, t_max)
         assert np.isfinite(together.t_hit).mean() > 0.3  # the case exercises hits
@@ -542,9 +544,10 @@ def test_packets_of_coherent_rays_give_the_same_bits_as_single_rays(simd, column
             assert np.array_equal(a.view(np.uint8), b.view(np.uint8)), (t_min, t_max, name)
         hit = together.t_hit[np.isfinite(together.t_hit)]
         assert hit.min() >= t_min and hit.max() <= t_max
-    occluded = scene.test_occlusions(o, d, 4.0, 25.0)
-    np.testing.assert_array_equal(occluded, scene.test_occlusions(o[order], d[order], 4.0, 25.0)[inverse])
-    np.testing.assert_array_equal(occluded, np.isfinite(together.t_hit))
+        if t_min > 0.0:
+            occluded = scene.test_occlusions(o, d, t_min, t_max)
+            np.testing.assert_array_equal(occluded, scene.test_occlusions(o[order], d[order], t_min, t_max)[inverse])
+            np.testing.assert_array_equal(occluded, np.isfinite(together.t_hit))
 
 
 @pytest.mark.parametrize("simd", ["sse2", "avx2"])

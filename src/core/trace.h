@@ -219,6 +219,7 @@ SENSORSIM_INLINE int slab_test(const WideNode& n, const NodeRay& r, float t_far,
 struct Frustum {
     float o_lo[3], o_hi[3], inv_lo[3], inv_hi[3];
     bool bounded[3];
+    bool one_origin;  // o_lo == o_hi on every axis (a sweep, a frame): two corners, not four
     uint32_t near_off[3], far_off[3];
     float t_min;
 };
@@ -241,6 +242,7 @@ inline Frustum make_frustum(const Ray* r, int n) {
             finite = finite && std::isfinite(r[l].inv[a]);
         }
         f.bounded[a] = finite;
+        f.one_origin = (a == 0 || f.one_origin) && f.o_lo[a] == f.o_hi[a];
         const bool neg = r[0].inv[a] < 0.0f;  // shared by the packet (coherent())
         f.near_off[a] = neg ? hi_off[a] : lo_off[a];
         f.far_off[a] = neg ? lo_off[a] : hi_off[a];
@@ -262,10 +264,14 @@ SENSORSIM_INLINE int frustum_test_lanes(const WideNode& n, const Frustum& f, flo
             const V far_plane = V::load(reinterpret_cast<const float*>(base + f.far_off[a]) + g);
             const V o_lo = V::splat(f.o_lo[a]), o_hi = V::splat(f.o_hi[a]);
             const V inv_lo = V::splat(f.inv_lo[a]), inv_hi = V::splat(f.inv_hi[a]);
-            const V n0 = near_plane - o_lo, n1 = near_plane - o_hi;
-            const V f0 = far_plane - o_lo, f1 = far_plane - o_hi;
-            const V t_near = vmin(vmin(n0 * inv_lo, n0 * inv_hi), vmin(n1 * inv_lo, n1 * inv_hi));
-            const V t_far_a = vmax(vmax(f0 * inv_lo, f0 * inv_hi), vmax(f1 * inv_lo, f1 * inv_hi));
+            const V n0 = near_plane - o_lo, f0 = far_plane - o_lo;
+            V t_near = vmin(n0 * inv_lo, n0 * inv_hi);
+            V t_far_a = vmax(f0 * inv_lo, f0 * inv_hi);
+            if (!f.one_origin) {  // the other two corners
+                const V n1 = near_plane - o_hi, f1 = far_plane - o_hi;
+                t_near = vmin(t_near, vmin(n1 * inv_lo, n1 * inv_hi));
+                t_far_a = vmax(t_far_a, vmax(f1 * inv_lo, f1 * inv_hi));
+            }
             tn = vmax(t_near, tn);
             tf = vmin(t_far_a, tf);
         }
