@@ -752,37 +752,47 @@ void Scene::occluded_with(const T* origins, const T* directions, size_t n, doubl
     });
 }
 
+namespace {
+/// Calls f with the kernel as a compile-time constant (std::integral_constant<Kernel, k>).
+template <typename F>
+SENSORSIM_INLINE void with_kernel(Kernel kernel, F&& f) {
+    switch (kernel) {
+        case Kernel::Record: return f(std::integral_constant<Kernel, Kernel::Record>{});
+        case Kernel::RecordUnguarded: return f(std::integral_constant<Kernel, Kernel::RecordUnguarded>{});
+        case Kernel::RecordAbsolute: return f(std::integral_constant<Kernel, Kernel::RecordAbsolute>{});
+        case Kernel::MollerTrumbore: return f(std::integral_constant<Kernel, Kernel::MollerTrumbore>{});
+        case Kernel::Watertight: return f(std::integral_constant<Kernel, Kernel::Watertight>{});
+    }
+}
+}  // namespace
+
 template <typename Simd, typename T>
 void Scene::cast_isa(const T* origins, const T* directions, size_t n, double t_min, double t_max, const HitOutputs& out,
-                 int threads) const {
-    switch (kernel_) {
-        case Kernel::Record: return cast_with<Simd, Kernel::Record>(origins, directions, n, t_min, t_max, out, threads);
-        case Kernel::RecordUnguarded:
-            return cast_with<Simd, Kernel::RecordUnguarded>(origins, directions, n, t_min, t_max, out, threads);
-        case Kernel::RecordAbsolute:
-            return cast_with<Simd, Kernel::RecordAbsolute>(origins, directions, n, t_min, t_max, out, threads);
-        case Kernel::MollerTrumbore:
-            return cast_with<Simd, Kernel::MollerTrumbore>(origins, directions, n, t_min, t_max, out, threads);
-        case Kernel::Watertight: return cast_with<Simd, Kernel::Watertight>(origins, directions, n, t_min, t_max, out, threads);
-    }
+                     int threads) const {
+    with_kernel(kernel_, [&](auto k) {
+        cast_with<Simd, decltype(k)::value>(origins, directions, n, t_min, t_max, out, threads);
+    });
 }
 
 template <typename Simd, typename T>
 void Scene::occluded_isa(const T* origins, const T* directions, size_t n, double t_min, double t_max, uint8_t* out,
-                     int threads) const {
-    switch (kernel_) {
-        case Kernel::Record: return occluded_with<Simd, Kernel::Record>(origins, directions, n, t_min, t_max, out, threads);
-        case Kernel::RecordUnguarded:
-            return occluded_with<Simd, Kernel::RecordUnguarded>(origins, directions, n, t_min, t_max, out, threads);
-        case Kernel::RecordAbsolute:
-            return occluded_with<Simd, Kernel::RecordAbsolute>(origins, directions, n, t_min, t_max, out, threads);
-        case Kernel::MollerTrumbore:
-            return occluded_with<Simd, Kernel::MollerTrumbore>(origins, directions, n, t_min, t_max, out, threads);
-        case Kernel::Watertight:
-            return occluded_with<Simd, Kernel::Watertight>(origins, directions, n, t_min, t_max, out, threads);
-    }
+                         int threads) const {
+    with_kernel(kernel_, [&](auto k) {
+        occluded_with<Simd, decltype(k)::value>(origins, directions, n, t_min, t_max, out, threads);
+    });
 }
 
 }  // namespace sensorsim
 
 SENSORSIM_TRACE_END
+
+/// The entry points a trace_<isa>.cpp instantiates for its tag (inside namespace sensorsim).
+#define SENSORSIM_INSTANTIATE_TRACE(Tag)                                                                     \
+    template void Scene::cast_isa<Tag, float>(const float*, const float*, size_t, double, double,             \
+                                              const HitOutputs&, int) const;                                  \
+    template void Scene::cast_isa<Tag, double>(const double*, const double*, size_t, double, double,          \
+                                               const HitOutputs&, int) const;                                 \
+    template void Scene::occluded_isa<Tag, float>(const float*, const float*, size_t, double, double, uint8_t*, \
+                                                  int) const;                                                 \
+    template void Scene::occluded_isa<Tag, double>(const double*, const double*, size_t, double, double,      \
+                                                   uint8_t*, int) const;

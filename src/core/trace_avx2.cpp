@@ -23,13 +23,6 @@ namespace simd {
 struct Avx2 {};
 }  // namespace simd
 
-template void Scene::cast_isa<simd::Avx2, float>(const float*, const float*, size_t, double, double,
-                                                 const HitOutputs&, int) const;
-template void Scene::cast_isa<simd::Avx2, double>(const double*, const double*, size_t, double, double,
-                                                  const HitOutputs&, int) const;
-template void Scene::occluded_isa<simd::Avx2, float>(const float*, const float*, size_t, double, double, uint8_t*,
-                                                     int) const;
-template void Scene::occluded_isa<simd::Avx2, double>(const double*, const double*, size_t, double, double,
-                                                      uint8_t*, int) const;
+SENSORSIM_INSTANTIATE_TRACE(simd::Avx2)
 }  // namespace sensorsim
 #endif

@@ -9,12 +9,5 @@ namespace simd {
 struct Sse2 {};
 }  // namespace simd
 
-template void Scene::cast_isa<simd::Sse2, float>(const float*, const float*, size_t, double, double,
-                                                 const HitOutputs&, int) const;
-template void Scene::cast_isa<simd::Sse2, double>(const double*, const double*, size_t, double, double,
-                                                  const HitOutputs&, int) const;
-template void Scene::occluded_isa<simd::Sse2, float>(const float*, const float*, size_t, double, double, uint8_t*,
-                                                     int) const;
-template void Scene::occluded_isa<simd::Sse2, double>(const double*, const double*, size_t, double, double,
-                                                      uint8_t*, int) const;
+SENSORSIM_INSTANTIATE_TRACE(simd::Sse2)
 }  // namespace sensorsim
