@@ -515,7 +515,7 @@ def test_triangles_degenerate_in_the_stored_float32_frame_are_left_out():
 
 
 @pytest.mark.parametrize("columns", [512, 1024, 2048], ids=["packets-of-4", "packets-of-8", "packets-of-16"])
-@pytest.mark.parametrize("simd", ["sse2", "avx2"])
+@pytest.mark.parametrize("simd", ["sse2", "avx2", "avx512"])
 def test_packets_of_coherent_rays_give_the_same_bits_as_single_rays(simd, columns):
     # A LiDAR sweep is traced in packets of neighbouring columns (one origin) that lie within
     # 3.6 degrees: 512 columns, 0.7 degrees apart, give packets of four; 1024 (0.35 degrees),
@@ -550,7 +550,7 @@ def test_packets_of_coherent_rays_give_the_same_bits_as_single_rays(simd, column
             np.testing.assert_array_equal(occluded, np.isfinite(together.t_hit))
 
 
-@pytest.mark.parametrize("simd", ["sse2", "avx2"])
+@pytest.mark.parametrize("simd", ["sse2", "avx2", "avx512"])
 def test_interleaved_walks_give_the_same_bits_as_one_ray_at_a_time(spot_case, simd):
     # In a batch, incoherent rays are walked several at a time, step by step interleaved; a
     # batch of one ray goes through the plain single-ray walk. Same bits either way.
@@ -594,6 +594,42 @@ def test_every_instruction_set_gives_the_same_bits(spot_case, kernel):
             np.testing.assert_array_equal(scene.test_occlusions(rays_o, rays_d), base.test_occlusions(rays_o, rays_d))
 
 
+@pytest.mark.parametrize("dtype", [np.float32, np.float64])
+def test_every_instruction_set_sets_rays_up_alike(spot_case, dtype):
+    # The AVX2 and AVX-512 variants prepare four rays at a time in double lanes (the baseline
+    # one at a time): directions of any length from 1e-200 to 1e200, intervals that clip both
+    # ends, and rays the setup must refuse (NaN, infinity, zero direction) mixed into the
+    # groups of four, which then go ray by ray; origins far from the scene's origin and a few mm
+    # apart. Same bits as the baseline, and each refused ray misses.
+    from sensorsim.bench.rays import lidar_sweep
+
+    vertices, faces, *_ = spot_case
+    vertices = vertices + np.array([1e5, -2e5, 50.0])  # far from the origin: the anchor matters
+    lo, hi = vertices.min(0), vertices.max(0)
+    o, d = lidar_sweep(0.5 * (lo + hi), channels=16, columns=2048)
+    rng = np.random.default_rng(5)
+    o = o.astype(np.float64) + rng.uniform(-0.002, 0.002, o.shape)  # a moving sensor: origins differ
+    scale = 10.0 ** rng.uniform(-3.0, 3.0, len(d))
+    extreme = dtype == np.float64
+    if extreme:  # beyond float32's range
+        scale[rng.choice(len(d), 500, replace=False)] = 10.0 ** rng.choice([-200.0, -40.0, 40.0, 200.0], 500)
+    d = d.astype(np.float64) * scale[:, None]
+    o = o.astype(np.float64)
+    bad = rng.choice(len(d), 300, replace=False)
+    d[bad[:100], rng.integers(0, 3, 100)] = np.nan
+    o[bad[100:200], rng.integers(0, 3, 100)] = np.inf
+    d[bad[200:]] = 0.0
+    o, d = o.astype(dtype), d.astype(dtype)
+    scenes = {name: Scene(vertices, faces, simd=name) for name in _available_simd()}
+    diagonal_m = float(np.linalg.norm(hi - lo))
+    for t_min, t_max in ((0.0, np.inf), (0.002 * diagonal_m, 2.0 * diagonal_m)):  # t in units of |d|
+        base = scenes["sse2"].cast_rays(o, d, t_min, t_max)
+        assert not base.hit[bad].any()
+        assert base.hit.mean() > 0.1, "the case exercises hits"
+        for name, scene in scenes.items():
+            assert_bit_identical(scene.cast_rays(o, d, t_min, t_max), base, f"{name} [{t_min}, {t_max}]: ")
+
+
 def test_auto_takes_the_best_instruction_set_and_unknown_ones_are_refused(spot_case):
     from sensorsim.errors import InvalidInputError
 
@@ -629,7 +665,7 @@ def _tessellated_cube(cells: int):
     return mesh
 
 
-@pytest.mark.parametrize("simd", ["sse2", "avx2"])
+@pytest.mark.parametrize("simd", ["sse2", "avx2", "avx512"])
 @pytest.mark.parametrize(
     "cells, shuffle", [(128, False), (256, False), (128, True)], ids=["packets-128", "packets-256", "single-rays"]
 )

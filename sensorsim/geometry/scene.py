@@ -57,14 +57,14 @@ def choose_kernel(kernel: Any) -> tuple[str, str]:
 
 #: The instruction sets the native traversal is compiled for (src/core/trace.h). Every one returns
 #: the same bits; "auto" takes the fastest the CPU has.
-SIMD = {"sse2": 0, "avx2": 1}
+SIMD = {"sse2": 0, "avx2": 1, "avx512": 2}
 
 
 def choose_simd(simd: Any) -> int:
-    """The native instruction-set id for ``simd`` ("auto", "sse2" or "avx2"); one the CPU lacks
-    is refused rather than silently replaced."""
+    """The native instruction-set id for ``simd`` ("auto", "sse2", "avx2" or "avx512"); one the
+    CPU lacks is refused rather than silently replaced."""
     if simd is None or simd == "auto":
-        return 1 if _core().isa_available(1) else 0
+        return max(i for i in SIMD.values() if _core().isa_available(i))
     if not isinstance(simd, str) or simd not in SIMD:
         raise InvalidInputError("simd", f"unknown instruction set {simd!r}; known: auto, {', '.join(SIMD)}")
     if not _core().isa_available(SIMD[simd]):

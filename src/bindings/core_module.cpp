@@ -46,7 +46,7 @@ static void occluded(const Scene& s, Rays o, Rays d, double t_min, double t_max,
 NB_MODULE(_core, m) {
     m.doc() = "sensorsim native ray caster (private; use sensorsim.Scene)";
     m.def("isa_available", [](int isa) {
-        return (isa == 0 || isa == 1) && sensorsim::isa_available(static_cast<sensorsim::Isa>(isa));
+        return isa >= 0 && isa <= 2 && sensorsim::isa_available(static_cast<sensorsim::Isa>(isa));
     });
     nb::class_<Scene>(m, "Scene")
         .def(

@@ -1,5 +1,6 @@
 // lanes.h — the record test of tri_record.h in SIMD lanes, written once for every lane width
-// (F4: four SSE2 lanes; F8: eight AVX lanes, in the AVX2 variant only) and for both of its
+// (F4: four SSE2 lanes; F8: eight AVX lanes, in the AVX2 and AVX-512 variants; F16: sixteen
+// AVX-512 lanes, in the AVX-512 variant's packets) and for both of its
 // uses: one ray against several records of a leaf, and a packet of rays against one record.
 // The callers differ only in what they broadcast.
 //
@@ -108,6 +109,44 @@ SENSORSIM_INLINE F8 axis_is(F8 k_flags, int k) {
 }
 #endif  // SENSORSIM_TRACE_AVX2
 
+#if defined(SENSORSIM_TRACE_AVX512)
+/// A comparison's result in sixteen lanes: an AVX-512 mask register rather than a vector.
+struct M16 {
+    __mmask16 k;
+};
+SENSORSIM_INLINE M16 operator&(M16 a, M16 b) { return {static_cast<__mmask16>(a.k & b.k)}; }
+SENSORSIM_INLINE M16 operator|(M16 a, M16 b) { return {static_cast<__mmask16>(a.k | b.k)}; }
+SENSORSIM_INLINE int movemask(M16 a) { return a.k; }
+
+/// Sixteen float lanes (AVX-512F/DQ), for packets only. The comparisons use the ordered
+/// predicates of SSE's cmpltps, cmpleps and cmpgeps (false on NaN), and vmaxps/vminps return
+/// the second operand on a NaN as SSE's do, so every lane decides as an F4 lane does. Loads and
+/// stores are unaligned ones: the callers' arrays are aligned for eight lanes only.
+struct F16 {
+    __m512 v;
+    static constexpr int kLanes = 16;
+    static SENSORSIM_INLINE F16 splat(float x) { return {_mm512_set1_ps(x)}; }
+    static SENSORSIM_INLINE F16 load(const float* p) { return {_mm512_loadu_ps(p)}; }
+    static SENSORSIM_INLINE F16 loadu(const float* p) { return {_mm512_loadu_ps(p)}; }
+};
+SENSORSIM_INLINE F16 operator+(F16 a, F16 b) { return {_mm512_add_ps(a.v, b.v)}; }
+SENSORSIM_INLINE F16 operator-(F16 a, F16 b) { return {_mm512_sub_ps(a.v, b.v)}; }
+SENSORSIM_INLINE F16 operator*(F16 a, F16 b) { return {_mm512_mul_ps(a.v, b.v)}; }
+SENSORSIM_INLINE F16 operator/(F16 a, F16 b) { return {_mm512_div_ps(a.v, b.v)}; }
+SENSORSIM_INLINE F16 operator&(F16 a, F16 b) { return {_mm512_and_ps(a.v, b.v)}; }
+SENSORSIM_INLINE F16 operator|(F16 a, F16 b) { return {_mm512_or_ps(a.v, b.v)}; }
+SENSORSIM_INLINE F16 operator^(F16 a, F16 b) { return {_mm512_xor_ps(a.v, b.v)}; }
+SENSORSIM_INLINE F16 andnot(F16 a, F16 b) { return {_mm512_andnot_ps(a.v, b.v)}; }
+// (the zero-masking forms with every lane set: GCC 12's plain _mm512_max_ps/_mm512_min_ps warn
+// of an uninitialised pass-through operand they never use)
+SENSORSIM_INLINE F16 vmax(F16 a, F16 b) { return {_mm512_maskz_max_ps(0xFFFF, a.v, b.v)}; }
+SENSORSIM_INLINE F16 vmin(F16 a, F16 b) { return {_mm512_maskz_min_ps(0xFFFF, a.v, b.v)}; }
+SENSORSIM_INLINE M16 lt(F16 a, F16 b) { return {_mm512_cmp_ps_mask(a.v, b.v, _CMP_LT_OS)}; }
+SENSORSIM_INLINE M16 le(F16 a, F16 b) { return {_mm512_cmp_ps_mask(a.v, b.v, _CMP_LE_OS)}; }
+SENSORSIM_INLINE M16 ge(F16 a, F16 b) { return {_mm512_cmp_ps_mask(a.v, b.v, _CMP_GE_OS)}; }
+SENSORSIM_INLINE void store(float* p, F16 a) { _mm512_storeu_ps(p, a.v); }
+#endif  // SENSORSIM_TRACE_AVX512
+
 #if defined(__SSE2__)
 /// Twice the lanes of V, as two halves: packets wider than one register. Every operation is
 /// V's on each half, so each lane computes exactly what it would in V.
@@ -206,8 +245,8 @@ SENSORSIM_INLINE void intersect_lanes(const RecordLanes<V>& r, const FrameRayLan
     constexpr float kNuTerm = 2.0f * gamma_f(2);  // folded exactly as in the scalar expression
     const V e_nu = (e_lam + e_mu) + V::splat(kNuTerm) * ((one + abs_v(lam)) + abs_v(mu));
     const V sign = V::splat(-0.0f);  // x ^ sign = -x
-    const V miss = (lt(lam, e_lam ^ sign) | lt(mu, e_mu ^ sign)) | lt(nu, e_nu ^ sign);
-    const V sure = (ge(lam, e_lam) & ge(mu, e_mu)) & ge(nu, e_nu);
+    const auto miss = (lt(lam, e_lam ^ sign) | lt(mu, e_mu ^ sign)) | lt(nu, e_nu ^ sign);  // V, or a mask type
+    const auto sure = (ge(lam, e_lam) & ge(mu, e_mu)) & ge(nu, e_nu);
     const int miss_mask = movemask(miss), sure_mask = movemask(sure);
     hit = in_range & sure_mask & ~miss_mask;
     ambiguous = in_range & ~sure_mask & ~miss_mask;

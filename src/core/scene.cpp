@@ -160,16 +160,29 @@ bool isa_available(Isa isa) {
 #else
             return false;
 #endif
+        case Isa::Avx512:
+#if defined(__x86_64__) || defined(__i386__)
+            // (libgcc's and compiler-rt's checks include the OS's saving of the AVX-512 state)
+            return isa_available(Isa::Avx2) && __builtin_cpu_supports("avx512f") &&
+                   __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl") &&
+                   __builtin_cpu_supports("avx512bw");
+#else
+            return false;
+#endif
     }
     return false;
 }
 
-Isa best_isa() { return isa_available(Isa::Avx2) ? Isa::Avx2 : Isa::Sse2; }
+Isa best_isa() {
+    if (isa_available(Isa::Avx512)) return Isa::Avx512;
+    return isa_available(Isa::Avx2) ? Isa::Avx2 : Isa::Sse2;
+}
 
 const char* isa_name(Isa isa) {
     switch (isa) {
         case Isa::Sse2: return "sse2";
         case Isa::Avx2: return "avx2";
+        case Isa::Avx512: return "avx512";
     }
     return "?";
 }
@@ -177,7 +190,8 @@ const char* isa_name(Isa isa) {
 template <typename T>
 void Scene::cast(const T* origins, const T* directions, size_t n, double t_min, double t_max, const HitOutputs& out,
                  int threads) const {
-#if defined(__x86_64__) || defined(__i386__)  // trace_avx2.cpp is empty elsewhere
+#if defined(__x86_64__) || defined(__i386__)  // trace_avx2.cpp and trace_avx512.cpp are empty elsewhere
+    if (isa_ == Isa::Avx512) return cast_isa<simd::Avx512>(origins, directions, n, t_min, t_max, out, threads);
     if (isa_ == Isa::Avx2) return cast_isa<simd::Avx2>(origins, directions, n, t_min, t_max, out, threads);
 #endif
     cast_isa<simd::Sse2>(origins, directions, n, t_min, t_max, out, threads);
@@ -187,6 +201,7 @@ template <typename T>
 void Scene::occluded(const T* origins, const T* directions, size_t n, double t_min, double t_max, uint8_t* out,
                      int threads) const {
 #if defined(__x86_64__) || defined(__i386__)
+    if (isa_ == Isa::Avx512) return occluded_isa<simd::Avx512>(origins, directions, n, t_min, t_max, out, threads);
     if (isa_ == Isa::Avx2) return occluded_isa<simd::Avx2>(origins, directions, n, t_min, t_max, out, threads);
 #endif
     occluded_isa<simd::Sse2>(origins, directions, n, t_min, t_max, out, threads);

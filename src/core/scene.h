@@ -19,8 +19,10 @@ namespace sensorsim {
 /// The instruction sets the traversal is compiled for (trace.h, one trace_<isa>.cpp each). One
 /// build carries them all; a scene uses the best the CPU has unless asked for another, and every
 /// one returns the same bits.
-enum class Isa : int { Sse2 = 0, Avx2 = 1 };
-bool isa_available(Isa isa);  ///< Sse2 always (the portable baseline); Avx2 when the CPU has AVX2, BMI1/2
+enum class Isa : int { Sse2 = 0, Avx2 = 1, Avx512 = 2 };
+/// Sse2 always (the portable baseline); Avx2 when the CPU has AVX2, BMI1/2 and POPCNT; Avx512
+/// when it also has AVX-512 F, DQ, VL and BW (and the OS saves their registers).
+bool isa_available(Isa isa);
 Isa best_isa();
 const char* isa_name(Isa isa);
 
@@ -28,6 +30,7 @@ const char* isa_name(Isa isa);
 namespace simd {
 struct Sse2;
 struct Avx2;
+struct Avx512;
 }  // namespace simd
 
 /// What the build kept and left out, and what the scene costs.

@@ -1,8 +1,8 @@
 // trace.h — tracing rays through a built scene: the BVH traversal, the leaf tests, the packet
 // path and the batch loops. Included only by the per-instruction-set files (trace_sse2.cpp,
-// trace_avx2.cpp), each of which compiles this same code for its own instruction set and
-// instantiates it under its own tag type (scene.h, `simd`), so that one build carries every
-// variant and the scene picks one at run time.
+// trace_avx2.cpp, trace_avx512.cpp), each of which compiles this same code for its own
+// instruction set and instantiates it under its own tag type (scene.h, `simd`), so that one
+// build carries every variant and the scene picks one at run time.
 //
 // How one source serves several instruction sets without mixing them up: every header this file
 // needs is included first, with the build's baseline flags; then SENSORSIM_TRACE_BEGIN (defined
@@ -135,6 +135,105 @@ inline bool load_ray(const T* origins, const T* directions, size_t i, Vec3d anch
     return make_ray(o, d, t_min, t_max, ray);
 }
 
+#if defined(SENSORSIM_TRACE_AVX2)
+/// load_ray for rays i .. i + 3 in four double lanes: make_ray's operations in make_ray's order
+/// (each IEEE operation rounds the same in a lane as in a scalar register), so the same Rays,
+/// bit for bit; the four long dependency chains of a ray's setup (two divisions and a square
+/// root in double, one float division) run side by side instead of one after another.
+/// Returns false, writing nothing, when any of the four needs one of make_ray's refusals (a
+/// NaN or infinity, a zero direction, a local origin beyond float range) or the interval is not
+/// the plain case 0 <= t_min <= t_max: the caller then takes load_ray ray by ray.
+template <typename T>
+SENSORSIM_INLINE bool load_rays4(const T* origins, const T* directions, size_t i, Vec3d anchor, double t_min,
+                                 double t_max, Ray* rays) {
+    constexpr double kFar = std::numeric_limits<float>::max();
+    const double t_hi = t_max < kFar ? t_max : kFar;  // as make_ray
+    if (!(t_min >= 0.0 && t_min <= t_hi)) return false;
+    const double anchor_a[3] = {anchor.x, anchor.y, anchor.z};
+    alignas(32) double od[3][4], dd[3][4];
+    for (int l = 0; l < 4; ++l)
+        for (int a = 0; a < 3; ++a) {
+            od[a][l] = static_cast<double>(origins[3 * (i + l) + a]);
+            dd[a][l] = static_cast<double>(directions[3 * (i + l) + a]);
+        }
+    const __m256d sign = _mm256_set1_pd(-0.0), inf = _mm256_set1_pd(std::numeric_limits<double>::infinity());
+    __m256d o[3], d[3], ad[3];
+    __m256d finite = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
+    for (int a = 0; a < 3; ++a) {
+        o[a] = _mm256_sub_pd(_mm256_load_pd(od[a]), _mm256_set1_pd(anchor_a[a]));
+        d[a] = _mm256_load_pd(dd[a]);
+        ad[a] = _mm256_andnot_pd(sign, d[a]);
+        finite = _mm256_and_pd(finite, _mm256_cmp_pd(_mm256_andnot_pd(sign, o[a]), inf, _CMP_LT_OQ));
+        finite = _mm256_and_pd(finite, _mm256_cmp_pd(ad[a], inf, _CMP_LT_OQ));
+    }
+    const __m256d m = _mm256_max_pd(_mm256_max_pd(ad[0], ad[1]), ad[2]);  // maxpd: a > b ? a : b
+    finite = _mm256_and_pd(finite, _mm256_cmp_pd(m, _mm256_setzero_pd(), _CMP_GT_OQ));
+    if (_mm256_movemask_pd(finite) != 0xF) return false;
+    const __m256d one = _mm256_set1_pd(1.0);
+    const __m256d inv_m = _mm256_div_pd(one, m);
+    const __m256d s0 = _mm256_mul_pd(d[0], inv_m), s1 = _mm256_mul_pd(d[1], inv_m), s2 = _mm256_mul_pd(d[2], inv_m);
+    const __m256d n = _mm256_sqrt_pd(
+        _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(s0, s0), _mm256_mul_pd(s1, s1)), _mm256_mul_pd(s2, s2)));
+    const __m256d len = _mm256_mul_pd(m, n);
+    const __m256d inv_n = _mm256_div_pd(one, n);
+    const __m256d unit[3] = {_mm256_mul_pd(s0, inv_n), _mm256_mul_pd(s1, inv_n), _mm256_mul_pd(s2, inv_n)};
+
+    const __m128 zero_f = _mm_setzero_ps(), one_f = _mm_set1_ps(1.0f), sign_f = _mm_set1_ps(-0.0f);
+    const __m128 inf_f = _mm_set1_ps(std::numeric_limits<float>::infinity());
+    alignas(16) float of[3][4], df[3][4], invf[3][4], abs_of[3][4];
+    __m128 origin_finite = _mm_castsi128_ps(_mm_set1_epi32(-1));
+    for (int a = 0; a < 3; ++a) {
+        const __m128 fo = _mm_add_ps(_mm256_cvtpd_ps(o[a]), zero_f);  // + 0.0f turns -0.0 into +0.0
+        const __m128 fd = _mm_add_ps(_mm256_cvtpd_ps(unit[a]), zero_f);
+        const __m128 fi = _mm_blendv_ps(_mm_div_ps(one_f, fd), inf_f, _mm_cmpeq_ps(fd, zero_f));
+        const __m128 fa = _mm_andnot_ps(sign_f, fo);
+        origin_finite = _mm_and_ps(origin_finite, _mm_cmplt_ps(fa, inf_f));
+        _mm_store_ps(of[a], fo), _mm_store_ps(df[a], fd), _mm_store_ps(invf[a], fi), _mm_store_ps(abs_of[a], fa);
+    }
+    if (_mm_movemask_ps(origin_finite) != 0xF) return false;
+
+    // The interval, as make_ray's float_down / float_up: round to nearest, then one float step
+    // towards the bound where the rounding went past it. Both are >= 0 here (t_min >= 0), so a
+    // step down is the bit pattern minus one and a step up plus one.
+    constexpr double kWiden = 1.0 / 262144.0;
+    const __m256d lo = _mm256_mul_pd(_mm256_mul_pd(_mm256_set1_pd(t_min), len), _mm256_set1_pd(1.0 - kWiden));
+    const __m256d hi = _mm256_mul_pd(_mm256_mul_pd(_mm256_set1_pd(t_hi), len), _mm256_set1_pd(1.0 + kWiden));
+    const __m128 lo_f = _mm256_cvtpd_ps(lo), hi_f = _mm256_cvtpd_ps(hi);
+    const __m256i even = _mm256_setr_epi32(0, 2, 4, 6, 0, 2, 4, 6);
+    auto narrow = [&](__m256d mask) {  // a 64-bit lane mask to a 32-bit one
+        return _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(_mm256_castpd_si256(mask), even));
+    };
+    const __m128i above = narrow(_mm256_cmp_pd(_mm256_cvtps_pd(lo_f), lo, _CMP_GT_OQ));
+    const __m128i below = narrow(_mm256_cmp_pd(_mm256_cvtps_pd(hi_f), hi, _CMP_LT_OQ));
+    const __m128 t_min_f = _mm_castsi128_ps(_mm_add_epi32(_mm_castps_si128(lo_f), above));  // mask -1: minus one
+    const __m128 t_up = _mm_castsi128_ps(_mm_sub_epi32(_mm_castps_si128(hi_f), below));
+    const __m128 t_max_f = _mm_min_ps(t_up, _mm_set1_ps(std::numeric_limits<float>::max()));  // t_up < max ? t_up : max
+    alignas(16) float tmin_l[4], tmax_l[4];
+    _mm_store_ps(tmin_l, t_min_f), _mm_store_ps(tmax_l, t_max_f);
+    alignas(32) double o_l[3][4], unit_l[3][4], len_l[4];
+    for (int a = 0; a < 3; ++a) _mm256_store_pd(o_l[a], o[a]), _mm256_store_pd(unit_l[a], unit[a]);
+    _mm256_store_pd(len_l, len);
+
+    for (int l = 0; l < 4; ++l) {
+        Ray& ray = rays[l];
+        for (int a = 0; a < 3; ++a) {
+            ray.o[a] = of[a][l];
+            ray.d[a] = df[a][l];
+            ray.inv[a] = invf[a][l];
+            ray.abs_o[a] = abs_of[a][l];
+            ray.od[a] = o_l[a][l];
+            ray.dd[a] = unit_l[a][l];
+        }
+        ray.t_min = tmin_l[l];
+        ray.t_max = tmax_l[l];
+        ray.length = len_l[l];
+        ray.t_lo = t_min;
+        ray.t_hi = t_hi;
+    }
+    return true;
+}
+#endif
+
 /// Rays are worth a packet when they leave within kPacketSpread of each other in nearly the same
 /// direction (a LiDAR sweep or a camera frame) and share direction signs (one set of near
 /// planes). Anything else is traced ray by ray: same results, no wasted lanes.
@@ -166,6 +265,13 @@ template <>
 struct LaneTypes<simd::Avx2> {
     using Leaf = F8;
     using Packet = Pair<F8>;  // sixteen rays (thirty-two measured 0.86-0.99x)
+};
+#endif
+#if defined(SENSORSIM_TRACE_AVX512)
+template <>
+struct LaneTypes<simd::Avx512> {
+    using Leaf = F8;       // a leaf holds up to twelve records: sixteen lanes would be half empty
+    using Packet = F16;    // sixteen rays in one register
 };
 #endif
 #endif
@@ -694,10 +800,18 @@ void Scene::cast_with(const T* origins, const T* directions, size_t n, double t_
             Ray rays[W];
             bool valid[W];
             bool all_valid = true;
-            for (int l = 0; l < W; ++l) {
-                valid[l] = load_ray(origins, directions, i + l, anchor, t_min, t_max, rays[l]);
-                all_valid = all_valid && valid[l];
+#if defined(SENSORSIM_TRACE_AVX2)
+            for (int q = 0; q < W; q += 4) {
+                if (load_rays4(origins, directions, i + q, anchor, t_min, t_max, rays + q)) {
+                    std::fill(valid + q, valid + q + 4, true);
+                } else {
+                    for (int l = q; l < q + 4; ++l) valid[l] = load_ray(origins, directions, i + l, anchor, t_min, t_max, rays[l]);
+                }
             }
+#else
+            for (int l = 0; l < W; ++l) valid[l] = load_ray(origins, directions, i + l, anchor, t_min, t_max, rays[l]);
+#endif
+            for (int l = 0; l < W; ++l) all_valid = all_valid && valid[l];
             Hit hits[W] = {};
             bool found[W] = {};
             if (K == Kernel::Record && all_valid && coherent(rays, W)) {
