@@ -255,6 +255,32 @@ SENSORSIM_INLINE void intersect_lanes(const RecordLanes<V>& r, const FrameRayLan
     mu_out = mu;
 }
 
+/// The smallest and largest lane (no lane NaN, no +0 beside -0: the order of the reduction
+/// cannot change the result).
+SENSORSIM_INLINE float hmin(F4 a) {
+    const __m128 m = _mm_min_ps(a.v, _mm_movehl_ps(a.v, a.v));
+    return _mm_cvtss_f32(_mm_min_ss(m, _mm_shuffle_ps(m, m, 1)));
+}
+SENSORSIM_INLINE float hmax(F4 a) {
+    const __m128 m = _mm_max_ps(a.v, _mm_movehl_ps(a.v, a.v));
+    return _mm_cvtss_f32(_mm_max_ss(m, _mm_shuffle_ps(m, m, 1)));
+}
+#if defined(SENSORSIM_TRACE_AVX2)
+SENSORSIM_INLINE float hmin(F8 a) { return hmin(F4{_mm_min_ps(_mm256_castps256_ps128(a.v), _mm256_extractf128_ps(a.v, 1))}); }
+SENSORSIM_INLINE float hmax(F8 a) { return hmax(F4{_mm_max_ps(_mm256_castps256_ps128(a.v), _mm256_extractf128_ps(a.v, 1))}); }
+#endif
+#if defined(SENSORSIM_TRACE_AVX512)
+// (halves by the zero-masking extract: GCC 12's cast and plain extract warn as vmax above)
+SENSORSIM_INLINE F8 lower_half(F16 a) { return {_mm512_maskz_extractf32x8_ps(0xFF, a.v, 0)}; }
+SENSORSIM_INLINE F8 upper_half(F16 a) { return {_mm512_maskz_extractf32x8_ps(0xFF, a.v, 1)}; }
+SENSORSIM_INLINE float hmin(F16 a) { return hmin(vmin(lower_half(a), upper_half(a))); }
+SENSORSIM_INLINE float hmax(F16 a) { return hmax(vmax(lower_half(a), upper_half(a))); }
+#endif
+template <typename V>
+SENSORSIM_INLINE float hmin(Pair<V> a) { return hmin(vmin(a.lo, a.hi)); }
+template <typename V>
+SENSORSIM_INLINE float hmax(Pair<V> a) { return hmax(vmax(a.lo, a.hi)); }
+
 /// One ray, broadcast once per trace, for the leaf form.
 template <typename V>
 struct RayLanes {

@@ -125,10 +125,10 @@ private:
                        int threads) const;
 
     /// Closest hits of V::kLanes rays that share direction signs, traced as one packet in the
-    /// lanes of V (trace.h). found[l] says whether ray l hit; the results equal trace<false>
-    /// ray by ray.
-    template <typename Simd, typename V>
-    void trace_packet(const Ray* rays, Hit* hits, bool* found) const;
+    /// lanes of V (trace.h); setup holds the same rays in lanes and their frustum. found[l] says
+    /// whether ray l hit; the results equal trace<false> ray by ray.
+    template <typename Simd, typename V, typename Setup>
+    void trace_packet(const Ray* rays, const Setup& setup, Hit* hits, bool* found) const;
 
     /// The kernel switch of one instruction set (defined in its trace_<isa>.cpp).
     template <typename Simd, typename T>

@@ -135,17 +135,36 @@ inline bool load_ray(const T* origins, const T* directions, size_t i, Vec3d anch
     return make_ray(o, d, t_min, t_max, ray);
 }
 
+/// The float part of W prepared rays, lane by lane: what a packet and its frustum are made of,
+/// without gathering it again from W Rays.
+template <int W>
+struct RayBlock {
+    alignas(64) float o[3][W];
+    alignas(64) float d[3][W];
+    alignas(64) float inv[3][W];
+    alignas(64) float abs_o[3][W];
+    alignas(64) float t_min[W];
+    alignas(64) float t_max[W];
+
+    void set(int l, const Ray& r) {  // lane l from a Ray
+        for (int a = 0; a < 3; ++a) o[a][l] = r.o[a], d[a][l] = r.d[a], inv[a][l] = r.inv[a], abs_o[a][l] = r.abs_o[a];
+        t_min[l] = r.t_min;
+        t_max[l] = r.t_max;
+    }
+};
+
 #if defined(SENSORSIM_TRACE_AVX2)
 /// load_ray for rays i .. i + 3 in four double lanes: make_ray's operations in make_ray's order
 /// (each IEEE operation rounds the same in a lane as in a scalar register), so the same Rays,
 /// bit for bit; the four long dependency chains of a ray's setup (two divisions and a square
 /// root in double, one float division) run side by side instead of one after another.
+/// The float part also goes into lanes q .. q + 3 of block (RayBlock), for the packet setup.
 /// Returns false, writing nothing, when any of the four needs one of make_ray's refusals (a
 /// NaN or infinity, a zero direction, a local origin beyond float range) or the interval is not
 /// the plain case 0 <= t_min <= t_max: the caller then takes load_ray ray by ray.
-template <typename T>
+template <typename T, typename Block>
 SENSORSIM_INLINE bool load_rays4(const T* origins, const T* directions, size_t i, Vec3d anchor, double t_min,
-                                 double t_max, Ray* rays) {
+                                 double t_max, Ray* rays, Block& block, int q) {
     constexpr double kFar = std::numeric_limits<float>::max();
     const double t_hi = t_max < kFar ? t_max : kFar;  // as make_ray
     if (!(t_min >= 0.0 && t_min <= t_hi)) return false;
@@ -180,17 +199,20 @@ SENSORSIM_INLINE bool load_rays4(const T* origins, const T* directions, size_t i
 
     const __m128 zero_f = _mm_setzero_ps(), one_f = _mm_set1_ps(1.0f), sign_f = _mm_set1_ps(-0.0f);
     const __m128 inf_f = _mm_set1_ps(std::numeric_limits<float>::infinity());
-    alignas(16) float of[3][4], df[3][4], invf[3][4], abs_of[3][4];
+    __m128 fo[3], fd[3], fi[3], fa[3];
     __m128 origin_finite = _mm_castsi128_ps(_mm_set1_epi32(-1));
     for (int a = 0; a < 3; ++a) {
-        const __m128 fo = _mm_add_ps(_mm256_cvtpd_ps(o[a]), zero_f);  // + 0.0f turns -0.0 into +0.0
-        const __m128 fd = _mm_add_ps(_mm256_cvtpd_ps(unit[a]), zero_f);
-        const __m128 fi = _mm_blendv_ps(_mm_div_ps(one_f, fd), inf_f, _mm_cmpeq_ps(fd, zero_f));
-        const __m128 fa = _mm_andnot_ps(sign_f, fo);
-        origin_finite = _mm_and_ps(origin_finite, _mm_cmplt_ps(fa, inf_f));
-        _mm_store_ps(of[a], fo), _mm_store_ps(df[a], fd), _mm_store_ps(invf[a], fi), _mm_store_ps(abs_of[a], fa);
+        fo[a] = _mm_add_ps(_mm256_cvtpd_ps(o[a]), zero_f);  // + 0.0f turns -0.0 into +0.0
+        fd[a] = _mm_add_ps(_mm256_cvtpd_ps(unit[a]), zero_f);
+        fi[a] = _mm_blendv_ps(_mm_div_ps(one_f, fd[a]), inf_f, _mm_cmpeq_ps(fd[a], zero_f));
+        fa[a] = _mm_andnot_ps(sign_f, fo[a]);
+        origin_finite = _mm_and_ps(origin_finite, _mm_cmplt_ps(fa[a], inf_f));
     }
     if (_mm_movemask_ps(origin_finite) != 0xF) return false;
+    for (int a = 0; a < 3; ++a) {
+        _mm_store_ps(block.o[a] + q, fo[a]), _mm_store_ps(block.d[a] + q, fd[a]);
+        _mm_store_ps(block.inv[a] + q, fi[a]), _mm_store_ps(block.abs_o[a] + q, fa[a]);
+    }
 
     // The interval, as make_ray's float_down / float_up: round to nearest, then one float step
     // towards the bound where the rounding went past it. Both are >= 0 here (t_min >= 0), so a
@@ -208,8 +230,7 @@ SENSORSIM_INLINE bool load_rays4(const T* origins, const T* directions, size_t i
     const __m128 t_min_f = _mm_castsi128_ps(_mm_add_epi32(_mm_castps_si128(lo_f), above));  // mask -1: minus one
     const __m128 t_up = _mm_castsi128_ps(_mm_sub_epi32(_mm_castps_si128(hi_f), below));
     const __m128 t_max_f = _mm_min_ps(t_up, _mm_set1_ps(std::numeric_limits<float>::max()));  // t_up < max ? t_up : max
-    alignas(16) float tmin_l[4], tmax_l[4];
-    _mm_store_ps(tmin_l, t_min_f), _mm_store_ps(tmax_l, t_max_f);
+    _mm_store_ps(block.t_min + q, t_min_f), _mm_store_ps(block.t_max + q, t_max_f);
     alignas(32) double o_l[3][4], unit_l[3][4], len_l[4];
     for (int a = 0; a < 3; ++a) _mm256_store_pd(o_l[a], o[a]), _mm256_store_pd(unit_l[a], unit[a]);
     _mm256_store_pd(len_l, len);
@@ -217,15 +238,15 @@ SENSORSIM_INLINE bool load_rays4(const T* origins, const T* directions, size_t i
     for (int l = 0; l < 4; ++l) {
         Ray& ray = rays[l];
         for (int a = 0; a < 3; ++a) {
-            ray.o[a] = of[a][l];
-            ray.d[a] = df[a][l];
-            ray.inv[a] = invf[a][l];
-            ray.abs_o[a] = abs_of[a][l];
+            ray.o[a] = block.o[a][q + l];
+            ray.d[a] = block.d[a][q + l];
+            ray.inv[a] = block.inv[a][q + l];
+            ray.abs_o[a] = block.abs_o[a][q + l];
             ray.od[a] = o_l[a][l];
             ray.dd[a] = unit_l[a][l];
         }
-        ray.t_min = tmin_l[l];
-        ray.t_max = tmax_l[l];
+        ray.t_min = block.t_min[q + l];
+        ray.t_max = block.t_max[q + l];
         ray.length = len_l[l];
         ray.t_lo = t_min;
         ray.t_hi = t_hi;
@@ -354,6 +375,69 @@ inline Frustum make_frustum(const Ray* r, int n) {
         f.far_off[a] = neg ? lo_off[a] : hi_off[a];
     }
     return f;
+}
+
+/// A packet's rays in lanes and the frustum around them.
+template <typename V>
+struct PacketSetup {
+    Packet<V> packet;
+    Frustum frustum;
+};
+
+/// From V::kLanes Rays.
+template <typename V>
+SENSORSIM_INLINE PacketSetup<V> packet_setup(const Ray* r) {
+    return {make_packet<V>(r), make_frustum(r, V::kLanes)};
+}
+
+/// From a RayBlock the vector setup wrote: the same values, read lane-wise instead of gathered
+/// ray by ray, and the frustum's bounds as lane reductions (make_frustum's minima and maxima of
+/// the same values).
+template <typename V, int W>
+SENSORSIM_INLINE PacketSetup<V> packet_setup(const RayBlock<W>& b) {
+    static_assert(V::kLanes == W, "one lane a ray");
+    constexpr int kAll = static_cast<int>((1u << W) - 1);
+    const uint32_t lo_off[3] = {offsetof(WideNode, lo_x), offsetof(WideNode, lo_y), offsetof(WideNode, lo_z)};
+    const uint32_t hi_off[3] = {offsetof(WideNode, hi_x), offsetof(WideNode, hi_y), offsetof(WideNode, hi_z)};
+    const V inf = V::splat(std::numeric_limits<float>::infinity());
+    PacketSetup<V> s;
+    Packet<V>& p = s.packet;
+    Frustum& f = s.frustum;
+    p.t_min = V::load(b.t_min);
+    f.t_min = hmin(p.t_min);
+    f.one_origin = true;
+    for (int a = 0; a < 3; ++a) {
+        p.o[a] = V::load(b.o[a]);
+        p.d[a] = V::load(b.d[a]);
+        p.inv[a] = V::load(b.inv[a]);
+        p.abs_o[a] = V::load(b.abs_o[a]);
+        p.neg[a] = b.inv[a][0] < 0.0f;
+        f.o_lo[a] = hmin(p.o[a]);
+        f.o_hi[a] = hmax(p.o[a]);
+        f.inv_lo[a] = hmin(p.inv[a]);
+        f.inv_hi[a] = hmax(p.inv[a]);
+        f.bounded[a] = movemask(lt(abs_v(p.inv[a]), inf)) == kAll;
+        f.one_origin = f.one_origin && f.o_lo[a] == f.o_hi[a];
+        f.near_off[a] = p.neg[a] ? hi_off[a] : lo_off[a];
+        f.far_off[a] = p.neg[a] ? lo_off[a] : hi_off[a];
+    }
+    return s;
+}
+
+/// coherent() on a block's lanes: the same tests with the same float operations, every ray at once.
+template <typename V, int W>
+SENSORSIM_INLINE bool coherent(const RayBlock<W>& b) {
+    static_assert(V::kLanes == W, "one lane a ray");
+    constexpr int kAll = static_cast<int>((1u << W) - 1);
+    const V zero = V::splat(0.0f);
+    V dot = zero;
+    for (int a = 0; a < 3; ++a) {
+        const int neg = movemask(lt(V::load(b.inv[a]), zero));
+        if (neg != 0 && neg != kAll) return false;
+        if (movemask(lt(V::splat(kPacketSpread), abs_v(V::load(b.o[a]) - V::splat(b.o[a][0])))) != 0) return false;
+        dot = dot + V::load(b.d[a]) * V::splat(b.d[a][0]);
+    }
+    return movemask(ge(dot, V::splat(kPacketCosine))) == kAll;
 }
 
 template <typename V>
@@ -683,14 +767,14 @@ bool Scene::test_leaf(uint32_t first, uint32_t count, const Ray& ray, const Lane
 }
 
 #if defined(__SSE2__)
-template <typename Simd, typename V>
-void Scene::trace_packet(const Ray* rays, Hit* hits, bool* found) const {
+template <typename Simd, typename V, typename Setup>
+void Scene::trace_packet(const Ray* rays, const Setup& setup, Hit* hits, bool* found) const {
     constexpr int W = V::kLanes;
     for (int l = 0; l < W; ++l) found[l] = false;
     if (nodes_.empty()) return;
     const WideNode* nodes = nodes_.data();
     const TriRecord* recs = records_.data();
-    const Packet<V> p = make_packet<V>(rays);
+    const Packet<V>& p = setup.packet;
 
     alignas(32) float best[W];
     uint32_t best_prim[W];
@@ -703,7 +787,7 @@ void Scene::trace_packet(const Ray* rays, Hit* hits, bool* found) const {
     }
     V best_v = V::load(best);
     float best_max = *std::max_element(best, best + W);
-    const Frustum frustum = make_frustum(rays, W);
+    const Frustum& frustum = setup.frustum;
     constexpr float kPad = 1.0f + 2.0f * gamma_f(3);
     const V inf = V::splat(std::numeric_limits<float>::infinity());
 
@@ -801,21 +885,34 @@ void Scene::cast_with(const T* origins, const T* directions, size_t n, double t_
             bool valid[W];
             bool all_valid = true;
 #if defined(SENSORSIM_TRACE_AVX2)
+            RayBlock<W> block;  // the same rays lane by lane, for the packet
             for (int q = 0; q < W; q += 4) {
-                if (load_rays4(origins, directions, i + q, anchor, t_min, t_max, rays + q)) {
+                if (load_rays4(origins, directions, i + q, anchor, t_min, t_max, rays + q, block, q)) {
                     std::fill(valid + q, valid + q + 4, true);
                 } else {
-                    for (int l = q; l < q + 4; ++l) valid[l] = load_ray(origins, directions, i + l, anchor, t_min, t_max, rays[l]);
+                    for (int l = q; l < q + 4; ++l) {
+                        valid[l] = load_ray(origins, directions, i + l, anchor, t_min, t_max, rays[l]);
+                        if (valid[l]) block.set(l, rays[l]);
+                    }
                 }
             }
-#else
-            for (int l = 0; l < W; ++l) valid[l] = load_ray(origins, directions, i + l, anchor, t_min, t_max, rays[l]);
-#endif
             for (int l = 0; l < W; ++l) all_valid = all_valid && valid[l];
+            const bool packet = K == Kernel::Record && all_valid && coherent<V>(block);
+#else
+            for (int l = 0; l < W; ++l) {
+                valid[l] = load_ray(origins, directions, i + l, anchor, t_min, t_max, rays[l]);
+                all_valid = all_valid && valid[l];
+            }
+            const bool packet = K == Kernel::Record && all_valid && coherent(rays, W);
+#endif
             Hit hits[W] = {};
             bool found[W] = {};
-            if (K == Kernel::Record && all_valid && coherent(rays, W)) {
-                trace_packet<Simd, V>(rays, hits, found);
+            if (packet) {
+#if defined(SENSORSIM_TRACE_AVX2)
+                trace_packet<Simd, V>(rays, packet_setup<V>(block), hits, found);
+#else
+                trace_packet<Simd, V>(rays, packet_setup<V>(rays), hits, found);
+#endif
             } else {
                 // Parts that are coherent by themselves go as narrower packets (halving the
                 // width down to four rays); every other valid ray is traced alone, interleaved
@@ -827,7 +924,7 @@ void Scene::cast_with(const T* origins, const T* directions, size_t n, double t_
                     constexpr int PW = P::kLanes;
                     for (int h = 0; K == Kernel::Record && h + PW <= W; h += PW) {
                         if (std::all_of(alone + h, alone + h + PW, [](bool b) { return b; }) && coherent(rays + h, PW)) {
-                            trace_packet<Simd, P>(rays + h, hits + h, found + h);
+                            trace_packet<Simd, P>(rays + h, packet_setup<P>(rays + h), hits + h, found + h);
                             std::fill(alone + h, alone + h + PW, false);
                         }
                     }
