@@ -388,11 +388,20 @@ SENSORSIM_INLINE Packet<V> make_packet(const Ray* r) {
 template <typename V>
 SENSORSIM_INLINE void intersect_record_packet(const TriRecord& r, const Packet<V>& p, V t_far, V& t_out, V& lam_out,
                                               V& mu_out, int& hit, int& ambiguous) {
-    const int k = static_cast<int>(r.k_flags & 3u), u = kNext[k + 1], v = kNext[k + 2];
     const RecordLanes<V> rl{V::splat(r.n_u),  V::splat(r.n_v),  V::splat(r.n_d),  V::splat(r.b_nu), V::splat(r.b_nv),
                             V::splat(r.b_d),  V::splat(r.c_nu), V::splat(r.c_nv), V::splat(r.c_d)};
-    const FrameRayLanes<V> y{p.o[k], p.o[u], p.o[v], p.d[k], p.d[u], p.d[v], p.abs_o[k], p.abs_o[u], p.abs_o[v], p.t_min};
-    intersect_lanes(rl, y, t_far, (1 << V::kLanes) - 1, t_out, lam_out, mu_out, hit, ambiguous);
+    // One branch a dominant axis, so that the packet's lanes are picked by constant indices
+    // (registers) rather than loaded by a variable one.
+    auto test = [&](auto axis) {
+        constexpr int k = decltype(axis)::value, u = (k + 1) % 3, v = (k + 2) % 3;
+        const FrameRayLanes<V> y{p.o[k], p.o[u], p.o[v], p.d[k], p.d[u], p.d[v], p.abs_o[k], p.abs_o[u], p.abs_o[v], p.t_min};
+        intersect_lanes(rl, y, t_far, (1 << V::kLanes) - 1, t_out, lam_out, mu_out, hit, ambiguous);
+    };
+    switch (r.k_flags & 3u) {
+        case 0: return test(std::integral_constant<int, 0>{});
+        case 1: return test(std::integral_constant<int, 1>{});
+        default: return test(std::integral_constant<int, 2>{});
+    }
 }
 #endif  // __SSE2__
 
