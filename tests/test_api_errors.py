@@ -14,6 +14,7 @@ from sensorsim.errors import (
     NotFoundError,
     UnsupportedMediaError,
 )
+from sensorsim.service import scans
 
 POSE = {"position": [0.0, 0.0, 0.0]}
 
@@ -121,6 +122,13 @@ def test_body_that_is_not_json_at_all(served):
             None,
         ),
         ({"sensor": "velodyne_vlp16", "trajectory": [{"position": [0, 0, 0]}, {"position": [1, 0, 0]}]}, 422, None),
+        # each time finite, the span not
+        (
+            {"sensor": "velodyne_vlp16", "trajectory": [{"position": [0, 0, 0], "time_s": -1e308},
+                                                        {"position": [1, 0, 0], "time_s": 1e308}]},
+            422,
+            "trajectory",
+        ),
     ],
 )
 def test_bad_scan_requests(served, body, status, field):
@@ -129,6 +137,26 @@ def test_bad_scan_requests(served, body, status, field):
     problem = assert_error(response, status)
     if field is not None:
         assert problem["field"] == field or problem["field"].startswith(field), problem
+    assert client.get("/healthz").status_code == 200
+
+
+@pytest.mark.parametrize("route, status", [("scan", 413), ("depth", 422)])
+def test_a_trajectory_of_years_is_refused_before_its_sweeps_are_made(served, monkeypatch, route, status):
+    # 1e9 s of VLP-16 sweeps would be 1e10 of them: the limit must be checked before they are listed
+    client, scene_id = served
+    made = []
+    sweep = scans.Sweep
+
+    def counted(*args, **kwargs):
+        made.append(1)
+        assert len(made) <= 1000, "sweeps were listed before the request's limits were checked"
+        return sweep(*args, **kwargs)
+
+    monkeypatch.setattr(scans, "Sweep", counted)
+    trajectory = [{"position": [0, 0, 0], "time_s": 0.0}, {"position": [1, 0, 0], "time_s": 1e9}]
+    response = client.post(f"/v1/scenes/{scene_id}/{route}", json={"sensor": "velodyne_vlp16", "trajectory": trajectory})
+    assert_error(response, status, field="trajectory")
+    assert not made
     assert client.get("/healthz").status_code == 200
 
 

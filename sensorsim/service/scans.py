@@ -102,27 +102,44 @@ class ScanPlan:
 # --------------------------------------------------------------------------------- planning
 
 
-def _motion(poses: Sequence[PoseSpec], config: Any, field_name: str) -> list[Sweep]:
-    """Sweeps of a request: one for a single pose; back-to-back sweeps over a trajectory."""
+def _motion(
+    poses: Sequence[PoseSpec], config: Any, field_name: str, check_count: Callable[[int], None]
+) -> list[Sweep]:
+    """Sweeps of a request: one for a single pose; back-to-back sweeps over a trajectory.
+
+    ``check_count(sweeps)`` is called with the number of sweeps before any is made, so that a
+    trajectory spanning years is refused by the caller's limits instead of being listed."""
     from sensorsim.sensors import Pose, Trajectory
 
     if len(poses) == 1 and poses[0].time_s is None:
         p = poses[0]
+        check_count(1)
         return [Sweep(0, 0.0, Pose(p.position, p.orientation, field="pose"))]
     times = np.array([p.time_s for p in poses], dtype=np.float64)
+    duration = _scan_duration(config)
+    start, end = float(times[0]), float(times[-1])
+    span = end - start
+    if not math.isfinite(span):  # each time is finite, their difference overflows
+        raise InvalidInputError(field_name, f"the trajectory's time span, {start!r} s to {end!r} s, overflows")
+    if duration <= 0.0:  # an instantaneous sensor (a depth camera): one frame per pose
+        count = len(times)
+    else:
+        count = int(math.floor(span / duration + 1e-9))
+        if count < 1:
+            raise InvalidInputError(
+                field_name, f"the trajectory spans {span:.6g} s, shorter than one scan of this sensor ({duration:.6g} s)"
+            )
+    check_count(count)
     trajectory = Trajectory.from_arrays(
         times, np.array([p.position for p in poses], dtype=np.float64), np.array([p.orientation for p in poses])
     )
-    duration = _scan_duration(config)
-    start, end = float(times[0]), float(times[-1])
-    if duration <= 0.0:  # an instantaneous sensor (a depth camera): one frame per pose
+    if duration <= 0.0:
         return [Sweep(k, float(t), trajectory) for k, t in enumerate(times)]
-    count = int(math.floor((end - start) / duration + 1e-9))
-    if count < 1:
-        raise InvalidInputError(
-            field_name, f"the trajectory spans {end - start:.6g} s, shorter than one scan of this sensor ({duration:.6g} s)"
-        )
     return [Sweep(k, start + k * duration, trajectory) for k in range(count)]
+
+
+def _pose_field(poses: Sequence[PoseSpec]) -> str:
+    return "trajectory" if len(poses) > 1 or poses[0].time_s is not None else "pose"
 
 
 def _scan_duration(config: Any) -> float:
@@ -165,23 +182,26 @@ def plan_scan(
         raise InvalidInputError("format", f"unknown format {format!r}; known: {', '.join(SCAN_FORMATS)}")
     config = sensors.resolve(sensor)
     dtype = cloud_dtype_for(fields, frame)
-    sweeps = _motion(poses, config, "trajectory" if len(poses) > 1 or poses[0].time_s is not None else "pose")
     rays = int(config.ray_count)
-    if format != "frames" and len(sweeps) > 1:
-        raise InvalidInputError(
-            "format", f"{format!r} holds one sweep and this trajectory makes {len(sweeps)}; use format 'frames'"
-        )
+
+    def check_count(count: int) -> None:
+        if format != "frames" and count > 1:
+            raise InvalidInputError(
+                "format", f"{format!r} holds one sweep and this trajectory makes {count}; use format 'frames'"
+            )
+        total = rays * count
+        if total > limits.max_rays_per_request:
+            raise LimitExceededError(
+                "sensor" if count == 1 else "trajectory",
+                f"the request casts {total} rays ({count} sweep(s) of {rays}), more than the limit of "
+                f"{limits.max_rays_per_request}",
+                limit=limits.max_rays_per_request,
+                value=total,
+            )
+
     if format == "las" and organized:
         raise InvalidInputError("organized", "LAS cannot hold the NaN points of an organized cloud")
-    total = rays * len(sweeps)
-    if total > limits.max_rays_per_request:
-        raise LimitExceededError(
-            "sensor",
-            f"the request casts {total} rays ({len(sweeps)} sweep(s) of {rays}), more than the limit of "
-            f"{limits.max_rays_per_request}",
-            limit=limits.max_rays_per_request,
-            value=total,
-        )
+    sweeps = _motion(poses, config, _pose_field(poses), check_count)
     scene = store.scene(record.id)
     return ScanPlan(
         scene=scene,
@@ -418,9 +438,12 @@ def depth_exr(
 
     record = store.get(scene_id)
     config = sensors.resolve(sensor)
-    sweeps = _motion(poses, config, "trajectory" if len(poses) > 1 or poses[0].time_s is not None else "pose")
-    if len(sweeps) > 1:
-        raise InvalidInputError("trajectory", f"a depth image is one frame; this trajectory makes {len(sweeps)}")
+
+    def one_frame(count: int) -> None:
+        if count > 1:
+            raise InvalidInputError("trajectory", f"a depth image is one frame; this trajectory makes {count}")
+
+    sweeps = _motion(poses, config, _pose_field(poses), one_frame)
     optional_fields(fields, allowed=IMAGE_CHANNELS)  # an unknown channel is a 422 before any work
     rays = int(config.ray_count)
     if rays > limits.max_rays_per_request:
