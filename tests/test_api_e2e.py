@@ -47,6 +47,24 @@ def test_start_upload_scan_restart_scan(tmp_path):
         assert np.array_equal(again, points)  # same scene, same rays, same bits
 
 
+def test_several_workers_serve_and_log(tmp_path):
+    data = tmp_path / "data"
+    with running_server(data, env={"SENSORSIM_WORKERS": "2"}) as server:
+        client = Client(server.url)
+        scene = client.upload(room_obj(), file_name="room.obj")
+        for _ in range(4):  # new connections, so both workers may take some
+            assert client.scan(scene["id"], "velodyne_vlp16", position=[0.0, 0.0, 0.0]).shape == (16 * 1800,)
+        deadline = time.monotonic() + 10.0
+        while True:  # every request is one JSON line on the server's stderr, whichever worker answered
+            lines = [json.loads(line) for line in server.log.read_text().splitlines() if line.startswith("{")]
+            logged = [line for line in lines if line.get("message") == "request" and line.get("route") != "/healthz"]
+            if len(logged) >= 5 or time.monotonic() > deadline:
+                break
+            time.sleep(0.2)
+        assert [line["status"] for line in logged] == [201, 200, 200, 200, 200], lines[-10:]
+        assert {line["route"] for line in logged} == {"/v1/scenes", "/v1/scenes/{scene_id}/scan"}
+
+
 def _start_upload(port: int, total: int, sent: int) -> socket.socket:
     """An upload whose body is ``total`` bytes long, of which only ``sent`` are sent."""
     boundary = "crashtest"

@@ -14,10 +14,16 @@ from sensorsim.api.settings import Settings
 
 
 def app_from_environment() -> Any:
-    """The app factory uvicorn calls in each worker (settings from the environment)."""
-    from sensorsim.api.app import create_app
+    """The app factory uvicorn calls in each worker (settings from the environment).
 
-    return create_app(Settings())
+    It sets up the logs too: with ``--workers N`` each worker is a new interpreter, which does
+    not inherit the logging that :func:`serve` set up in the parent."""
+    from sensorsim.api.app import create_app
+    from sensorsim.api.logs import configure_logging
+
+    settings = Settings()
+    configure_logging(settings.log_level, json_lines=settings.log_json)
+    return create_app(settings)
 
 
 def serve(
