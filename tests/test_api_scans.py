@@ -74,6 +74,20 @@ def test_world_frame_and_pose(served):
     np.testing.assert_allclose(world_cloud["z"], 1.0 + sensor_cloud["z"], atol=2e-4)
 
 
+def test_a_quaternion_of_any_finite_scale_is_normalised(served):
+    client, room, _ = served
+    clouds = []
+    for q in ([0.0, 0.0, 1.0, 1.0], [0.0, 0.0, 1e200, 1e200], [0.0, 0.0, 1e-8, 1e-8]):
+        pose = {"position": [1.0, 2.0, 1.0], "orientation": q}
+        _, (sweep,), (cloud,), _, _ = decode_frames(
+            scan(client, room, sensor="velodyne_vlp16", pose=pose, frame="world", ideal=True).content
+        )
+        clouds.append((sweep["orientation"], np.stack([cloud["x"], cloud["y"], cloud["z"]], axis=1)))
+    for orientation, xyz in clouds[1:]:
+        np.testing.assert_allclose(orientation, clouds[0][0], rtol=1e-12)
+        np.testing.assert_allclose(xyz, clouds[0][1], atol=1e-9)
+
+
 def test_trajectory_streams_one_sweep_after_another(served):
     client, room, _ = served
     trajectory = [{"position": [0.1 * i, 0.0, 0.0], "time_s": 0.1 * i} for i in range(6)]

@@ -76,7 +76,7 @@ class PoseIn(BaseModel):
     @field_validator("orientation")
     @classmethod
     def _unit_quaternion(cls, value: tuple[float, float, float, float]) -> tuple[float, float, float, float]:
-        norm = math.sqrt(sum(c * c for c in value))
+        norm = math.hypot(*value)  # no overflow: (0, 0, 0, 1e300) is the identity
         if not norm > 1e-9:
             raise ValueError("the quaternion (x, y, z, w) must not be zero")
         return tuple(c / norm for c in value)  # type: ignore[return-value]
