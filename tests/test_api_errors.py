@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import json
+
 import pytest
 from api_support import assert_error, make_client, room_obj, upload
 
@@ -186,3 +188,28 @@ def test_openapi_document(served):
     assert "/v1/scenes" in spec["paths"] and "/v1/scenes/{scene_id}/scan" in spec["paths"]
     upload_body = spec["paths"]["/v1/scenes"]["post"]["requestBody"]["content"]
     assert "multipart/form-data" in upload_body
+
+
+def test_request_bodies_past_the_limit_are_refused(tmp_path):
+    with make_client(create_app(Settings(data_dir=tmp_path, max_request_bytes=2000))) as client:
+        scene_id = upload(client, room_obj(50.0) + b"# padding\n" * 300).json()["id"]  # uploads have their own limit
+        small = {"sensor": "velodyne_vlp16", "pose": POSE}
+        assert client.post(f"/v1/scenes/{scene_id}/scan", json=small).status_code == 200
+        trajectory = [{"position": [0.0, 0.0, 0.0], "time_s": 0.1 * i} for i in range(100)]
+        big = {"sensor": "velodyne_vlp16", "trajectory": trajectory}
+        for route in ("scan", "depth"):
+            response = client.post(f"/v1/scenes/{scene_id}/{route}", json=big)  # with a Content-Length
+            body = assert_error(response, 413, field="body", error="limit_exceeded")
+            assert "2000 bytes" in body["detail"]
+        raw = json.dumps(big).encode()
+        chunked = client.post(  # without one: refused once the body passes the limit
+            f"/v1/scenes/{scene_id}/scan", content=iter([raw[i : i + 500] for i in range(0, len(raw), 500)]),
+            headers={"content-type": "application/json"},
+        )
+        assert_error(chunked, 413, field="body")
+        small_chunked = client.post(
+            f"/v1/scenes/{scene_id}/scan", content=iter([json.dumps(small).encode()]),
+            headers={"content-type": "application/json"},
+        )
+        assert small_chunked.status_code == 200
+        assert client.get("/healthz").status_code == 200

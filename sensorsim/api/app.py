@@ -12,6 +12,7 @@ from typing import AsyncIterator
 from fastapi import Depends, FastAPI
 
 from sensorsim import __version__
+from sensorsim.api.body_limit import BodyLimitMiddleware
 from sensorsim.api.errors import install_error_handlers
 from sensorsim.api.metrics import Metrics, RequestMiddleware
 from sensorsim.api.routes import health, scans, scenes, sensors
@@ -58,5 +59,11 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.include_router(scenes.router, dependencies=protected)
     app.include_router(scans.router, dependencies=protected)
     app.include_router(sensors.router, dependencies=protected)
-    app.add_middleware(RequestMiddleware, metrics=app.state.metrics)
+    app.add_middleware(BodyLimitMiddleware, max_bytes=settings.max_request_bytes, exempt=_is_upload)
+    app.add_middleware(RequestMiddleware, metrics=app.state.metrics)  # outermost: times and logs everything
     return app
+
+
+def _is_upload(scope: dict) -> bool:
+    """A scene upload, which streams to disk under its own limit (``max_upload_bytes``)."""
+    return scope.get("method") == "POST" and scope.get("path", "").rstrip("/") == "/v1/scenes"

@@ -30,6 +30,9 @@ class Settings(BaseSettings):
     data_dir: Path = Field(default_factory=default_data_dir, description="where scenes are stored")
     api_key: SecretStr | None = Field(None, description="when set, /v1 requests need header X-API-Key")
     max_upload_bytes: int = Field(256 * 2**20, ge=1, description="largest scene upload (413 beyond)")
+    max_request_bytes: int = Field(
+        32 * 2**20, ge=1, description="largest other request body, e.g. a scan with its trajectory (413 beyond)"
+    )
     max_triangles: int = Field(20_000_000, ge=1, description="most triangles in one scene (413 beyond)")
     max_rays_per_request: int = Field(50_000_000, ge=1, description="most rays one scan or depth request may cast (413 beyond)")
     request_timeout_s: float = Field(300.0, gt=0, description="longest a scan or depth computation may run")
