@@ -7,7 +7,7 @@ import json
 
 import numpy as np
 import pytest
-from api_support import decode_frames, make_client, room_obj, upload, wall_obj
+from api_support import assert_error, decode_frames, make_client, room_obj, upload, wall_obj
 
 from sensorsim.api import Settings, create_app
 from sensorsim.service import framing
@@ -190,6 +190,19 @@ def test_time_limit_ends_the_stream_with_an_error_frame(tmp_path):
         assert header is not None and end is None
         assert problem["error"] == "timeout" and problem["field"] == "request"
         assert json.loads(json.dumps(problem))  # plain JSON
+
+
+@pytest.mark.parametrize("fmt, organized", [("pcd", False), ("pcd", True), ("ply", False), ("npy", False), ("las", False)])
+def test_time_limit_of_a_whole_file_format_is_a_json_error(tmp_path, fmt, organized):
+    # these formats cast (the first block of) the sweep before their first byte: the status can still say so
+    with make_client(create_app(Settings(data_dir=tmp_path, request_timeout_s=1e-6))) as client:
+        room = upload(client, room_obj()).json()["id"]
+        response = client.post(
+            f"/v1/scenes/{room}/scan",
+            json={"sensor": "velodyne_vlp16", "pose": {"position": [0.0, 0.0, 0.0]}, "format": fmt, "organized": organized},
+        )
+        assert_error(response, 504, field="request", error="timeout")
+        assert client.get("/healthz").status_code == 200
 
 
 def test_noise_is_seeded_and_ideal_turns_it_off(served):

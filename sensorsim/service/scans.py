@@ -309,8 +309,9 @@ def scan_chunks(
     """The response body of a planned scan, chunk by chunk (blocking; pull it from a thread).
 
     ``stop`` set (the client went away) ends the generator at the next block. Past the time
-    limit: an ``E`` frame for ``frames``, RequestTimeoutError for the file formats (the
-    response is then cut short).
+    limit: an ``E`` frame for ``frames``, RequestTimeoutError for the file formats (raised
+    before the first chunk, the route answers it as a JSON 504; after it, the response is cut
+    short).
     """
     stop = stop or threading.Event()
     clock = _Clock(plan, stop)

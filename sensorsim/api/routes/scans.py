@@ -12,7 +12,9 @@ from starlette.concurrency import run_in_threadpool
 from starlette.types import Receive, Scope, Send
 
 from sensorsim.api.deps import MetricsDep, SettingsDep, StoreDep
+from sensorsim.api.errors import domain_error_response
 from sensorsim.api.schemas import ERRORS, DepthRequest, PoseIn, ScanRequest
+from sensorsim.errors import SensorsimError
 from sensorsim.service import framing, scans
 
 router = APIRouter(prefix="/v1/scenes", tags=["scans"])
@@ -51,8 +53,11 @@ def _limits(settings: Any) -> scans.Limits:
 class ProducerStream(StreamingResponse):
     """Streams a blocking generator of chunks, pulled chunk by chunk on a worker thread.
 
-    The client's disconnect is watched for all along: when it comes (or sending fails), ``stop``
-    is set so that the producer ends at its next check, and the generator is closed.
+    The first chunk is pulled before the status line is sent, so that an error raised before it
+    (a whole-file format is cast before its header: the time limit) is still a JSON error
+    answer rather than a 200 with an empty body. The client's disconnect is watched for all
+    along: when it comes (or sending fails), ``stop`` is set so that the producer ends at its
+    next check, and the generator is closed.
     """
 
     def __init__(self, chunks: Iterator[bytes], stop: threading.Event, *, media_type: str, headers: dict[str, str]):
@@ -81,12 +86,16 @@ class ProducerStream(StreamingResponse):
             async with anyio.create_task_group() as group:
                 group.start_soon(watch_disconnect, group.cancel_scope)
                 try:
-                    await send({"type": "http.response.start", "status": self.status_code, "headers": self.raw_headers})
-                    while True:
+                    try:
                         chunk = await run_in_threadpool(pull)
-                        if chunk is done:
-                            break
+                    except SensorsimError as error:
+                        await domain_error_response(error)(scope, receive, send)
+                        group.cancel_scope.cancel()
+                        return
+                    await send({"type": "http.response.start", "status": self.status_code, "headers": self.raw_headers})
+                    while chunk is not done:
                         await send({"type": "http.response.body", "body": bytes(chunk), "more_body": True})
+                        chunk = await run_in_threadpool(pull)
                     if not self.stop.is_set():
                         await send({"type": "http.response.body", "body": b"", "more_body": False})
                 except OSError:
