@@ -124,6 +124,9 @@ def test_body_that_is_not_json_at_all(served):
             None,
         ),
         ({"sensor": "velodyne_vlp16", "trajectory": [{"position": [0, 0, 0]}, {"position": [1, 0, 0]}]}, 422, None),
+        ({"sensor": "velodyne_vlp16", "pose": {"position": [0, 0, 0], "time_s": 1.0}}, 422, "pose"),
+        ({"sensor": "realsense_d435", "trajectory": [{"position": [0, 0, 0], "time_s": 1.0}]}, 422, "trajectory"),
+        ({"sensor": "velodyne_vlp16", "trajectory": []}, 422, "trajectory"),
         # each time finite, the span not
         (
             {"sensor": "velodyne_vlp16", "trajectory": [{"position": [0, 0, 0], "time_s": -1e308},

@@ -88,20 +88,29 @@ class _SensorRequest(BaseModel):
     sensor: str | dict[str, Any] = Field(
         description="a preset name (GET /v1/sensors) or an inline sensor config (the YAML file's content as JSON)"
     )
-    pose: PoseIn | None = Field(None, description="one pose; give this or trajectory")
+    pose: PoseIn | None = Field(None, description="one pose (without time_s); give this or trajectory")
     trajectory: list[PoseIn] | None = Field(
-        None, description="timestamped poses (time_s each, increasing); the scan is one sweep per pose", max_length=100_000
+        None,
+        description="two or more timestamped poses (time_s each, increasing): back-to-back sweeps over their time "
+        "span (a depth camera: one frame per pose)",
+        min_length=2,
+        max_length=100_000,
     )
     ideal: bool = Field(False, description="turn every random effect off (ground truth)")
     seed: int | None = Field(None, ge=0, le=2**63 - 1, description="seed of the random effects")
+
+    @field_validator("pose")
+    @classmethod
+    def _single_pose_has_no_time(cls, value: PoseIn | None) -> PoseIn | None:
+        if value is not None and value.time_s is not None:
+            raise ValueError("time_s belongs to the poses of a trajectory; a single pose has none")
+        return value
 
     @model_validator(mode="after")
     def _one_of_pose_or_trajectory(self):
         if (self.pose is None) == (self.trajectory is None):
             raise ValueError("give exactly one of 'pose' and 'trajectory'")
         if self.trajectory is not None:
-            if not self.trajectory:
-                raise ValueError("'trajectory' must hold at least one pose")
             times = [p.time_s for p in self.trajectory]
             if any(t is None for t in times):
                 raise ValueError("every pose of 'trajectory' needs time_s")
