@@ -150,18 +150,24 @@ class Client:
         return self.scan_frames(scene_id, sensor, **kwargs).cloud
 
     def depth_bytes(self, scene_id: str, sensor: str | dict, *, position: Sequence[float],
-                    orientation: Sequence[float] = (0.0, 0.0, 0.0, 1.0)) -> bytes:
-        """The OpenEXR file of a depth (or range) image."""
-        body = json.dumps({"sensor": sensor, "pose": {"position": list(position), "orientation": list(orientation)}}).encode()
+                    orientation: Sequence[float] = (0.0, 0.0, 0.0, 1.0), **options: Any) -> bytes:
+        """The OpenEXR file of a depth (or range) image; ``options`` are the request's other
+        fields (``ideal``, ``seed``, ``fields``)."""
+        body = json.dumps({
+            "sensor": sensor,
+            "pose": {"position": [float(v) for v in position], "orientation": [float(v) for v in orientation]},
+            **options,
+        }).encode()
         with self._open("POST", f"/v1/scenes/{scene_id}/depth", body, "application/json") as response:
             return response.read()
 
     def depth(self, scene_id: str, sensor: str | dict, *, position: Sequence[float],
-              orientation: Sequence[float] = (0.0, 0.0, 0.0, 1.0)) -> np.ndarray:
-        """The (H, W) float32 ``Z`` channel of the image, metres, NaN where invalid (needs OpenEXR)."""
+              orientation: Sequence[float] = (0.0, 0.0, 0.0, 1.0), **options: Any) -> np.ndarray:
+        """The (H, W) float32 ``Z`` channel of the image, metres, NaN where invalid (needs OpenEXR);
+        ``options`` as for :meth:`depth_bytes`."""
         import OpenEXR
 
-        data = self.depth_bytes(scene_id, sensor, position=position, orientation=orientation)
+        data = self.depth_bytes(scene_id, sensor, position=position, orientation=orientation, **options)
         with OpenEXR.File(io.BytesIO(data)) as exr:
             return np.array(exr.channels()["Z"].pixels, dtype=np.float32)
 

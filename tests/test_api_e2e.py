@@ -40,6 +40,12 @@ def test_start_upload_scan_restart_scan(tmp_path):
         with pytest.raises(ApiError) as raised:
             client.scan("0" * 64, "velodyne_vlp16", position=[0.0, 0.0, 0.0])
         assert raised.value.status == 404 and raised.value.field == "scene_id"
+        # depth images take the request's options too: ground truth, or seeded noise
+        ideal = client.depth(scene["id"], "realsense_d435", position=np.array([7.0, 0.0, 0.0]), ideal=True)
+        np.testing.assert_allclose(ideal, 3.0, rtol=1e-5)  # z-depth to the wall at x = 10
+        noisy = [client.depth(scene["id"], "realsense_d435", position=[7.0, 0.0, 0.0], seed=s) for s in (5, 5, 6)]
+        assert np.array_equal(noisy[0], noisy[1]) and not np.array_equal(noisy[0], noisy[2])
+        assert not np.array_equal(noisy[0], ideal)
     with running_server(data) as server:  # a new process on a new port, same data
         client = Client(server.url)
         assert [s["id"] for s in client.scenes()] == [scene["id"]]
