@@ -18,6 +18,21 @@ from sensorsim.client import ApiError, Client
 
 
 
+def requests_answered(url: str) -> dict:
+    """{(method, route, status): count} of sensorsim_requests_total."""
+    from prometheus_client.parser import text_string_to_metric_families
+
+    with direct_open(url + "/metrics") as response:
+        text = response.read().decode()
+    counts = {}
+    for family in text_string_to_metric_families(text):
+        for sample in family.samples:
+            if sample.name == "sensorsim_requests_total":
+                labels = sample.labels
+                counts[(labels["method"], labels["route"], labels["status"])] = sample.value
+    return counts
+
+
 def rays_cast(url: str) -> float:
     with direct_open(url + "/metrics") as response:
         for line in response.read().decode().splitlines():
@@ -113,6 +128,38 @@ def test_sigkill_during_an_upload_leaves_no_half_scene(tmp_path):
         )
         for scene_id in acknowledged:
             assert client.scan(scene_id, "velodyne_vlp16", position=[0.0, 0.0, 0.0]).shape == (16 * 1800,)
+
+
+def test_a_client_that_leaves_before_the_answer_is_no_server_error(tmp_path):
+    with running_server(tmp_path / "data") as server:
+        scene = Client(server.url).upload(room_obj(), file_name="room.obj")
+        # an upload whose body stops half way, then the connection closes
+        sock = _start_upload(server.port, total=400_000, sent=40_000)
+        time.sleep(0.3)
+        sock.close()
+        # a whole-file scan (cast before its first byte: about a second for 4.2 M rays) left at once
+        camera = {"type": "depth_camera", "width_px": 2048, "height_px": 2048, "hfov_deg": 90.0,
+                  "depth_min_m": 0.1, "depth_max_m": 100.0}
+        body = json.dumps({"sensor": camera, "pose": {"position": [0, 0, 0]}, "format": "pcd"}).encode()
+        sock = socket.create_connection(("127.0.0.1", server.port), timeout=10)
+        sock.sendall(
+            f"POST /v1/scenes/{scene['id']}/scan HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+            f"Content-Length: {len(body)}\r\n\r\n".encode() + body
+        )
+        time.sleep(0.05)
+        sock.close()
+        scan_route = ("POST", "/v1/scenes/{scene_id}/scan", "499")
+        deadline = time.monotonic() + 15.0
+        while requests_answered(server.url).get(scan_route) != 1:  # once the block being cast ends
+            assert time.monotonic() < deadline, requests_answered(server.url)
+            time.sleep(0.2)
+        counts = requests_answered(server.url)
+        assert counts.get(("POST", "/v1/scenes", "499")) == 1, counts
+        assert not [key for key in counts if key[2].startswith("5")], counts
+        assert not any(n.startswith(".tmp-") for n in os.listdir(tmp_path / "data" / "scenes"))
+        assert Client(server.url).health() == {"status": "ok"}
+    logged = [json.loads(line) for line in server.log.read_text().splitlines() if line.startswith("{")]
+    assert not [line for line in logged if line["level"] in ("error", "critical")], logged[-5:]
 
 
 def test_client_that_hangs_up_stops_the_scan(tmp_path):

@@ -17,6 +17,7 @@ FeatureUnavailableError                501     ``not_implemented``
 NativeCoreMissingError                 503     ``native_core_missing``
 RequestTimeoutError                    504     ``timeout``
 any other SensorsimError               400     ``bad_request``
+ClientDisconnect (the client left)     499     none: it cannot arrive (counted, logged as info)
 anything else (a bug)                  500     ``internal_error`` (logged with its traceback)
 =====================================  ======  ============================
 
@@ -33,6 +34,8 @@ from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 from starlette.exceptions import HTTPException as StarletteHTTPException
+from starlette.requests import ClientDisconnect
+from starlette.responses import Response
 
 from sensorsim.errors import (
     FeatureUnavailableError,
@@ -178,6 +181,12 @@ def install_error_handlers(app: FastAPI) -> None:
         if exc.status_code == 404 and detail == "Not Found":
             detail = f"no route {request.method} {request.url.path}"
         return JSONResponse(error_body(code, detail, None), status_code=exc.status_code, headers=exc.headers)
+
+    @app.exception_handler(ClientDisconnect)
+    async def _client_left(request: Request, exc: ClientDisconnect) -> Response:
+        # not a failure of ours: an upload's partial file is already removed, and no answer arrives
+        log.info("client left before its request body ended", extra={"fields": {"path": request.url.path}})
+        return Response(status_code=499)
 
     @app.exception_handler(Exception)
     async def _bug(request: Request, exc: Exception) -> JSONResponse:

@@ -11,7 +11,8 @@ Exposed at ``GET /metrics``:
 - ``sensorsim_scene_cache_hits_total`` / ``..._misses_total``.
 
 ``route`` is the route's template (``/v1/scenes/{scene_id}``), never the raw path, so ids do
-not multiply the series.
+not multiply the series. A request whose client left before any answer was sent is counted
+with status 499 (as nginx logs it, "client closed request").
 """
 
 from __future__ import annotations
@@ -28,6 +29,9 @@ from prometheus_client.core import CounterMetricFamily, GaugeMetricFamily
 log = logging.getLogger("sensorsim.api.access")
 
 _REQUEST_ID = re.compile(r"^[A-Za-z0-9._-]{1,64}$")
+
+#: the status recorded for a request whose client left before an answer started
+CLIENT_CLOSED_REQUEST = 499
 
 
 class _StoreCollector:
@@ -83,10 +87,17 @@ class RequestMiddleware:
                 text = value.decode("latin-1")
                 request_id = text if _REQUEST_ID.match(text) else None
         request_id = request_id or secrets.token_hex(8)
-        status = {"code": 500, "bytes": 0}
+        status = {"code": 500, "bytes": 0, "started": False, "client_left": False}
+
+        async def receive_wrapper() -> dict:
+            message = await receive()
+            if message["type"] == "http.disconnect":
+                status["client_left"] = True
+            return message
 
         async def send_wrapper(message: dict) -> None:
             if message["type"] == "http.response.start":
+                status["started"] = True
                 status["code"] = message["status"]
                 message = dict(message)
                 message["headers"] = list(message.get("headers", [])) + [(b"x-request-id", request_id.encode())]
@@ -95,8 +106,10 @@ class RequestMiddleware:
             await send(message)
 
         try:
-            await self.app(scope, receive, send_wrapper)
+            await self.app(scope, receive_wrapper, send_wrapper)
         finally:
+            if status["client_left"] and not status["started"]:
+                status["code"] = CLIENT_CLOSED_REQUEST
             seconds = time.perf_counter() - start
             route = scope.get("route")
             template = getattr(route, "path", None) or "unmatched"

@@ -57,7 +57,8 @@ class ProducerStream(StreamingResponse):
     (a whole-file format is cast before its header: the time limit) is still a JSON error
     answer rather than a 200 with an empty body. The client's disconnect is watched for all
     along: when it comes (or sending fails), ``stop`` is set so that the producer ends at its
-    next check, and the generator is closed.
+    next check, and the generator is closed; a client gone before the first chunk is sent
+    nothing (the request is counted as 499).
     """
 
     def __init__(self, chunks: Iterator[bytes], stop: threading.Event, *, media_type: str, headers: dict[str, str]):
@@ -90,6 +91,9 @@ class ProducerStream(StreamingResponse):
                         chunk = await run_in_threadpool(pull)
                     except SensorsimError as error:
                         await domain_error_response(error)(scope, receive, send)
+                        group.cancel_scope.cancel()
+                        return
+                    if self.stop.is_set():  # the client left before the first byte: nothing to start
                         group.cancel_scope.cancel()
                         return
                     await send({"type": "http.response.start", "status": self.status_code, "headers": self.raw_headers})
