@@ -106,16 +106,23 @@ class _SensorRequest(BaseModel):
             raise ValueError("time_s belongs to the poses of a trajectory; a single pose has none")
         return value
 
+    @field_validator("trajectory")
+    @classmethod
+    def _timestamped_in_order(cls, value: list[PoseIn] | None) -> list[PoseIn] | None:
+        if value is None:
+            return value
+        times = [p.time_s for p in value]
+        if None in times:
+            raise ValueError(f"every pose of a trajectory needs time_s; trajectory[{times.index(None)}] has none")
+        for k in range(1, len(times)):
+            if not times[k] > times[k - 1]:  # type: ignore[operator]
+                raise ValueError(f"time_s must increase: trajectory[{k}] has {times[k]!r} after {times[k - 1]!r}")
+        return value
+
     @model_validator(mode="after")
     def _one_of_pose_or_trajectory(self):
         if (self.pose is None) == (self.trajectory is None):
             raise ValueError("give exactly one of 'pose' and 'trajectory'")
-        if self.trajectory is not None:
-            times = [p.time_s for p in self.trajectory]
-            if any(t is None for t in times):
-                raise ValueError("every pose of 'trajectory' needs time_s")
-            if any(b <= a for a, b in zip(times, times[1:])):  # type: ignore[operator]
-                raise ValueError("the trajectory's time_s must increase")
         return self
 
     def poses(self) -> list[PoseIn]:
