@@ -112,6 +112,24 @@ def test_upload_size_limit_while_streaming(client, tmp_path):
     assert os.listdir(tmp_path / "data" / "scenes") == []
 
 
+def test_upload_size_limit_holds_for_the_other_fields_too(client, tmp_path):
+    """A chunked body whose bytes are mostly not the file is stopped at the limit as well."""
+    boundary = "b0undary"
+
+    def body():
+        yield f'--{boundary}\r\nContent-Disposition: form-data; name="padding"\r\n\r\n'.encode()
+        for _ in range(1000):  # 1000 x 8 kB = 8 MB, 20 times the limit
+            yield b"x" * 8192
+        yield (f'\r\n--{boundary}\r\nContent-Disposition: form-data; name="file"; filename="room.obj"\r\n\r\n').encode()
+        yield room_obj() + f"\r\n--{boundary}--\r\n".encode()
+
+    response = client.post(
+        "/v1/scenes", content=body(), headers={"content-type": f"multipart/form-data; boundary={boundary}"}
+    )
+    assert_error(response, 413, field="file", error="limit_exceeded")
+    assert os.listdir(tmp_path / "data" / "scenes") == []
+
+
 def test_triangle_limit(client):
     import trimesh
 

@@ -101,8 +101,9 @@ async def receive_upload(request: Request, store: SceneStore) -> PendingUpload:
 
     Returns the finished PendingUpload (not yet committed). Raises UnsupportedMediaError (not
     multipart), MalformedRequestError (broken multipart), InvalidInputError (no ``file`` field),
-    LimitExceededError (too large: by Content-Length before reading, or while reading). On any
-    failure, including the client hanging up, the partial file is removed.
+    LimitExceededError (too large: by Content-Length before reading, or while reading, the file
+    and the whole body alike). On any failure, including the client hanging up, the partial file
+    is removed.
     """
     kind, params = parse_options_header(request.headers.get("content-type", ""))
     if kind != b"multipart/form-data":
@@ -122,8 +123,16 @@ async def receive_upload(request: Request, store: SceneStore) -> PendingUpload:
 
     reader = _FilePartReader(store)
     parser = MultipartParser(boundary, callbacks=reader.callbacks())
+    body_limit = store.max_upload_bytes + FRAMING_ALLOWANCE
+    received = 0
     try:
         async for chunk in request.stream():
+            received += len(chunk)
+            if received > body_limit:  # a body without Content-Length, mostly not the file
+                raise LimitExceededError(
+                    FILE_FIELD, f"the upload is larger than the limit of {store.max_upload_bytes} bytes",
+                    limit=store.max_upload_bytes, value=received,
+                )
             if chunk:
                 parser.write(chunk)
         parser.finalize()
