@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import json
+
 import pytest
 from api_support import assert_error, make_client, room_obj, upload
 
@@ -14,6 +16,7 @@ from sensorsim.errors import (
     NotFoundError,
     UnsupportedMediaError,
 )
+from sensorsim.service import scans
 
 POSE = {"position": [0.0, 0.0, 0.0]}
 
@@ -118,9 +121,23 @@ def test_body_that_is_not_json_at_all(served):
             {"sensor": "velodyne_vlp16", "trajectory": [{"position": [0, 0, 0], "time_s": 0.0},
                                                         {"position": [1, 0, 0], "time_s": 0.0}]},
             422,
-            None,
+            "trajectory",
         ),
-        ({"sensor": "velodyne_vlp16", "trajectory": [{"position": [0, 0, 0]}, {"position": [1, 0, 0]}]}, 422, None),
+        (
+            {"sensor": "velodyne_vlp16", "trajectory": [{"position": [0, 0, 0]}, {"position": [1, 0, 0]}]},
+            422,
+            "trajectory",
+        ),
+        ({"sensor": "velodyne_vlp16", "pose": {"position": [0, 0, 0], "time_s": 1.0}}, 422, "pose"),
+        ({"sensor": "realsense_d435", "trajectory": [{"position": [0, 0, 0], "time_s": 1.0}]}, 422, "trajectory"),
+        ({"sensor": "velodyne_vlp16", "trajectory": []}, 422, "trajectory"),
+        # each time finite, the span not
+        (
+            {"sensor": "velodyne_vlp16", "trajectory": [{"position": [0, 0, 0], "time_s": -1e308},
+                                                        {"position": [1, 0, 0], "time_s": 1e308}]},
+            422,
+            "trajectory",
+        ),
     ],
 )
 def test_bad_scan_requests(served, body, status, field):
@@ -129,6 +146,26 @@ def test_bad_scan_requests(served, body, status, field):
     problem = assert_error(response, status)
     if field is not None:
         assert problem["field"] == field or problem["field"].startswith(field), problem
+    assert client.get("/healthz").status_code == 200
+
+
+@pytest.mark.parametrize("route, status", [("scan", 413), ("depth", 422)])
+def test_a_trajectory_of_years_is_refused_before_its_sweeps_are_made(served, monkeypatch, route, status):
+    # 1e9 s of VLP-16 sweeps would be 1e10 of them: the limit must be checked before they are listed
+    client, scene_id = served
+    made = []
+    sweep = scans.Sweep
+
+    def counted(*args, **kwargs):
+        made.append(1)
+        assert len(made) <= 1000, "sweeps were listed before the request's limits were checked"
+        return sweep(*args, **kwargs)
+
+    monkeypatch.setattr(scans, "Sweep", counted)
+    trajectory = [{"position": [0, 0, 0], "time_s": 0.0}, {"position": [1, 0, 0], "time_s": 1e9}]
+    response = client.post(f"/v1/scenes/{scene_id}/{route}", json={"sensor": "velodyne_vlp16", "trajectory": trajectory})
+    assert_error(response, status, field="trajectory")
+    assert not made
     assert client.get("/healthz").status_code == 200
 
 
@@ -158,3 +195,28 @@ def test_openapi_document(served):
     assert "/v1/scenes" in spec["paths"] and "/v1/scenes/{scene_id}/scan" in spec["paths"]
     upload_body = spec["paths"]["/v1/scenes"]["post"]["requestBody"]["content"]
     assert "multipart/form-data" in upload_body
+
+
+def test_request_bodies_past_the_limit_are_refused(tmp_path):
+    with make_client(create_app(Settings(data_dir=tmp_path, max_request_bytes=2000))) as client:
+        scene_id = upload(client, room_obj(50.0) + b"# padding\n" * 300).json()["id"]  # uploads have their own limit
+        small = {"sensor": "velodyne_vlp16", "pose": POSE}
+        assert client.post(f"/v1/scenes/{scene_id}/scan", json=small).status_code == 200
+        trajectory = [{"position": [0.0, 0.0, 0.0], "time_s": 0.1 * i} for i in range(100)]
+        big = {"sensor": "velodyne_vlp16", "trajectory": trajectory}
+        for route in ("scan", "depth"):
+            response = client.post(f"/v1/scenes/{scene_id}/{route}", json=big)  # with a Content-Length
+            body = assert_error(response, 413, field="body", error="limit_exceeded")
+            assert "2000 bytes" in body["detail"]
+        raw = json.dumps(big).encode()
+        chunked = client.post(  # without one: refused once the body passes the limit
+            f"/v1/scenes/{scene_id}/scan", content=iter([raw[i : i + 500] for i in range(0, len(raw), 500)]),
+            headers={"content-type": "application/json"},
+        )
+        assert_error(chunked, 413, field="body")
+        small_chunked = client.post(
+            f"/v1/scenes/{scene_id}/scan", content=iter([json.dumps(small).encode()]),
+            headers={"content-type": "application/json"},
+        )
+        assert small_chunked.status_code == 200
+        assert client.get("/healthz").status_code == 200

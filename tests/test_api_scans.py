@@ -7,7 +7,7 @@ import json
 
 import numpy as np
 import pytest
-from api_support import decode_frames, make_client, room_obj, upload, wall_obj
+from api_support import assert_error, decode_frames, make_client, room_obj, upload, wall_obj
 
 from sensorsim.api import Settings, create_app
 from sensorsim.service import framing
@@ -72,6 +72,20 @@ def test_world_frame_and_pose(served):
     np.testing.assert_allclose(world_cloud["x"], 1.0 - sensor_cloud["y"], atol=2e-4)
     np.testing.assert_allclose(world_cloud["y"], 2.0 + sensor_cloud["x"], atol=2e-4)
     np.testing.assert_allclose(world_cloud["z"], 1.0 + sensor_cloud["z"], atol=2e-4)
+
+
+def test_a_quaternion_of_any_finite_scale_is_normalised(served):
+    client, room, _ = served
+    clouds = []
+    for q in ([0.0, 0.0, 1.0, 1.0], [0.0, 0.0, 1e200, 1e200], [0.0, 0.0, 1e-8, 1e-8]):
+        pose = {"position": [1.0, 2.0, 1.0], "orientation": q}
+        _, (sweep,), (cloud,), _, _ = decode_frames(
+            scan(client, room, sensor="velodyne_vlp16", pose=pose, frame="world", ideal=True).content
+        )
+        clouds.append((sweep["orientation"], np.stack([cloud["x"], cloud["y"], cloud["z"]], axis=1)))
+    for orientation, xyz in clouds[1:]:
+        np.testing.assert_allclose(orientation, clouds[0][0], rtol=1e-12)
+        np.testing.assert_allclose(xyz, clouds[0][1], atol=1e-9)
 
 
 def test_trajectory_streams_one_sweep_after_another(served):
@@ -176,6 +190,19 @@ def test_time_limit_ends_the_stream_with_an_error_frame(tmp_path):
         assert header is not None and end is None
         assert problem["error"] == "timeout" and problem["field"] == "request"
         assert json.loads(json.dumps(problem))  # plain JSON
+
+
+@pytest.mark.parametrize("fmt, organized", [("pcd", False), ("pcd", True), ("ply", False), ("npy", False), ("las", False)])
+def test_time_limit_of_a_whole_file_format_is_a_json_error(tmp_path, fmt, organized):
+    # these formats cast (the first block of) the sweep before their first byte: the status can still say so
+    with make_client(create_app(Settings(data_dir=tmp_path, request_timeout_s=1e-6))) as client:
+        room = upload(client, room_obj()).json()["id"]
+        response = client.post(
+            f"/v1/scenes/{room}/scan",
+            json={"sensor": "velodyne_vlp16", "pose": {"position": [0.0, 0.0, 0.0]}, "format": fmt, "organized": organized},
+        )
+        assert_error(response, 504, field="request", error="timeout")
+        assert client.get("/healthz").status_code == 200
 
 
 def test_noise_is_seeded_and_ideal_turns_it_off(served):
