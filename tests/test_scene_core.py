@@ -551,6 +551,41 @@ def test_packets_of_coherent_rays_give_the_same_bits_as_single_rays(simd, column
 
 
 @pytest.mark.parametrize("simd", ["sse2", "avx2", "avx512"])
+def test_grids_of_rays_give_the_same_bits_as_the_same_rays_flat(simd):
+    # Rays passed as a grid (..., rows, columns, 3) are traced in bands of four rows, each band
+    # in blocks of 4 x 16 traced as 4 x 4 tiles or as runs of 16, whichever the previous block
+    # says is tighter; what does not fill a band or a block goes in scan order. A LiDAR sweep
+    # over a street has both kinds of block (walls: tiles; the road at grazing angles and the
+    # skyline: runs). The contract: the same bits as the same rays passed flat, at any thread
+    # count, with an interval clipping both ends and with refused rays inside the grid.
+    from sensorsim.bench.rays import camera_frame, lidar_sweep
+    from sensorsim.scenes import street
+
+    if simd not in _available_simd():
+        pytest.skip(f"this CPU has no {simd}")
+    mesh = street(triangles_target=20_000, seed=3)
+    scene = Scene(mesh.vertices, mesh.faces, simd=simd)
+    sweep = [a.reshape(64, 2048, 3) for a in lidar_sweep(mesh.sensor_origin, channels=64, columns=2048)]
+    frame = [a.reshape(360, 640, 3) for a in camera_frame(mesh.sensor_origin, mesh.look_at, 640, 360)]
+    # whole bands and blocks, and a grid whose last band and last block are partial
+    cases = [sweep, frame, [a[:63, :2040] for a in sweep]]
+    bad_o, bad_d = (a.copy() for a in sweep)
+    bad_d[10, 100:103] = np.nan
+    bad_o[40, 500] = np.inf
+    cases.append([bad_o, bad_d])
+    for o, d in cases:
+        for t_min, t_max, threads in ((0.0, np.inf, 2), (4.0, 25.0, 1)):
+            grid = scene.cast_rays(o, d, t_min, t_max, threads=threads)
+            flat = scene.cast_rays(o.reshape(-1, 3), d.reshape(-1, 3), t_min, t_max, threads=threads)
+            assert grid.t_hit.shape == o.shape[:2]
+            assert np.isfinite(flat.t_hit).mean() > 0.3  # the case exercises hits
+            for name in FIELDS:
+                a, b = getattr(grid, name), getattr(flat, name)
+                a = a.reshape((-1,) + a.shape[2:])
+                assert np.array_equal(a.view(np.uint8), b.view(np.uint8)), (o.shape, t_min, threads, name)
+
+
+@pytest.mark.parametrize("simd", ["sse2", "avx2", "avx512"])
 def test_interleaved_walks_give_the_same_bits_as_one_ray_at_a_time(spot_case, simd):
     # In a batch, incoherent rays are walked several at a time, step by step interleaved; a
     # batch of one ray goes through the plain single-ray walk. Same bits either way.

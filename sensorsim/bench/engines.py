@@ -41,7 +41,10 @@ class Engine:
     def build(self, vertices: np.ndarray, faces: np.ndarray, threads: int):
         raise NotImplementedError
 
-    def cast(self, scene, origins: np.ndarray, directions: np.ndarray, threads: int):
+    def cast(self, scene, origins: np.ndarray, directions: np.ndarray, threads: int, grid=None):
+        """(t_hit, primitive_ids) of (R, 3) rays. grid: (rows, columns) when the rays are a
+        row-major grid of neighbours (a sweep, a frame), for an engine whose API takes one;
+        the others cast the same rays in the same order."""
         raise NotImplementedError
 
     def reported_bytes_per_triangle(self, scene) -> float | None:
@@ -67,10 +70,13 @@ class SensorsimEngine(Engine):
     def build(self, vertices, faces, threads):
         return self._scene_class(vertices, faces, threads=threads)
 
-    def cast(self, scene, origins, directions, threads):
+    def cast(self, scene, origins, directions, threads, grid=None):
         # Only the two outputs every engine returns here; sensorsim skips the others entirely.
+        # A grid goes in as its shape (rows, columns, 3), as the sensors pass their rays.
+        if grid is not None:
+            origins, directions = origins.reshape(*grid, 3), directions.reshape(*grid, 3)
         hits = scene.cast_rays(origins, directions, outputs=("primitive_ids",), threads=threads)
-        return hits.t_hit, hits.primitive_ids
+        return hits.t_hit.reshape(-1), hits.primitive_ids.reshape(-1)
 
     def reported_bytes_per_triangle(self, scene):
         return float(scene.stats["bytes_per_triangle"])
@@ -95,7 +101,7 @@ class Open3DEngine(Engine):
         self.cast(scene, *_PROBE_RAY, threads)
         return scene
 
-    def cast(self, scene, origins, directions, threads):
+    def cast(self, scene, origins, directions, threads, grid=None):
         rays = np.empty((origins.shape[0], 6), dtype=np.float32)
         rays[:, :3] = origins
         rays[:, 3:] = directions
@@ -138,7 +144,7 @@ class EmbreexEngine(Engine):
             self._pool_threads = threads
         return self._pool
 
-    def cast(self, scene, origins, directions, threads):
+    def cast(self, scene, origins, directions, threads, grid=None):
         n = origins.shape[0]
         if threads == 1 or n <= EMBREEX_CHUNK:
             parts = [scene.run(origins, directions, output=1)]
@@ -202,7 +208,7 @@ class MitsubaEngine(Engine):
         self.cast(scene, *_PROBE_RAY, threads)
         return scene
 
-    def cast(self, scene, origins, directions, threads):
+    def cast(self, scene, origins, directions, threads, grid=None):
         mi = self._mi
         self._threads(threads)
         o = np.ascontiguousarray(origins, dtype=np.float32)

@@ -79,18 +79,19 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--json", metavar="FILE", default=None, help="also write every figure to FILE")
 
 
-def _workload(name: str, mesh, quick: bool) -> tuple[str, np.ndarray, np.ndarray]:
-    """``(label, origins, directions)`` of one workload over one scene."""
+def _workload(name: str, mesh, quick: bool) -> tuple[str, np.ndarray, np.ndarray, tuple[int, int] | None]:
+    """``(label, origins, directions, grid)`` of one workload over one scene; grid: (rows,
+    columns) of a sweep or a frame (row-major, as their rays come), None for random rays."""
     from sensorsim.bench import rays
 
     if name == "lidar":
         channels, columns = (32, 512) if quick else (128, 2048)
-        return f"{channels}x{columns}", *rays.lidar_sweep(mesh.sensor_origin, channels, columns)
+        return f"{channels}x{columns}", *rays.lidar_sweep(mesh.sensor_origin, channels, columns), (channels, columns)
     if name == "camera":
         width, height = (320, 180) if quick else (1280, 720)
-        return f"{width}x{height}", *rays.camera_frame(mesh.sensor_origin, mesh.look_at, width, height)
+        return f"{width}x{height}", *rays.camera_frame(mesh.sensor_origin, mesh.look_at, width, height), (height, width)
     n = 50_000 if quick else 1_000_000
-    return "random", *rays.random_rays(mesh.bounds, n, seed=SEED)
+    return "random", *rays.random_rays(mesh.bounds, n, seed=SEED), None
 
 
 def _progress(message: str) -> None:
@@ -207,9 +208,9 @@ def _run_once(args: argparse.Namespace) -> tuple[int, dict]:
                 _progress(f"  {name}: build {row.get('build_s', float('nan')):.3f} s {row.get('error', '')}")
 
             for workload in args.workloads:
-                label, origins, directions = _workload(workload, mesh, args.quick)
+                label, origins, directions, grid = _workload(workload, mesh, args.quick)
                 cast_rows.append(
-                    _measure_workload(scene_name, triangles, workload, label, origins, directions,
+                    _measure_workload(scene_name, triangles, workload, label, origins, directions, grid,
                                       loaded, built, reference, threads, repeat)
                 )
                 _progress(f"  {workload}: done")
@@ -234,7 +235,7 @@ def _run_once(args: argparse.Namespace) -> tuple[int, dict]:
     return 0, document
 
 
-def _measure_workload(scene_name, triangles, workload, label, origins, directions,
+def _measure_workload(scene_name, triangles, workload, label, origins, directions, grid,
                       loaded, built, reference, threads, repeat) -> dict:
     """Warm-up cast per engine, then ``repeat`` rounds over all engines in turn (so a noisy
     moment of the machine spreads over every engine rather than hitting one), best time kept."""
@@ -245,14 +246,14 @@ def _measure_workload(scene_name, triangles, workload, label, origins, direction
     times: dict[str, list[float]] = {}
     for name in built:
         try:
-            results[name] = loaded[name].cast(built[name], origins, directions, threads)
+            results[name] = loaded[name].cast(built[name], origins, directions, threads, grid)
             times[name] = []
         except Exception as error:
             row["engines"][name] = {"error": f"{type(error).__name__}: {error}"}
     for _ in range(repeat):
         for name in list(times):
             try:
-                seconds, _ = _timed(loaded[name].cast, built[name], origins, directions, threads)
+                seconds, _ = _timed(loaded[name].cast, built[name], origins, directions, threads, grid)
                 times[name].append(seconds)
             except Exception as error:
                 row["engines"][name] = {"error": f"{type(error).__name__}: {error}"}
@@ -438,6 +439,11 @@ def _report(args, status, reference, build_rows, cast_rows, targets) -> str:
         notes.append(
             "  B/tri: sensorsim's own count, scene.stats['bytes_per_triangle']; sensorsim traces with "
             "scene.stats['simd'] (the best instruction set of this CPU)."
+        )
+        notes.append(
+            "  sensorsim gets the sweep and the frame as grids, (rows, columns, 3) views of the same "
+            "arrays (as the sensors pass their rays), and traces them in tiles of neighbours; every "
+            "engine casts the same rays in the same order."
         )
     if args.rss:
         notes.append(

@@ -213,6 +213,9 @@ class Scene:
         """Closest hit of every ray.
 
         origins, directions : S + (3,) float (any leading shape S; float32 or float64, any strides).
+            Rays given as a grid, S = (..., rows, columns) with neighbours next to each other (a
+            sweep's beams x columns, a frame's pixels), are traced in tiles of neighbours, which
+            is faster; the results are the same as for the same rays in any other shape.
         t_min, t_max : the accepted interval ``t_min <= t <= t_max``, in units of |direction|.
         outputs : names from ``OUTPUTS`` to compute (default all); ``t_hit`` always is.
         threads : worker threads (default: every core this process may use).
@@ -231,7 +234,8 @@ class Scene:
             geom_scratch = np.empty(n, dtype=np.int32)  # needed to make ids local to their geometry
         else:
             geom_scratch = geom
-        self._native.cast(o, d, low, high, t_hit, prim, geom_scratch, uvs, normals, _threads(threads))
+        columns = shape[-1] if len(shape) >= 2 else 0
+        self._native.cast(o, d, low, high, t_hit, prim, geom_scratch, uvs, normals, _threads(threads), columns)
         if prim is not None and self.geometry_count > 1:
             hit = prim >= 0
             prim[hit] -= self._face_offsets[geom_scratch[hit]]

@@ -27,6 +27,7 @@ from typing import Any, Sequence
 import numpy as np
 
 from sensorsim.errors import InvalidInputError
+from sensorsim.geometry.hits import RayHits
 from sensorsim.io.cloud import FRAMES, CloudMeta
 from sensorsim.io.image import DepthImage, RangeImage
 from sensorsim.sensors.beams import BeamSet
@@ -138,7 +139,25 @@ def _prepare(sensor: Any, pose_or_trajectory: Any, reflectivity: Any, scene: Any
 def _cast(scene: Any, beams: BeamSet, index: np.ndarray, outputs: list[str], threads: Any):
     origins = np.take(beams.origins, index, axis=0)
     directions = np.take(beams.directions, index, axis=0)
-    return scene.cast_rays(origins, directions, 0.0, float(beams.range_max_m), outputs=outputs, threads=threads)
+    rows, columns = beams.shape
+    run = rows if isinstance(beams.config, SpinningLidarConfig) and rows > 1 else columns  # see firing_order
+    return cast_runs(scene, origins, directions, run, float(beams.range_max_m), outputs, threads)
+
+
+def cast_runs(scene: Any, origins: np.ndarray, directions: np.ndarray, run: int, t_max: float, outputs: Any,
+              threads: Any) -> RayHits:
+    """``scene.cast_rays(origins, directions, 0, t_max)`` for (R, 3) rays that come in runs of
+    ``run`` neighbours (a column's beams in firing order, a row of pixels): passed as a grid of
+    such runs, which the native scene traces in tiles of neighbours. The results are flat (R,),
+    and the same as for the rays passed flat."""
+    count = int(origins.shape[0])
+    if run > 1 and count % run == 0 and count // run > 1:
+        hits = scene.cast_rays(
+            origins.reshape(-1, run, 3), directions.reshape(-1, run, 3), 0.0, t_max, outputs=outputs, threads=threads
+        )
+        return RayHits(*(None if a is None else a.reshape((count,) + a.shape[2:]) for a in (
+            hits.t_hit, hits.primitive_ids, hits.geometry_ids, hits.primitive_uvs, hits.primitive_normals)))
+    return scene.cast_rays(origins, directions, 0.0, t_max, outputs=outputs, threads=threads)
 
 
 def scan(

@@ -271,6 +271,7 @@ def _sweep_blocks(
     """(beams, records) of each block of one sweep; stops early when the client has gone."""
     from sensorsim.sensors import make_beams
     from sensorsim.sensors.measure import cast_outputs, measure
+    from sensorsim.sensors.scan import cast_runs
 
     beams = make_beams(plan.config, sweep.motion, sweep.start_s)
     rng = _generator(plan.ideal, plan.seed, sweep.index)
@@ -279,9 +280,9 @@ def _sweep_blocks(
         if not clock.check():
             return
         index = _ring_order(index, beams)
-        hits = plan.scene.cast_rays(
-            beams.origins[index], beams.directions[index], 0.0, float(beams.range_max_m),
-            outputs=outputs, threads=plan.limits.threads,
+        hits = cast_runs(  # a block is whole columns, each column's rows together
+            plan.scene, beams.origins[index], beams.directions[index], beams.shape[0], float(beams.range_max_m),
+            outputs, plan.limits.threads,
         )
         on_rays(int(index.shape[0]))
         records, _ = measure(
@@ -435,6 +436,7 @@ def depth_exr(
     Blocking: call it off the event loop."""
     from sensorsim.io.exr import exr_bytes
     from sensorsim.sensors import make_beams
+    from sensorsim.sensors.scan import cast_runs
     from sensorsim.sensors.measure import IMAGE_CHANNELS, cast_outputs, measure_image, optional_fields
 
     record = store.get(scene_id)
@@ -457,8 +459,8 @@ def depth_exr(
     sweep = sweeps[0]
     beams = make_beams(config, sweep.motion, sweep.start_s)
     outputs = cast_outputs(fields, intensity=bool(fields) and "intensity" in fields)
-    hits = scene.cast_rays(
-        beams.origins, beams.directions, 0.0, float(beams.range_max_m), outputs=outputs, threads=limits.threads
+    hits = cast_runs(  # the BeamSet's own layout: rows of columns
+        scene, beams.origins, beams.directions, beams.shape[1], float(beams.range_max_m), outputs, limits.threads
     )
     on_rays(rays)
     if time.monotonic() - started > limits.request_timeout_s:

@@ -29,10 +29,10 @@ static auto ptr(A& a) -> decltype(a->data()) {
 
 template <typename Rays>
 static void cast(const Scene& s, Rays o, Rays d, double t_min, double t_max, OutT t, OutId prim, OutId geom, OutUv uv,
-                 OutN normal, int threads) {
+                 OutN normal, int threads, size_t columns) {
     HitOutputs out{ptr(t), ptr(prim), ptr(geom), ptr(uv), ptr(normal)};
     nb::gil_scoped_release release;
-    s.cast(o.data(), d.data(), o.shape(0), t_min, t_max, out, threads);
+    s.cast(o.data(), d.data(), o.shape(0), columns, t_min, t_max, out, threads);
 }
 
 template <typename Rays>
@@ -63,10 +63,10 @@ NB_MODULE(_core, m) {
             nb::arg("isa"))
         .def("cast", &cast<Rays32>, nb::arg("origins"), nb::arg("directions"), nb::arg("t_min"), nb::arg("t_max"),
              nb::arg("t").none(), nb::arg("prim").none(), nb::arg("geom").none(), nb::arg("uv").none(),
-             nb::arg("normal").none(), nb::arg("threads"))
+             nb::arg("normal").none(), nb::arg("threads"), nb::arg("columns") = 0)
         .def("cast", &cast<Rays64>, nb::arg("origins"), nb::arg("directions"), nb::arg("t_min"), nb::arg("t_max"),
              nb::arg("t").none(), nb::arg("prim").none(), nb::arg("geom").none(), nb::arg("uv").none(),
-             nb::arg("normal").none(), nb::arg("threads"))
+             nb::arg("normal").none(), nb::arg("threads"), nb::arg("columns") = 0)
         .def("occluded", &occluded<Rays32>, nb::arg("origins"), nb::arg("directions"), nb::arg("t_min"),
              nb::arg("t_max"), nb::arg("out"), nb::arg("threads"))
         .def("occluded", &occluded<Rays64>, nb::arg("origins"), nb::arg("directions"), nb::arg("t_min"),

@@ -188,13 +188,13 @@ const char* isa_name(Isa isa) {
 }
 
 template <typename T>
-void Scene::cast(const T* origins, const T* directions, size_t n, double t_min, double t_max, const HitOutputs& out,
-                 int threads) const {
+void Scene::cast(const T* origins, const T* directions, size_t n, size_t columns, double t_min, double t_max,
+                 const HitOutputs& out, int threads) const {
 #if defined(__x86_64__) || defined(__i386__)  // trace_avx2.cpp and trace_avx512.cpp are empty elsewhere
-    if (isa_ == Isa::Avx512) return cast_isa<simd::Avx512>(origins, directions, n, t_min, t_max, out, threads);
-    if (isa_ == Isa::Avx2) return cast_isa<simd::Avx2>(origins, directions, n, t_min, t_max, out, threads);
+    if (isa_ == Isa::Avx512) return cast_isa<simd::Avx512>(origins, directions, n, columns, t_min, t_max, out, threads);
+    if (isa_ == Isa::Avx2) return cast_isa<simd::Avx2>(origins, directions, n, columns, t_min, t_max, out, threads);
 #endif
-    cast_isa<simd::Sse2>(origins, directions, n, t_min, t_max, out, threads);
+    cast_isa<simd::Sse2>(origins, directions, n, columns, t_min, t_max, out, threads);
 }
 
 template <typename T>
@@ -207,8 +207,10 @@ void Scene::occluded(const T* origins, const T* directions, size_t n, double t_m
     occluded_isa<simd::Sse2>(origins, directions, n, t_min, t_max, out, threads);
 }
 
-template void Scene::cast<float>(const float*, const float*, size_t, double, double, const HitOutputs&, int) const;
-template void Scene::cast<double>(const double*, const double*, size_t, double, double, const HitOutputs&, int) const;
+template void Scene::cast<float>(const float*, const float*, size_t, size_t, double, double, const HitOutputs&,
+                                 int) const;
+template void Scene::cast<double>(const double*, const double*, size_t, size_t, double, double, const HitOutputs&,
+                                  int) const;
 template void Scene::occluded<float>(const float*, const float*, size_t, double, double, uint8_t*, int) const;
 template void Scene::occluded<double>(const double*, const double*, size_t, double, double, uint8_t*, int) const;
 

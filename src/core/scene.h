@@ -67,9 +67,12 @@ public:
 
     /// Closest hit for n rays (origins, directions: (n, 3) of T in world coordinates) with
     /// t_min <= t <= t_max in units of |direction|. Deterministic at any thread count.
+    /// columns > 0 says the rays are a row-major grid of that many columns (a sweep's beams x
+    /// columns, a frame's rows x pixels), traced then in tiles of neighbours; 0: no grid. The
+    /// results are the same either way.
     template <typename T>
-    void cast(const T* origins, const T* directions, size_t n, double t_min, double t_max, const HitOutputs& out,
-              int threads) const;
+    void cast(const T* origins, const T* directions, size_t n, size_t columns, double t_min, double t_max,
+              const HitOutputs& out, int threads) const;
 
     /// Any hit within [t_min, t_max] for n rays; writes 1 or 0 per ray.
     template <typename T>
@@ -118,8 +121,8 @@ private:
                           float& t, float& lam, float& mu) const;
 
     template <typename Simd, Kernel K, typename T>
-    void cast_with(const T* origins, const T* directions, size_t n, double t_min, double t_max, const HitOutputs& out,
-                   int threads) const;
+    void cast_with(const T* origins, const T* directions, size_t n, size_t columns, double t_min, double t_max,
+                   const HitOutputs& out, int threads) const;
     template <typename Simd, Kernel K, typename T>
     void occluded_with(const T* origins, const T* directions, size_t n, double t_min, double t_max, uint8_t* out,
                        int threads) const;
@@ -132,8 +135,8 @@ private:
 
     /// The kernel switch of one instruction set (defined in its trace_<isa>.cpp).
     template <typename Simd, typename T>
-    void cast_isa(const T* origins, const T* directions, size_t n, double t_min, double t_max, const HitOutputs& out,
-                  int threads) const;
+    void cast_isa(const T* origins, const T* directions, size_t n, size_t columns, double t_min, double t_max,
+                  const HitOutputs& out, int threads) const;
     template <typename Simd, typename T>
     void occluded_isa(const T* origins, const T* directions, size_t n, double t_min, double t_max, uint8_t* out,
                       int threads) const;

@@ -868,86 +868,172 @@ void Scene::trace_packet(const Ray* rays, const Setup& setup, Hit* hits, bool* f
 }
 #endif
 
+/// How spread out a packet's hits are, from the closest-hit distances of its rays (t, found): 0
+/// when none hits, 1 when some hit and some miss, else the range of the distances over the
+/// nearest: a stand-in for how much of the scene the packet's frustum swept.
+template <int N>
+inline float hit_spread(const float* t, const bool* found) {
+    int hit_count = 0;
+    float lo = std::numeric_limits<float>::infinity(), hi = 0.0f;
+    for (int l = 0; l < N; ++l) {
+        if (!found[l]) continue;
+        ++hit_count;
+        lo = std::min(lo, t[l]);
+        hi = std::max(hi, t[l]);
+    }
+    if (hit_count == 0) return 0.0f;
+    if (hit_count < N || !(lo > 0.0f)) return 1.0f;
+    return (hi - lo) / lo;
+}
+
 template <typename Simd, Kernel K, typename T>
-void Scene::cast_with(const T* origins, const T* directions, size_t n, double t_min, double t_max, const HitOutputs& out,
-                      int threads) const {
+void Scene::cast_with(const T* origins, const T* directions, size_t n, size_t columns, double t_min, double t_max,
+                      const HitOutputs& out, int threads) const {
     const Vec3d anchor = stats_.anchor;
-    parallel_for(n, n < kSerialBelow ? 1 : threads, kCastChunk, [&](size_t b, size_t e) {
-        size_t i = b;
+    auto one_ray = [&](size_t i) {
+        Ray ray;
+        Hit hit{};
+        const bool found = load_ray(origins, directions, i, anchor, t_min, t_max, ray) && trace<Simd, false, K>(ray, hit);
+        write_hit(i, found, hit, out);
+    };
 #if defined(__SSE2__)
-        // Groups of as many rays as the variant's packet lanes (16 in AVX2, 4 in SSE2); a group
-        // that is not coherent as a whole is tried in narrower packets, and what is left is
-        // walked ray by ray, interleaved. Packets are written for the default kernel only.
-        using V = typename LaneTypes<Simd>::Packet;
-        constexpr int W = V::kLanes;
-        for (; i + W <= e; i += W) {
-            Ray rays[W];
-            bool valid[W];
-            bool all_valid = true;
+    // A group: as many rays as the variant's packet lanes (16 in AVX2 and AVX-512, 4 in SSE2),
+    // four consecutive ones from each of start[0 .. W / 4). A group that is not coherent as a
+    // whole is tried in narrower packets, and what is left is walked ray by ray, interleaved.
+    // Packets are written for the default kernel only. The results go to the outputs and to
+    // hits and found.
+    using V = typename LaneTypes<Simd>::Packet;
+    constexpr int W = V::kLanes;
+    auto group = [&](const size_t* start, Hit* hits, bool* found) {
+        auto index = [&](int l) { return start[l / 4] + static_cast<size_t>(l % 4); };
+        Ray rays[W];
+        bool valid[W];
+        bool all_valid = true;
 #if defined(SENSORSIM_TRACE_AVX2)
-            RayBlock<W> block;  // the same rays lane by lane, for the packet
-            for (int q = 0; q < W; q += 4) {
-                if (load_rays4(origins, directions, i + q, anchor, t_min, t_max, rays + q, block, q)) {
-                    std::fill(valid + q, valid + q + 4, true);
-                } else {
-                    for (int l = q; l < q + 4; ++l) {
-                        valid[l] = load_ray(origins, directions, i + l, anchor, t_min, t_max, rays[l]);
-                        if (valid[l]) block.set(l, rays[l]);
-                    }
+        RayBlock<W> block;  // the same rays lane by lane, for the packet
+        for (int q = 0; q < W; q += 4) {
+            if (load_rays4(origins, directions, start[q / 4], anchor, t_min, t_max, rays + q, block, q)) {
+                std::fill(valid + q, valid + q + 4, true);
+            } else {
+                for (int l = q; l < q + 4; ++l) {
+                    valid[l] = load_ray(origins, directions, index(l), anchor, t_min, t_max, rays[l]);
+                    if (valid[l]) block.set(l, rays[l]);
                 }
             }
-            for (int l = 0; l < W; ++l) all_valid = all_valid && valid[l];
-            const bool packet = K == Kernel::Record && all_valid && coherent<V>(block);
+        }
+        for (int l = 0; l < W; ++l) all_valid = all_valid && valid[l];
+        const bool packet = K == Kernel::Record && all_valid && coherent<V>(block);
 #else
-            for (int l = 0; l < W; ++l) {
-                valid[l] = load_ray(origins, directions, i + l, anchor, t_min, t_max, rays[l]);
-                all_valid = all_valid && valid[l];
-            }
-            const bool packet = K == Kernel::Record && all_valid && coherent(rays, W);
+        for (int l = 0; l < W; ++l) {
+            valid[l] = load_ray(origins, directions, index(l), anchor, t_min, t_max, rays[l]);
+            all_valid = all_valid && valid[l];
+        }
+        const bool packet = K == Kernel::Record && all_valid && coherent(rays, W);
 #endif
-            Hit hits[W] = {};
-            bool found[W] = {};
-            if (packet) {
+        for (int l = 0; l < W; ++l) hits[l] = Hit{}, found[l] = false;
+        if (packet) {
 #if defined(SENSORSIM_TRACE_AVX2)
-                trace_packet<Simd, V>(rays, packet_setup<V>(block), hits, found);
+            trace_packet<Simd, V>(rays, packet_setup<V>(block), hits, found);
 #else
-                trace_packet<Simd, V>(rays, packet_setup<V>(rays), hits, found);
+            trace_packet<Simd, V>(rays, packet_setup<V>(rays), hits, found);
 #endif
-            } else {
-                // Parts that are coherent by themselves go as narrower packets (halving the
-                // width down to four rays); every other valid ray is traced alone, interleaved
-                // with the rest.
-                bool alone[W];
-                for (int l = 0; l < W; ++l) alone[l] = valid[l];
-                auto packets_of = [&](auto lanes) {
-                    using P = decltype(lanes);
-                    constexpr int PW = P::kLanes;
-                    for (int h = 0; K == Kernel::Record && h + PW <= W; h += PW) {
-                        if (std::all_of(alone + h, alone + h + PW, [](bool b) { return b; }) && coherent(rays + h, PW)) {
-                            trace_packet<Simd, P>(rays + h, packet_setup<P>(rays + h), hits + h, found + h);
-                            std::fill(alone + h, alone + h + PW, false);
-                        }
+        } else {
+            // Parts that are coherent by themselves go as narrower packets (halving the
+            // width down to four rays); every other valid ray is traced alone, interleaved
+            // with the rest.
+            bool alone[W];
+            for (int l = 0; l < W; ++l) alone[l] = valid[l];
+            auto packets_of = [&](auto lanes) {
+                using P = decltype(lanes);
+                constexpr int PW = P::kLanes;
+                for (int h = 0; K == Kernel::Record && h + PW <= W; h += PW) {
+                    if (std::all_of(alone + h, alone + h + PW, [](bool b) { return b; }) && coherent(rays + h, PW)) {
+                        trace_packet<Simd, P>(rays + h, packet_setup<P>(rays + h), hits + h, found + h);
+                        std::fill(alone + h, alone + h + PW, false);
                     }
-                };
+                }
+            };
 #if defined(SENSORSIM_TRACE_AVX2)
-                if constexpr (W > 16) packets_of(Pair<F8>{});
-                if constexpr (W > 8) packets_of(F8{});
+            if constexpr (W > 8) packets_of(F8{});
 #endif
-                if constexpr (W > 4) packets_of(F4{});
-                constexpr int kAlone = W < 8 ? W : 8;  // walks interleaved at a time
-                for (int h = 0; h < W; h += kAlone) trace_interleaved<Simd, K, kAlone>(rays + h, alone + h, hits + h, found + h);
-            }
-            for (int l = 0; l < W; ++l) write_hit(i + l, found[l], hits[l], out);
+            if constexpr (W > 4) packets_of(F4{});
+            constexpr int kAlone = W < 8 ? W : 8;  // walks interleaved at a time
+            for (int h = 0; h < W; h += kAlone) trace_interleaved<Simd, K, kAlone>(rays + h, alone + h, hits + h, found + h);
+        }
+        for (int l = 0; l < W; ++l) write_hit(index(l), found[l], hits[l], out);
+    };
+#endif
+    // Rays [b, e) in scan order: groups of W consecutive rays, the rest one by one.
+    auto in_order = [&](size_t b, size_t e) {
+        size_t i = b;
+#if defined(__SSE2__)
+        Hit hits[W];
+        bool found[W];
+        for (; i + W <= e; i += W) {
+            size_t start[W / 4];
+            for (int q = 0; q < W / 4; ++q) start[q] = i + 4 * static_cast<size_t>(q);
+            group(start, hits, found);
         }
 #endif
-        for (; i < e; ++i) {
-            Ray ray;
-            Hit hit{};
-            const bool found =
-                load_ray(origins, directions, i, anchor, t_min, t_max, ray) && trace<Simd, false, K>(ray, hit);
-            write_hit(i, found, hit, out);
+        for (; i < e; ++i) one_ray(i);
+    };
+    const size_t rows = columns > 0 ? n / columns : 0;
+#if defined(__SSE2__)
+    if constexpr (W == 16) {
+        if (columns >= 16 && rows >= 4 && n >= kSerialBelow) {
+            // The rays are a grid of rows x columns, row-major (a sweep's beams x columns, a frame's
+            // pixels): bands of four rows go to the threads, and each band is traced in blocks of
+            // 4 x 16 rays, either as four tiles of 4 x 4 or as four runs of 16 along a row. Tiles
+            // are tighter where surfaces face the sensor, runs where they are seen at grazing
+            // angles (the ground far away: neighbours across rows hit far apart) or at an edge
+            // against the sky, so each block takes the shape in which the previous block's rays
+            // would have made the tighter packets (hit_spread), switching only for a clear gain
+            // (kSwitch): neighbouring blocks see nearly the same. The shape changes only which rays
+            // share a packet, never a result.
+            constexpr float kSwitch = 0.5f;
+            const size_t bands = rows / 4;
+            parallel_for(bands, threads, 1, [&](size_t b, size_t e) {
+                Hit hits[4][W];
+                bool found[4][W];
+                for (size_t band = b; band < e; ++band) {
+                    const size_t row0 = 4 * band;
+                    bool tiles = true;
+                    size_t c0 = 0;
+                    for (; c0 + 16 <= columns; c0 += 16) {
+                        for (int g = 0; g < 4; ++g) {
+                            size_t start[4];
+                            for (int q = 0; q < 4; ++q)
+                                start[q] = tiles ? (row0 + q) * columns + c0 + 4 * g   // tile g: 4 rows x 4
+                                             : (row0 + g) * columns + c0 + 4 * q;  // run g: row g
+                            group(start, hits[g], found[g]);
+                        }
+                        // The block's distances regrouped both ways: lane l of group g lies at row
+                        // l / 4, column 4 g + l % 4 of the block when traced as tiles, at row g,
+                        // column l when traced as runs.
+                        float tile_t[4][16], run_t[4][16];
+                        bool tile_found[4][16], run_found[4][16];
+                        for (int g = 0; g < 4; ++g)
+                            for (int l = 0; l < 16; ++l) {
+                                const int row = tiles ? l / 4 : g, col = tiles ? 4 * g + l % 4 : l;
+                                tile_t[col / 4][4 * row + col % 4] = run_t[row][col] = hits[g][l].t;
+                                tile_found[col / 4][4 * row + col % 4] = run_found[row][col] = found[g][l];
+                            }
+                        float as_tiles = 0.0f, as_runs = 0.0f;
+                        for (int g = 0; g < 4; ++g) {
+                            as_tiles += hit_spread<16>(tile_t[g], tile_found[g]);
+                            as_runs += hit_spread<16>(run_t[g], run_found[g]);
+                        }
+                        if (tiles ? as_runs < kSwitch * as_tiles : as_tiles < kSwitch * as_runs) tiles = !tiles;
+                    }
+                    for (size_t r = row0; r < row0 + 4; ++r) in_order(r * columns + c0, (r + 1) * columns);
+                }
+            });
+            in_order(4 * bands * columns, n);  // the rows left over, and rays beyond the last whole row
+            return;
         }
-    });
+    }
+#endif
+    parallel_for(n, n < kSerialBelow ? 1 : threads, kCastChunk, in_order);
 }
 
 template <typename Simd, Kernel K, typename T>
@@ -978,10 +1064,10 @@ SENSORSIM_INLINE void with_kernel(Kernel kernel, F&& f) {
 }  // namespace
 
 template <typename Simd, typename T>
-void Scene::cast_isa(const T* origins, const T* directions, size_t n, double t_min, double t_max, const HitOutputs& out,
-                     int threads) const {
+void Scene::cast_isa(const T* origins, const T* directions, size_t n, size_t columns, double t_min, double t_max,
+                     const HitOutputs& out, int threads) const {
     with_kernel(kernel_, [&](auto k) {
-        cast_with<Simd, decltype(k)::value>(origins, directions, n, t_min, t_max, out, threads);
+        cast_with<Simd, decltype(k)::value>(origins, directions, n, columns, t_min, t_max, out, threads);
     });
 }
 
@@ -999,9 +1085,9 @@ SENSORSIM_TRACE_END
 
 /// The entry points a trace_<isa>.cpp instantiates for its tag (inside namespace sensorsim).
 #define SENSORSIM_INSTANTIATE_TRACE(Tag)                                                                     \
-    template void Scene::cast_isa<Tag, float>(const float*, const float*, size_t, double, double,             \
+    template void Scene::cast_isa<Tag, float>(const float*, const float*, size_t, size_t, double, double,     \
                                               const HitOutputs&, int) const;                                  \
-    template void Scene::cast_isa<Tag, double>(const double*, const double*, size_t, double, double,          \
+    template void Scene::cast_isa<Tag, double>(const double*, const double*, size_t, size_t, double, double,  \
                                                const HitOutputs&, int) const;                                 \
     template void Scene::occluded_isa<Tag, float>(const float*, const float*, size_t, double, double, uint8_t*, \
                                                   int) const;                                                 \
