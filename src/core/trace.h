@@ -151,6 +151,11 @@ struct RayBlock {
         t_min[l] = r.t_min;
         t_max[l] = r.t_max;
     }
+    void get(int l, Ray& r) const {  // the float part of a Ray from lane l
+        for (int a = 0; a < 3; ++a) r.o[a] = o[a][l], r.d[a] = d[a][l], r.inv[a] = inv[a][l], r.abs_o[a] = abs_o[a][l];
+        r.t_min = t_min[l];
+        r.t_max = t_max[l];
+    }
 };
 
 #if defined(SENSORSIM_TRACE_AVX2)
@@ -158,7 +163,8 @@ struct RayBlock {
 /// (each IEEE operation rounds the same in a lane as in a scalar register), so the same Rays,
 /// bit for bit; the four long dependency chains of a ray's setup (two divisions and a square
 /// root in double, one float division) run side by side instead of one after another.
-/// The float part also goes into lanes q .. q + 3 of block (RayBlock), for the packet setup.
+/// The float part goes into lanes q .. q + 3 of block (RayBlock) only, for the packet setup; the
+/// caller copies it into the Rays (RayBlock::get) where they are traced otherwise.
 /// Returns false, writing nothing, when any of the four needs one of make_ray's refusals (a
 /// NaN or infinity, a zero direction, a local origin beyond float range) or the interval is not
 /// the plain case 0 <= t_min <= t_max: the caller then takes load_ray ray by ray.
@@ -235,18 +241,12 @@ SENSORSIM_INLINE bool load_rays4(const T* origins, const T* directions, size_t i
     for (int a = 0; a < 3; ++a) _mm256_store_pd(o_l[a], o[a]), _mm256_store_pd(unit_l[a], unit[a]);
     _mm256_store_pd(len_l, len);
 
-    for (int l = 0; l < 4; ++l) {
+    for (int l = 0; l < 4; ++l) {  // the float part is in the block only (RayBlock::get)
         Ray& ray = rays[l];
         for (int a = 0; a < 3; ++a) {
-            ray.o[a] = block.o[a][q + l];
-            ray.d[a] = block.d[a][q + l];
-            ray.inv[a] = block.inv[a][q + l];
-            ray.abs_o[a] = block.abs_o[a][q + l];
             ray.od[a] = o_l[a][l];
             ray.dd[a] = unit_l[a][l];
         }
-        ray.t_min = block.t_min[q + l];
-        ray.t_max = block.t_max[q + l];
         ray.length = len_l[l];
         ray.t_lo = t_min;
         ray.t_hi = t_hi;
@@ -382,6 +382,15 @@ template <typename V>
 struct PacketSetup {
     Packet<V> packet;
     Frustum frustum;
+    /// Where the rays' float part is when their Rays lack it (packet_setup from a block), or null.
+    const RayBlock<V::kLanes>* block = nullptr;
+
+    float t_max(const Ray* rays, int l) const { return block ? block->t_max[l] : rays[l].t_max; }
+    Ray whole(const Ray* rays, int l) const {  // ray l with its float part
+        Ray r = rays[l];
+        if (block) block->get(l, r);
+        return r;
+    }
 };
 
 /// From V::kLanes Rays.
@@ -401,6 +410,7 @@ SENSORSIM_INLINE PacketSetup<V> packet_setup(const RayBlock<W>& b) {
     const uint32_t hi_off[3] = {offsetof(WideNode, hi_x), offsetof(WideNode, hi_y), offsetof(WideNode, hi_z)};
     const V inf = V::splat(std::numeric_limits<float>::infinity());
     PacketSetup<V> s;
+    s.block = &b;
     Packet<V>& p = s.packet;
     Frustum& f = s.frustum;
     p.t_min = V::load(b.t_min);
@@ -781,7 +791,7 @@ void Scene::trace_packet(const Ray* rays, const Setup& setup, Hit* hits, bool* f
     bool shear_ready[W];
     RayShear shear[W];
     for (int l = 0; l < W; ++l) {
-        best[l] = rays[l].t_max;
+        best[l] = setup.t_max(rays, l);
         best_prim[l] = ~0u;
         shear_ready[l] = false;
     }
@@ -838,14 +848,15 @@ void Scene::trace_packet(const Ray* rays, const Setup& setup, Hit* hits, bool* f
                     const int l = __builtin_ctz(static_cast<unsigned>(todo));
                     todo &= todo - 1;
                     float tt = t[l], ll = lam[l], mm = mu[l];
-                    if (ambiguous & (1 << l)) {
+                    if (ambiguous & (1 << l)) {  // (rare)
+                        const Ray ray = setup.whole(rays, l);
                         if (!shear_ready[l]) {
-                            shear[l] = make_shear(rays[l]);
+                            shear[l] = make_shear(ray);
                             shear_ready[l] = true;
                         }
                         const int32_t* f = faces_.data() + 3 * static_cast<size_t>(r.prim);
-                        if (decide_ambiguous(vertices_[f[0]], vertices_[f[1]], vertices_[f[2]], rays[l], shear[l], ll,
-                                             mm) != Verdict::Hit)
+                        if (decide_ambiguous(vertices_[f[0]], vertices_[f[1]], vertices_[f[2]], ray, shear[l], ll, mm) !=
+                            Verdict::Hit)
                             continue;
                     }
                     double t_user;
@@ -911,8 +922,10 @@ void Scene::cast_with(const T* origins, const T* directions, size_t n, size_t co
         bool all_valid = true;
 #if defined(SENSORSIM_TRACE_AVX2)
         RayBlock<W> block;  // the same rays lane by lane, for the packet
+        bool in_block_only[W / 4];  // quads whose float part is in the block only
         for (int q = 0; q < W; q += 4) {
-            if (load_rays4(origins, directions, start[q / 4], anchor, t_min, t_max, rays + q, block, q)) {
+            in_block_only[q / 4] = load_rays4(origins, directions, start[q / 4], anchor, t_min, t_max, rays + q, block, q);
+            if (in_block_only[q / 4]) {
                 std::fill(valid + q, valid + q + 4, true);
             } else {
                 for (int l = q; l < q + 4; ++l) {
@@ -938,6 +951,10 @@ void Scene::cast_with(const T* origins, const T* directions, size_t n, size_t co
             trace_packet<Simd, V>(rays, packet_setup<V>(rays), hits, found);
 #endif
         } else {
+#if defined(SENSORSIM_TRACE_AVX2)
+            for (int l = 0; l < W; ++l)
+                if (in_block_only[l / 4]) block.get(l, rays[l]);
+#endif
             // Parts that are coherent by themselves go as narrower packets (halving the
             // width down to four rays); every other valid ray is traced alone, interleaved
             // with the rest.
