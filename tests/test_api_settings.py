@@ -16,7 +16,7 @@ def test_every_setting_reads_its_variable(tmp_path, monkeypatch):
         "HOST": "0.0.0.0", "PORT": "9123", "WORKERS": "3", "DATA_DIR": str(tmp_path / "scenes"),
         "API_KEY": "k3y", "MAX_UPLOAD_BYTES": "1000", "MAX_REQUEST_BYTES": "2000", "MAX_TRIANGLES": "30",
         "MAX_RAYS_PER_REQUEST": "4000", "REQUEST_TIMEOUT_S": "5.5", "SCENE_CACHE_SIZE": "2", "THREADS": "1",
-        "LOG_LEVEL": "WARNING", "LOG_JSON": "false",
+        "COMPUTE_THREADS": "3", "LOG_LEVEL": "WARNING", "LOG_JSON": "false",
     }
     for name, value in values.items():
         monkeypatch.setenv(f"SENSORSIM_{name}", value)
@@ -26,7 +26,7 @@ def test_every_setting_reads_its_variable(tmp_path, monkeypatch):
     assert settings.api_key is not None and settings.api_key.get_secret_value() == "k3y"
     assert (settings.max_upload_bytes, settings.max_request_bytes, settings.max_triangles) == (1000, 2000, 30)
     assert (settings.max_rays_per_request, settings.request_timeout_s) == (4000, 5.5)
-    assert (settings.scene_cache_size, settings.threads) == (2, 1)
+    assert (settings.scene_cache_size, settings.threads, settings.compute_threads) == (2, 1, 3)
     assert (settings.log_level, settings.log_json) == ("warning", False)
     assert set(Settings.model_fields) == {name.lower() for name in values}  # none left out above
 

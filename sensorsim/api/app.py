@@ -1,7 +1,8 @@
 """``create_app(settings)``: the FastAPI application factory.
 
 The lifespan opens the scene store (creating the data folder and recovering from a crash) and
-closes it on shutdown; routes reach it, the settings and the metrics through ``app.state``.
+closes it on shutdown, and starts the pool of compute threads (``sensorsim.api.compute``); routes
+reach them, the settings and the metrics through ``app.state``.
 """
 
 from __future__ import annotations
@@ -13,6 +14,7 @@ from fastapi import Depends, FastAPI
 
 from sensorsim import __version__
 from sensorsim.api.body_limit import BodyLimitMiddleware
+from sensorsim.api.compute import ComputePool
 from sensorsim.api.errors import install_error_handlers
 from sensorsim.api.metrics import Metrics, RequestMiddleware
 from sensorsim.api.routes import health, scans, scenes, sensors
@@ -42,11 +44,13 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             cache_size=settings.scene_cache_size,
             threads=settings.threads,
         )
+        app.state.compute = ComputePool(settings.compute_threads)
         app.state.store = store.open()
         try:
             yield
         finally:
             store.close()
+            app.state.compute.shutdown()
 
     app = FastAPI(title="sensorsim", version=__version__, description=DESCRIPTION, lifespan=lifespan)
     app.state.settings = settings

@@ -6,6 +6,7 @@ from typing import Annotated
 
 from fastapi import Depends, Request
 
+from sensorsim.api.compute import ComputePool
 from sensorsim.api.metrics import Metrics
 from sensorsim.api.settings import Settings
 from sensorsim.service.store import SceneStore
@@ -23,6 +24,11 @@ def get_metrics(request: Request) -> Metrics:
     return request.app.state.metrics
 
 
+def get_compute(request: Request) -> ComputePool:
+    return request.app.state.compute
+
+
 SettingsDep = Annotated[Settings, Depends(get_settings)]
 StoreDep = Annotated[SceneStore, Depends(get_store)]
 MetricsDep = Annotated[Metrics, Depends(get_metrics)]
+ComputeDep = Annotated[ComputePool, Depends(get_compute)]

@@ -38,6 +38,10 @@ class Settings(BaseSettings):
     request_timeout_s: float = Field(300.0, gt=0, description="longest a scan or depth computation may run")
     scene_cache_size: int = Field(8, ge=0, description="built scenes kept in memory (LRU)")
     threads: int | None = Field(None, ge=1, description="threads per ray cast and BVH build (default: all cores)")
+    compute_threads: int | None = Field(
+        None, ge=1, le=256,
+        description="requests computed at once: scans (block by block), depth images, uploads (default: the cores)",
+    )
     log_level: str = Field("info", description="debug, info, warning, error")
     log_json: bool = Field(True, description="structured JSON log lines (False: plain text)")
 

@@ -8,10 +8,10 @@ from typing import Any, Iterator
 import anyio
 from fastapi import APIRouter, Request
 from fastapi.responses import Response, StreamingResponse
-from starlette.concurrency import run_in_threadpool
 from starlette.types import Receive, Scope, Send
 
-from sensorsim.api.deps import MetricsDep, SettingsDep, StoreDep
+from sensorsim.api.compute import ComputePool, Lane
+from sensorsim.api.deps import ComputeDep, MetricsDep, SettingsDep, StoreDep
 from sensorsim.api.errors import domain_error_response
 from sensorsim.api.schemas import ERRORS, DepthRequest, PoseIn, ScanRequest
 from sensorsim.errors import SensorsimError
@@ -51,7 +51,7 @@ def _limits(settings: Any) -> scans.Limits:
 
 
 class ProducerStream(StreamingResponse):
-    """Streams a blocking generator of chunks, pulled chunk by chunk on a worker thread.
+    """Streams a blocking generator of chunks, pulled chunk by chunk on one compute lane.
 
     The first chunk is pulled before the status line is sent, so that an error raised before it
     (a whole-file format is cast before its header: the time limit) is still a JSON error
@@ -61,13 +61,19 @@ class ProducerStream(StreamingResponse):
     nothing (the request is counted as 499).
     """
 
-    def __init__(self, chunks: Iterator[bytes], stop: threading.Event, *, media_type: str, headers: dict[str, str]):
+    def __init__(self, chunks: Iterator[bytes], stop: threading.Event, pool: ComputePool, *,
+                 media_type: str, headers: dict[str, str]):
         # StreamingResponse's own iterator is not used: __call__ pulls ``chunks`` itself
         super().__init__(iter(()), status_code=200, headers=headers, media_type=media_type)
         self.chunks = chunks
         self.stop = stop
+        self.pool = pool
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        with self.pool.lane() as lane:  # every block of this request on one compute thread
+            await self._stream(lane, scope, receive, send)
+
+    async def _stream(self, lane: Lane, scope: Scope, receive: Receive, send: Send) -> None:
         async def watch_disconnect(cancel: anyio.CancelScope) -> None:
             while True:
                 message = await receive()
@@ -88,7 +94,7 @@ class ProducerStream(StreamingResponse):
                 group.start_soon(watch_disconnect, group.cancel_scope)
                 try:
                     try:
-                        chunk = await run_in_threadpool(pull)
+                        chunk = await lane.run(pull)
                     except SensorsimError as error:
                         await domain_error_response(error)(scope, receive, send)
                         group.cancel_scope.cancel()
@@ -99,7 +105,7 @@ class ProducerStream(StreamingResponse):
                     await send({"type": "http.response.start", "status": self.status_code, "headers": self.raw_headers})
                     while chunk is not done:
                         await send({"type": "http.response.body", "body": bytes(chunk), "more_body": True})
-                        chunk = await run_in_threadpool(pull)
+                        chunk = await lane.run(pull)
                     if not self.stop.is_set():
                         await send({"type": "http.response.body", "body": b"", "more_body": False})
                 except OSError:
@@ -107,7 +113,7 @@ class ProducerStream(StreamingResponse):
                 group.cancel_scope.cancel()
         finally:
             self.stop.set()
-            await run_in_threadpool(self.chunks.close)
+            await lane.run(self.chunks.close)
 
 
 @router.post(
@@ -118,9 +124,9 @@ class ProducerStream(StreamingResponse):
     response_class=Response,
 )
 async def scan(
-    scene_id: str, body: ScanRequest, store: StoreDep, settings: SettingsDep, metrics: MetricsDep
+    scene_id: str, body: ScanRequest, store: StoreDep, settings: SettingsDep, metrics: MetricsDep, pool: ComputeDep
 ) -> Response:
-    plan = await run_in_threadpool(
+    plan = await pool.run(
         scans.plan_scan, store, scene_id,
         sensor=body.sensor, poses=_poses(body), format=body.format, fields=body.fields, frame=body.frame,
         organized=body.organized, ideal=body.ideal, seed=body.seed, limits=_limits(settings),
@@ -133,7 +139,7 @@ async def scan(
         "X-Sensorsim-Sweeps": str(len(plan.sweeps)),
         "Cache-Control": "no-store",
     }
-    return ProducerStream(chunks, stop, media_type=plan.media_type, headers=headers)
+    return ProducerStream(chunks, stop, pool, media_type=plan.media_type, headers=headers)
 
 
 @router.post(
@@ -149,9 +155,9 @@ async def scan(
     response_class=Response,
 )
 async def depth(
-    scene_id: str, body: DepthRequest, store: StoreDep, settings: SettingsDep, metrics: MetricsDep
+    scene_id: str, body: DepthRequest, store: StoreDep, settings: SettingsDep, metrics: MetricsDep, pool: ComputeDep
 ) -> Response:
-    data = await run_in_threadpool(
+    data = await pool.run(
         scans.depth_exr, store, scene_id, sensor=body.sensor, poses=_poses(body), limits=_limits(settings),
         fields=body.fields, ideal=body.ideal, seed=body.seed, on_rays=metrics.rays_cast.inc,
     )

@@ -6,7 +6,7 @@ from fastapi import APIRouter, Request, Response
 from fastapi.responses import JSONResponse
 from starlette.concurrency import run_in_threadpool
 
-from sensorsim.api.deps import StoreDep
+from sensorsim.api.deps import ComputeDep, StoreDep
 from sensorsim.api.schemas import ERRORS, SceneList, SceneOut
 from sensorsim.api.uploads import receive_upload, upload_openapi
 
@@ -26,9 +26,9 @@ router = APIRouter(prefix="/v1/scenes", tags=["scenes"])
     responses={200: {"model": SceneOut, "description": "already stored"}, **ERRORS},
     openapi_extra=upload_openapi(),
 )
-async def upload_scene(request: Request, store: StoreDep) -> JSONResponse:
+async def upload_scene(request: Request, store: StoreDep, pool: ComputeDep) -> JSONResponse:
     upload = await receive_upload(request, store)
-    record, created = await run_in_threadpool(store.commit, upload)
+    record, created = await pool.run(store.commit, upload)
     return JSONResponse(
         record.to_dict(),
         status_code=201 if created else 200,
