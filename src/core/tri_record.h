@@ -167,15 +167,15 @@ inline bool report_distance(float t, const Ray& ray, double& t_user) {
 
 /// Unit geometric normal (B - A) x (C - A) / |...| from a record (follows the winding).
 inline Vec3f record_normal(const TriRecord& r) {
-    const int k = static_cast<int>(r.k_flags & 3u), u = kNext[k + 1], v = kNext[k + 2];
-    const double sign = (r.k_flags & 4u) ? -1.0 : 1.0;
-    double n[3];
-    n[k] = 1.0;
-    n[u] = r.n_u;
-    n[v] = r.n_v;
-    const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    return {static_cast<float>(sign * n[0] / len), static_cast<float>(sign * n[1] / len),
-            static_cast<float>(sign * n[2] / len)};
+    // n = (1, n_u, n_v) on the axes (k, u, v), scaled by one reciprocal of its length
+    const double n_u = r.n_u, n_v = r.n_v;
+    const double s = ((r.k_flags & 4u) ? -1.0 : 1.0) / std::sqrt(1.0 + n_u * n_u + n_v * n_v);
+    const float a = static_cast<float>(s), b = static_cast<float>(s * n_u), c = static_cast<float>(s * n_v);
+    switch (r.k_flags & 3u) {
+        case 0: return {a, b, c};  // u = y, v = z
+        case 1: return {c, a, b};  // u = z, v = x
+        default: return {b, c, a};  // u = x, v = y
+    }
 }
 
 }  // namespace sensorsim
