@@ -175,18 +175,21 @@ SENSORSIM_INLINE bool load_rays4(const T* origins, const T* directions, size_t i
     const double t_hi = t_max < kFar ? t_max : kFar;  // as make_ray
     if (!(t_min >= 0.0 && t_min <= t_hi)) return false;
     const double anchor_a[3] = {anchor.x, anchor.y, anchor.z};
-    alignas(32) double od[3][4], dd[3][4];
-    for (int l = 0; l < 4; ++l)
-        for (int a = 0; a < 3; ++a) {
-            od[a][l] = static_cast<double>(origins[3 * (i + l) + a]);
-            dd[a][l] = static_cast<double>(directions[3 * (i + l) + a]);
+    // built in registers: four scalar stores and a wide load would wait for store forwarding
+    auto lanes = [&](const T* p, int a) {
+        p += 3 * i + a;
+        if constexpr (std::is_same_v<T, float>) {
+            return _mm256_cvtps_pd(_mm_setr_ps(p[0], p[3], p[6], p[9]));
+        } else {
+            return _mm256_setr_pd(p[0], p[3], p[6], p[9]);
         }
+    };
     const __m256d sign = _mm256_set1_pd(-0.0), inf = _mm256_set1_pd(std::numeric_limits<double>::infinity());
     __m256d o[3], d[3], ad[3];
     __m256d finite = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
     for (int a = 0; a < 3; ++a) {
-        o[a] = _mm256_sub_pd(_mm256_load_pd(od[a]), _mm256_set1_pd(anchor_a[a]));
-        d[a] = _mm256_load_pd(dd[a]);
+        o[a] = _mm256_sub_pd(lanes(origins, a), _mm256_set1_pd(anchor_a[a]));
+        d[a] = lanes(directions, a);
         ad[a] = _mm256_andnot_pd(sign, d[a]);
         finite = _mm256_and_pd(finite, _mm256_cmp_pd(_mm256_andnot_pd(sign, o[a]), inf, _CMP_LT_OQ));
         finite = _mm256_and_pd(finite, _mm256_cmp_pd(ad[a], inf, _CMP_LT_OQ));
@@ -242,6 +245,100 @@ SENSORSIM_INLINE bool load_rays4(const T* origins, const T* directions, size_t i
     _mm256_store_pd(len_l, len);
 
     for (int l = 0; l < 4; ++l) {  // the float part is in the block only (RayBlock::get)
+        Ray& ray = rays[l];
+        for (int a = 0; a < 3; ++a) {
+            ray.od[a] = o_l[a][l];
+            ray.dd[a] = unit_l[a][l];
+        }
+        ray.length = len_l[l];
+        ray.t_lo = t_min;
+        ray.t_hi = t_hi;
+    }
+    return true;
+}
+#endif
+
+#if defined(SENSORSIM_TRACE_AVX512)
+/// load_rays4 for two quads at once, rays i0 .. i0 + 3 and i1 .. i1 + 3, in eight double lanes
+/// (lanes q .. q + 7 of block): the same operations in the same order, so the same bits. Twice
+/// the rays share each long dependency chain (division, square root, division), which is what
+/// the setup waits on. Returns false, writing nothing, where load_rays4 would for either quad.
+template <typename T, typename Block>
+SENSORSIM_INLINE bool load_rays8(const T* origins, const T* directions, size_t i0, size_t i1, Vec3d anchor,
+                                 double t_min, double t_max, Ray* rays, Block& block, int q) {
+    // (the zero-masking forms with every lane set are the plain instructions; GCC 12 warns about
+    // an uninitialised operand inside the unmasked ones)
+    constexpr __mmask8 kAll = 0xFF;
+    constexpr double kFar = std::numeric_limits<float>::max();
+    const double t_hi = t_max < kFar ? t_max : kFar;  // as make_ray
+    if (!(t_min >= 0.0 && t_min <= t_hi)) return false;
+    const double anchor_a[3] = {anchor.x, anchor.y, anchor.z};
+    auto lanes = [&](const T* p, int a) {
+        const T* p0 = p + 3 * i0 + a;
+        const T* p1 = p + 3 * i1 + a;
+        if constexpr (std::is_same_v<T, float>) {
+            return _mm512_maskz_cvtps_pd(kAll, _mm256_setr_ps(p0[0], p0[3], p0[6], p0[9], p1[0], p1[3], p1[6], p1[9]));
+        } else {
+            return _mm512_setr_pd(p0[0], p0[3], p0[6], p0[9], p1[0], p1[3], p1[6], p1[9]);
+        }
+    };
+    const __m512d inf = _mm512_set1_pd(std::numeric_limits<double>::infinity());
+    __m512d o[3], d[3], ad[3];
+    __mmask8 finite = 0xFF;
+    for (int a = 0; a < 3; ++a) {
+        o[a] = _mm512_sub_pd(lanes(origins, a), _mm512_set1_pd(anchor_a[a]));
+        d[a] = lanes(directions, a);
+        ad[a] = _mm512_abs_pd(d[a]);
+        finite &= _mm512_cmp_pd_mask(_mm512_abs_pd(o[a]), inf, _CMP_LT_OQ);
+        finite &= _mm512_cmp_pd_mask(ad[a], inf, _CMP_LT_OQ);
+    }
+    const __m512d m = _mm512_maskz_max_pd(kAll, _mm512_maskz_max_pd(kAll, ad[0], ad[1]), ad[2]);
+    finite &= _mm512_cmp_pd_mask(m, _mm512_setzero_pd(), _CMP_GT_OQ);
+    if (finite != 0xFF) return false;
+    const __m512d one = _mm512_set1_pd(1.0);
+    const __m512d inv_m = _mm512_div_pd(one, m);
+    const __m512d s0 = _mm512_mul_pd(d[0], inv_m), s1 = _mm512_mul_pd(d[1], inv_m), s2 = _mm512_mul_pd(d[2], inv_m);
+    const __m512d n = _mm512_maskz_sqrt_pd(kAll, 
+        _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(s0, s0), _mm512_mul_pd(s1, s1)), _mm512_mul_pd(s2, s2)));
+    const __m512d len = _mm512_mul_pd(m, n);
+    const __m512d inv_n = _mm512_div_pd(one, n);
+    const __m512d unit[3] = {_mm512_mul_pd(s0, inv_n), _mm512_mul_pd(s1, inv_n), _mm512_mul_pd(s2, inv_n)};
+
+    const __m256 zero_f = _mm256_setzero_ps(), one_f = _mm256_set1_ps(1.0f);
+    const __m256 inf_f = _mm256_set1_ps(std::numeric_limits<float>::infinity());
+    const __m256 sign_f = _mm256_set1_ps(-0.0f);
+    __m256 fo[3], fd[3], fi[3], fa[3];
+    __mmask8 origin_finite = 0xFF;
+    for (int a = 0; a < 3; ++a) {
+        fo[a] = _mm256_add_ps(_mm512_maskz_cvtpd_ps(kAll, o[a]), zero_f);  // + 0.0f turns -0.0 into +0.0
+        fd[a] = _mm256_add_ps(_mm512_maskz_cvtpd_ps(kAll, unit[a]), zero_f);
+        fi[a] = _mm256_blendv_ps(_mm256_div_ps(one_f, fd[a]), inf_f, _mm256_cmp_ps(fd[a], zero_f, _CMP_EQ_OQ));
+        fa[a] = _mm256_andnot_ps(sign_f, fo[a]);
+        origin_finite &= _mm256_cmp_ps_mask(fa[a], inf_f, _CMP_LT_OQ);
+    }
+    if (origin_finite != 0xFF) return false;
+    for (int a = 0; a < 3; ++a) {
+        _mm256_storeu_ps(block.o[a] + q, fo[a]), _mm256_storeu_ps(block.d[a] + q, fd[a]);
+        _mm256_storeu_ps(block.inv[a] + q, fi[a]), _mm256_storeu_ps(block.abs_o[a] + q, fa[a]);
+    }
+
+    // the interval as in load_rays4: a step of one float towards the bound where rounding went past it
+    constexpr double kWiden = 1.0 / 262144.0;
+    const __m512d lo = _mm512_mul_pd(_mm512_mul_pd(_mm512_set1_pd(t_min), len), _mm512_set1_pd(1.0 - kWiden));
+    const __m512d hi = _mm512_mul_pd(_mm512_mul_pd(_mm512_set1_pd(t_hi), len), _mm512_set1_pd(1.0 + kWiden));
+    const __m256 lo_f = _mm512_maskz_cvtpd_ps(kAll, lo), hi_f = _mm512_maskz_cvtpd_ps(kAll, hi);
+    const __mmask8 above = _mm512_cmp_pd_mask(_mm512_maskz_cvtps_pd(kAll, lo_f), lo, _CMP_GT_OQ);
+    const __mmask8 below = _mm512_cmp_pd_mask(_mm512_maskz_cvtps_pd(kAll, hi_f), hi, _CMP_LT_OQ);
+    const __m256i one_i = _mm256_set1_epi32(1);
+    const __m256 t_min_f = _mm256_castsi256_ps(_mm256_mask_sub_epi32(_mm256_castps_si256(lo_f), above, _mm256_castps_si256(lo_f), one_i));
+    const __m256 t_up = _mm256_castsi256_ps(_mm256_mask_add_epi32(_mm256_castps_si256(hi_f), below, _mm256_castps_si256(hi_f), one_i));
+    const __m256 t_max_f = _mm256_min_ps(t_up, _mm256_set1_ps(std::numeric_limits<float>::max()));
+    _mm256_storeu_ps(block.t_min + q, t_min_f), _mm256_storeu_ps(block.t_max + q, t_max_f);
+    alignas(64) double o_l[3][8], unit_l[3][8], len_l[8];
+    for (int a = 0; a < 3; ++a) _mm512_store_pd(o_l[a], o[a]), _mm512_store_pd(unit_l[a], unit[a]);
+    _mm512_store_pd(len_l, len);
+
+    for (int l = 0; l < 8; ++l) {  // the float part is in the block only (RayBlock::get)
         Ray& ray = rays[l];
         for (int a = 0; a < 3; ++a) {
             ray.od[a] = o_l[a][l];
@@ -924,6 +1021,15 @@ void Scene::cast_with(const T* origins, const T* directions, size_t n, size_t co
         RayBlock<W> block;  // the same rays lane by lane, for the packet
         bool in_block_only[W / 4];  // quads whose float part is in the block only
         for (int q = 0; q < W; q += 4) {
+#if defined(SENSORSIM_TRACE_AVX512)
+            if (q % 8 == 0 && W - q >= 8 &&
+                load_rays8(origins, directions, start[q / 4], start[q / 4 + 1], anchor, t_min, t_max, rays + q, block, q)) {
+                in_block_only[q / 4] = in_block_only[q / 4 + 1] = true;
+                std::fill(valid + q, valid + q + 8, true);
+                q += 4;
+                continue;
+            }
+#endif
             in_block_only[q / 4] = load_rays4(origins, directions, start[q / 4], anchor, t_min, t_max, rays + q, block, q);
             if (in_block_only[q / 4]) {
                 std::fill(valid + q, valid + q + 4, true);
