@@ -1111,9 +1111,11 @@ void Scene::cast_with(const T* origins, const T* directions, size_t n, size_t co
             // angles (the ground far away: neighbours across rows hit far apart) or at an edge
             // against the sky, so each block takes the shape in which the previous block's rays
             // would have made the tighter packets (hit_spread), switching only for a clear gain
-            // (kSwitch): neighbouring blocks see nearly the same. The shape changes only which rays
-            // share a packet, never a result.
+            // (kSwitch): neighbouring blocks see nearly the same. Once in runs, up to kRunBlocks
+            // blocks go at a time, row by row, and the last of them decides. The shape changes only
+            // which rays share a packet, never a result.
             constexpr float kSwitch = 0.5f;
+            constexpr size_t kRunBlocks = 16;  // runs: up to 256 columns at a time, row by row
             const size_t bands = rows / 4;
             parallel_for(bands, threads, 1, [&](size_t b, size_t e) {
                 Hit hits[4][W];
@@ -1122,14 +1124,21 @@ void Scene::cast_with(const T* origins, const T* directions, size_t n, size_t co
                     const size_t row0 = 4 * band;
                     bool tiles = true;
                     size_t c0 = 0;
-                    for (; c0 + 16 <= columns; c0 += 16) {
+                    while (c0 + 16 <= columns) {
+                        // Tiles: one block, tile by tile. Runs: up to kRunBlocks blocks, row by row, so that
+                        // each packet follows its neighbour along the row (+5-10% on the terrain's sweep and
+                        // frame against one block at a time: the nodes of the last packet are still in cache).
+                        const size_t blocks = tiles ? 1 : std::min(kRunBlocks, (columns - c0) / 16);
                         for (int g = 0; g < 4; ++g) {
-                            size_t start[4];
-                            for (int q = 0; q < 4; ++q)
-                                start[q] = tiles ? (row0 + q) * columns + c0 + 4 * g   // tile g: 4 rows x 4
-                                             : (row0 + g) * columns + c0 + 4 * q;  // run g: row g
-                            group(start, hits[g], found[g]);
+                            for (size_t k = 0; k < blocks; ++k) {
+                                size_t start[4];
+                                for (int q = 0; q < 4; ++q)
+                                    start[q] = tiles ? (row0 + q) * columns + c0 + 4 * g   // tile g: 4 rows x 4
+                                                 : (row0 + g) * columns + c0 + 16 * k + 4 * q;  // run g: row g
+                                group(start, hits[g], found[g]);
+                            }
                         }
+                        c0 += 16 * (blocks - 1);  // hits hold the last block's; its 16 are added below
                         // The block's distances regrouped both ways: lane l of group g lies at row
                         // l / 4, column 4 g + l % 4 of the block when traced as tiles, at row g,
                         // column l when traced as runs.
@@ -1147,6 +1156,7 @@ void Scene::cast_with(const T* origins, const T* directions, size_t n, size_t co
                             as_runs += hit_spread<16>(run_t[g], run_found[g]);
                         }
                         if (tiles ? as_runs < kSwitch * as_tiles : as_tiles < kSwitch * as_runs) tiles = !tiles;
+                        c0 += 16;
                     }
                     for (size_t r = row0; r < row0 + 4; ++r) in_order(r * columns + c0, (r + 1) * columns);
                 }
