@@ -723,3 +723,34 @@ def test_no_leaks_through_vertices_and_edges_of_a_dense_grid(cells, shuffle, sim
     hits = scene.cast_rays(np.broadcast_to(origin, d.shape), d)
     leaks = np.flatnonzero(~np.isfinite(hits.t_hit))
     assert leaks.size == 0, f"{leaks.size} of {len(d)} rays leaked, e.g. directions {d[leaks[:3]]}"
+
+
+@pytest.mark.parametrize("first_index", [2**21 - 25, 2**21 - 24])  # packed up to index 2^21 - 1 / three ints
+def test_faces_read_alike_packed_or_not_by_the_watertight_fallback(first_index):
+    # A 4 x 4 grid of unit squares, two triangles each, hit straight down at every shared vertex
+    # and at every edge midpoint: rays the record test leaves to the watertight fallback, which
+    # reads the faces' vertex indices. The same mesh with its vertices at the front of the array
+    # (indices that always pack) must give the same bits, and exactly one hit per ray.
+    k = 5
+    xs, ys = np.meshgrid(np.arange(k, dtype=np.float64), np.arange(k, dtype=np.float64), indexing="ij")
+    grid = np.stack([xs.ravel(), ys.ravel(), np.zeros(k * k)], axis=1)
+    quads = [(i * k + j, (i + 1) * k + j, (i + 1) * k + j + 1, i * k + j + 1) for i in range(k - 1) for j in range(k - 1)]
+    faces = np.array([t for a, b, c, d in quads for t in ((a, b, c), (a, c, d))], dtype=np.int64)
+    far = np.zeros((first_index + k * k, 3))
+    far[first_index:] = grid
+    compact = Scene(grid, faces)
+    spread = Scene(far, faces + first_index)
+    assert spread.stats["triangles_kept"] == compact.stats["triangles_kept"] == len(faces)
+    face_bytes = 8 if first_index + k * k <= 2**21 else 12
+    assert spread.stats["bytes_fallback"] == 12 * len(far) + face_bytes * len(faces)
+    assert compact.stats["bytes_fallback"] == 12 * len(grid) + 8 * len(faces)
+
+    halves = np.arange(0.0, k - 1 + 0.25, 0.5)
+    px, py = np.meshgrid(halves, halves, indexing="ij")
+    origins = np.stack([px.ravel(), py.ravel(), np.full(px.size, 2.0)], axis=1)
+    directions = np.tile([0.0, 0.0, -1.0], (origins.shape[0], 1))
+    a = compact.cast_rays(origins, directions, threads=1)
+    b = spread.cast_rays(origins, directions, threads=1)
+    assert a.hit.all() and np.all(a.t_hit == 2.0)
+    for name in ("t_hit", "primitive_ids", "primitive_uvs", "primitive_normals"):
+        np.testing.assert_array_equal(getattr(a, name), getattr(b, name), err_msg=name)

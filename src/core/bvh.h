@@ -55,10 +55,11 @@ struct BuildOptions {
     float intersect_cost = 1.0f;
     int threads = 1;
     // Binary subtrees of at most this many primitives become one leaf of the wide tree
-    // (bvh_build.cpp). 12 rather than 8: 74.7 / 76.5 instead of 80.7 / 80.2 bytes per triangle
-    // on the street / terrain (8-wide nodes are otherwise half empty at the bottom), the
-    // same speed on random rays, 0.93-1.0x on packets.
-    uint32_t collapse_leaf = 12;
+    // (bvh_build.cpp). 4: leaves of 5.8 / 6.0 triangles on the street / terrain instead of 9.4
+    // with 12, which packets test record by record: +3-13% on sweeps and frames, 0.97-1.06x on
+    // random rays (AVX-512, 2 threads), for 6 / 4 more bytes of nodes a triangle, paid for by
+    // the packed faces of face_table.h.
+    uint32_t collapse_leaf = 4;
 };
 
 /// Builds a BVH over n >= 1 primitives given only their bounds (finite, non-empty; the builder

@@ -57,7 +57,7 @@ Scene::Scene(const double* vertices, size_t nv, const int32_t* faces, size_t nf,
                             static_cast<float>(v[2] - anchor.z)};
         }
     });
-    faces_.assign(faces, faces + 3 * nf);
+    faces_.assign(faces, nf, nv);
 
     // Records in input order, from the same float vertices the fallback reads.
     std::vector<TriRecord> records(nf);
@@ -121,7 +121,7 @@ Scene::Scene(const double* vertices, size_t nv, const int32_t* faces, size_t nf,
     stats_.nodes = nodes_.size();
     stats_.bytes_records = records_.size() * sizeof(TriRecord);
     stats_.bytes_nodes = nodes_.size() * sizeof(WideNode);
-    stats_.bytes_fallback = vertices_.size() * sizeof(Vec3f) + faces_.size() * sizeof(int32_t);
+    stats_.bytes_fallback = vertices_.size() * sizeof(Vec3f) + faces_.bytes();
 }
 
 void Scene::write_hit(size_t i, bool found, const Hit& hit, const HitOutputs& out) const {

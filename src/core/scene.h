@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "bvh.h"
+#include "face_table.h"
 #include "huge_pages.h"
 #include "kernel.h"
 #include "tri_record.h"
@@ -147,7 +148,7 @@ private:
     PageVector<TriRecord> records_;  // leaf order
     PageVector<WideNode> nodes_;
     std::vector<Vec3f> vertices_;     // local float frame, for the watertight fallback
-    std::vector<int32_t> faces_;      // (nf, 3) as given, for the watertight fallback
+    FaceTable faces_;                 // the faces as given, for the watertight fallback
     SceneStats stats_;
     Kernel kernel_ = Kernel::Record;
     Isa isa_ = Isa::Sse2;

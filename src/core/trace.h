@@ -655,7 +655,7 @@ Verdict Scene::test_triangle(const TriRecord& r, const Ray& ray, RayShear& shear
     if constexpr (K == Kernel::RecordUnguarded || K == Kernel::RecordAbsolute) {
         return intersect_record_unguarded(r, ray, t_far, t, lam, mu);
     } else {
-        const int32_t* f = faces_.data() + 3 * static_cast<size_t>(r.prim);
+        const std::array<uint32_t, 3> f = faces_[r.prim];
         if constexpr (K == Kernel::Record) {
             const Verdict v = intersect_record(r, ray, t_far, t, lam, mu);
             if (v != Verdict::Ambiguous) return v;
@@ -838,7 +838,7 @@ bool Scene::test_leaf(uint32_t first, uint32_t count, const Ray& ray, const Lane
                         s.shear = make_shear(ray);
                         s.shear_ready = true;
                     }
-                    const int32_t* f = faces_.data() + 3 * static_cast<size_t>(r.prim);
+                    const std::array<uint32_t, 3> f = faces_[r.prim];
                     if (decide_ambiguous(vertices_[f[0]], vertices_[f[1]], vertices_[f[2]], ray, s.shear, lam, mu) !=
                         Verdict::Hit)
                         continue;
@@ -951,7 +951,7 @@ void Scene::trace_packet(const Ray* rays, const Setup& setup, Hit* hits, bool* f
                             shear[l] = make_shear(ray);
                             shear_ready[l] = true;
                         }
-                        const int32_t* f = faces_.data() + 3 * static_cast<size_t>(r.prim);
+                        const std::array<uint32_t, 3> f = faces_[r.prim];
                         if (decide_ambiguous(vertices_[f[0]], vertices_[f[1]], vertices_[f[2]], ray, shear[l], ll, mm) !=
                             Verdict::Hit)
                             continue;
