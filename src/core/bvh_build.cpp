@@ -112,8 +112,11 @@ public:
     Bvh run() {
         build(0, 0, static_cast<uint32_t>(refs_.size()), 2, 0);
         Bvh bvh;
-        bvh.nodes.reserve(leaves_.load() / (kWidth - 1) + 1);
+        // At most one wide node a leaf (each has two children or more): no regrowth while
+        // collapsing; then the exact size, so that no spare capacity is left resident.
+        bvh.nodes.reserve(leaves_.load() + 1);
         collapse(0, bvh.nodes);
+        bvh.nodes.shrink_to_fit();
         bvh.order.resize(refs_.size());
         for (size_t i = 0; i < refs_.size(); ++i) bvh.order[i] = refs_[i].id;
         bvh.leaves = wide_leaves_;

@@ -5,7 +5,8 @@
 // holds, so nearly every node visited costs a page walk besides its cache miss. Linux backs a
 // region with 2 MiB pages when asked (madvise MADV_HUGEPAGE; "madvise" is the usual setting of
 // /sys/kernel/mm/transparent_hugepage/enabled). Arrays of at least kHugeFrom bytes are
-// therefore allocated 2 MiB-aligned, rounded up to whole 2 MiB pages, and advised. Elsewhere,
+// therefore allocated 2 MiB-aligned, rounded up to whole 2 MiB pages, and the pages they fill
+// advised (the partial last one is not). Elsewhere,
 // or when the kernel declines, this is a plain aligned allocation: nothing but speed depends
 // on it.
 #pragma once
@@ -39,7 +40,16 @@ struct HugePageAllocator {
         void* p = std::aligned_alloc(align, rounded == 0 ? align : rounded);
         if (p == nullptr) throw std::bad_alloc();
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-        if (huge) madvise(p, rounded, MADV_HUGEPAGE);  // advice only: a refusal changes nothing
+        if (huge) {  // advice only: a refusal changes nothing
+            // Whole huge pages for the whole ones the array fills; its last, partial one in 4 KiB
+            // pages, so that only what the array uses becomes resident (a huge page there put
+            // up to 2 MiB more in memory: +6 bytes a triangle on the 300k-triangle street).
+            const size_t whole = bytes / kHugePage * kHugePage;
+            madvise(p, whole, MADV_HUGEPAGE);
+#if defined(MADV_NOHUGEPAGE)
+            if (rounded > whole) madvise(static_cast<char*>(p) + whole, rounded - whole, MADV_NOHUGEPAGE);
+#endif
+        }
 #endif
         return static_cast<T*>(p);
     }
