@@ -76,3 +76,35 @@ def test_no_more_threads_compute_than_the_setting():
         pool.shutdown()
     assert len(names) == 20 and 1 <= len(seen) <= 2
     assert all(name.startswith("sensorsim-compute-") for name in seen)
+
+
+def test_after_shutdown_calls_run_inline_and_shutdown_can_be_repeated():
+    # uvicorn cancels requests still streaming when its graceful shutdown times out, then runs
+    # the lifespan's end; the cancelled stream's closing comes after the pool has shut down
+    pool = ComputePool(1)
+    assert asyncio.run(pool.run(lambda: threading.current_thread().name)).startswith("sensorsim-compute-")
+    pool.shutdown()
+    pool.shutdown()
+    assert asyncio.run(pool.lanes[0].run(lambda: threading.current_thread().name)) == threading.current_thread().name
+
+
+def test_one_off_jobs_avoid_a_lane_with_work_queued():
+    pool = ComputePool(2)
+    release = threading.Event()
+    try:
+        async def scenario() -> str:
+            busy = asyncio.ensure_future(pool.run(release.wait, 5))  # a long job on one lane
+            await asyncio.sleep(0.05)
+            with pool.lane() as stream:  # a stream holding the other lane, idle between blocks
+                await asyncio.sleep(0)
+                name = await pool.run(lambda: threading.current_thread().name)  # goes to the stream's lane
+                held = stream
+            release.set()
+            await busy
+            return name, held
+
+        name, held = asyncio.run(scenario())
+        assert name.startswith(f"sensorsim-compute-{pool.lanes.index(held)}_"), name
+    finally:
+        release.set()
+        pool.shutdown()

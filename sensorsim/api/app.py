@@ -10,6 +10,7 @@ from __future__ import annotations
 from contextlib import asynccontextmanager
 from typing import AsyncIterator
 
+import anyio
 from fastapi import Depends, FastAPI
 
 from sensorsim import __version__
@@ -44,13 +45,14 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             cache_size=settings.scene_cache_size,
             threads=settings.threads,
         )
-        app.state.compute = ComputePool(settings.compute_threads)
+        compute = app.state.compute = ComputePool(settings.compute_threads)
         app.state.store = store.open()
         try:
             yield
         finally:
+            # the compute first (what is running may still read the store), off the event loop
+            await anyio.to_thread.run_sync(compute.shutdown)
             store.close()
-            app.state.compute.shutdown()
 
     app = FastAPI(title="sensorsim", version=__version__, description=DESCRIPTION, lifespan=lifespan)
     app.state.settings = settings
