@@ -47,7 +47,10 @@ struct Bvh {
 /// of their surface areas to the parent's.
 struct BuildOptions {
     int bins = 16;
-    uint32_t max_leaf = 8;
+    // 6 rather than 8: leaves of 5.2 / 4.5 triangles on the street / terrain instead of 5.8 /
+    // 6.0, +5-7% on the terrain's frame and +0-3% elsewhere (2 threads), for 2.0 / 1.7 more
+    // bytes a triangle (79.1 / 78.3 in all); 5 would be 88.9 / 81.8.
+    uint32_t max_leaf = 6;
     // 4: with leaf records prefetched, as fast as 2 on the 2M-triangle terrain and the street
     // (within the machine's noise, 1 thread, interleaved runs), with leaves of 6.6 instead of
     // 3.2 triangles on average: 74 instead of 87 bytes per triangle in all.
