@@ -159,6 +159,23 @@ struct RayBlock {
 };
 
 #if defined(SENSORSIM_TRACE_AVX2)
+/// The double part of N Rays from the lanes the vector setups stored (load_rays4, load_rays8);
+/// their float part stays in the block (RayBlock::get).
+template <int N>
+SENSORSIM_INLINE void set_double_part(Ray* rays, const double (&o)[3][N], const double (&unit)[3][N],
+                                      const double (&len)[N], double t_lo, double t_hi) {
+    for (int l = 0; l < N; ++l) {
+        Ray& ray = rays[l];
+        for (int a = 0; a < 3; ++a) {
+            ray.od[a] = o[a][l];
+            ray.dd[a] = unit[a][l];
+        }
+        ray.length = len[l];
+        ray.t_lo = t_lo;
+        ray.t_hi = t_hi;
+    }
+}
+
 /// load_ray for rays i .. i + 3 in four double lanes: make_ray's operations in make_ray's order
 /// (each IEEE operation rounds the same in a lane as in a scalar register), so the same Rays,
 /// bit for bit; the four long dependency chains of a ray's setup (two divisions and a square
@@ -243,17 +260,7 @@ SENSORSIM_INLINE bool load_rays4(const T* origins, const T* directions, size_t i
     alignas(32) double o_l[3][4], unit_l[3][4], len_l[4];
     for (int a = 0; a < 3; ++a) _mm256_store_pd(o_l[a], o[a]), _mm256_store_pd(unit_l[a], unit[a]);
     _mm256_store_pd(len_l, len);
-
-    for (int l = 0; l < 4; ++l) {  // the float part is in the block only (RayBlock::get)
-        Ray& ray = rays[l];
-        for (int a = 0; a < 3; ++a) {
-            ray.od[a] = o_l[a][l];
-            ray.dd[a] = unit_l[a][l];
-        }
-        ray.length = len_l[l];
-        ray.t_lo = t_min;
-        ray.t_hi = t_hi;
-    }
+    set_double_part(rays, o_l, unit_l, len_l, t_min, t_hi);
     return true;
 }
 #endif
@@ -337,17 +344,7 @@ SENSORSIM_INLINE bool load_rays8(const T* origins, const T* directions, size_t i
     alignas(64) double o_l[3][8], unit_l[3][8], len_l[8];
     for (int a = 0; a < 3; ++a) _mm512_store_pd(o_l[a], o[a]), _mm512_store_pd(unit_l[a], unit[a]);
     _mm512_store_pd(len_l, len);
-
-    for (int l = 0; l < 8; ++l) {  // the float part is in the block only (RayBlock::get)
-        Ray& ray = rays[l];
-        for (int a = 0; a < 3; ++a) {
-            ray.od[a] = o_l[a][l];
-            ray.dd[a] = unit_l[a][l];
-        }
-        ray.length = len_l[l];
-        ray.t_lo = t_min;
-        ray.t_hi = t_hi;
-    }
+    set_double_part(rays, o_l, unit_l, len_l, t_min, t_hi);
     return true;
 }
 #endif
