@@ -52,6 +52,10 @@ def _parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     argv = join_negative_values(list(sys.argv[1:] if argv is None else argv), ("--pose",))
     args = _parser().parse_args(argv)
+    if args.command in ("scan", "run", "demo") or (args.command == "bench" and args.bench == "scan"):
+        from sensorsim.allocator import tune_allocator
+
+        tune_allocator()  # the server tunes its own processes when it starts (see sensorsim.allocator)
     try:
         if args.command in COMMANDS:
             return importlib.import_module(COMMANDS[args.command][0]).run(args)

@@ -444,3 +444,91 @@ def test_image_and_cloud_report_the_same_returns_with_noise():
     noisy = result.image.values[np.isfinite(result.image.values)]
     assert np.array_equal(np.sort(noisy), np.sort(result.cloud["range"]))
     assert not np.array_equal(np.sort(noisy), np.sort(image.values.ravel()))
+
+
+# ---------------------------------------------------------------- measuring in two steps, firing blocks
+
+
+def _noisy_vlp16(dropout: float):
+    data = load_sensor("velodyne_vlp16").model_dump()
+    data["dropout_probability"] = dropout
+    return load_sensor(data)
+
+
+def test_measure_from_returns_made_first_equals_measure_in_one_step(delft_scenes, delft_pose):
+    from sensorsim.sensors.measure import measure_returns
+
+    scene = delft_scenes[0]
+    config = _noisy_vlp16(0.2)
+    beams = make_beams(config, delft_pose)
+    hits = scene.cast_rays(beams.origins, beams.directions, 0.0, beams.range_max_m)
+    index = firing_order(beams)
+    direct, _ = measure(beams, hits, rng=np.random.default_rng(4), index=index, fields=["range", "normal"])
+    returns = measure_returns(beams, hits, rng=np.random.default_rng(4), index=index)
+    assert returns.count == direct.shape[0] and 0 < returns.count < beams.ray_count
+    rng = np.random.default_rng(99)  # not drawn from: the returns hold every draw
+    state = rng.bit_generator.state
+    later, _ = measure(beams, hits, rng=rng, index=index, fields=["range", "normal"], returns=returns)
+    assert later.tobytes() == direct.tobytes() and rng.bit_generator.state == state
+    with pytest.raises(InvalidInputError) as error:
+        measure(beams, hits, ideal=True, returns=returns)  # made for the firing order, not row-major
+    assert error.value.field == "returns"
+
+
+def test_measure_with_the_rays_as_cast_equals_measure_gathering_them(delft_scenes, delft_pose):
+    from sensorsim.sensors.scan import cast_runs, firing_blocks
+
+    scene = delft_scenes[0]
+    beams = make_beams("velodyne_vlp16", delft_pose)
+    for block in firing_blocks(beams, 97 * 16):
+        hits = cast_runs(scene, block.origins, block.directions, block.run, beams.range_max_m, None, 1)
+        given, _ = measure(beams, hits, ideal=True, index=block.index, fields=["range", "normal"],
+                           rays=(block.origins, block.directions))
+        gathered, _ = measure(beams, hits, ideal=True, index=block.index, fields=["range", "normal"])
+        assert given.tobytes() == gathered.tobytes()
+    with pytest.raises(InvalidInputError) as error:
+        measure(beams, hits, ideal=True, index=block.index, rays=(block.origins[1:], block.directions))
+    assert error.value.field == "rays"
+
+
+@pytest.mark.parametrize("sensor", ["velodyne_vlp16", "ouster_os1_128", "realsense_d435"])
+def test_firing_blocks_hold_the_firing_order_and_its_rays(sensor):
+    from sensorsim.sensors.scan import firing_blocks
+
+    yaw = Pose([3.0, -2.0, 1.5], [0.0, 0.0, np.sin(0.3), np.cos(0.3)])
+    beams = make_beams(sensor, yaw)
+    rows, columns = beams.shape
+    per_block = 7 * rows if beams.config.type == "spinning_lidar" else 5 * columns + 3
+    blocks = list(firing_blocks(beams, per_block))
+    assert np.array_equal(np.concatenate([b.index for b in blocks]), firing_order(beams))
+    assert [b.start for b in blocks] == list(range(0, beams.ray_count, per_block))
+    for block in blocks:
+        assert block.stop - block.start == block.index.shape[0] <= per_block
+        assert block.origins.flags.c_contiguous and block.directions.flags.c_contiguous
+        assert np.array_equal(block.origins, beams.origins[block.index])
+        assert np.array_equal(block.directions, beams.directions[block.index])
+    if beams.config.type == "spinning_lidar":
+        with pytest.raises(ValueError):
+            next(firing_blocks(beams, rows + 1))
+
+
+def test_body_frame_rays_are_made_once_per_config_object_and_kept_within_their_budget(monkeypatch):
+    from sensorsim.sensors import sensor_models
+
+    config = load_sensor("velodyne_vlp16")
+    first = sensor_models.sensor_frame_rays(config)
+    assert sensor_models.sensor_frame_rays(config) is first
+    assert not first.directions.flags.writeable and not first.time_s.flags.writeable
+    twin = load_sensor(config.model_dump())  # equal, but another object: made anew, the same numbers
+    again = sensor_models.sensor_frame_rays(twin)
+    assert again is not first and np.array_equal(again.directions, first.directions)
+
+    one = sum(a.nbytes for a in first if isinstance(a, np.ndarray))
+    monkeypatch.setattr(sensor_models, "BODY_RAYS_CACHE_BYTES", int(2.5 * one))
+    monkeypatch.setattr(sensor_models, "_cache", type(sensor_models._cache)())
+    configs = [load_sensor(config.model_dump()) for _ in range(5)]  # held, so no id is reused
+    for each in configs:
+        sensor_models.sensor_frame_rays(each)
+    kept = sensor_models._cache
+    assert len(kept) == 2 and sum(size for _, _, size in kept.values()) <= int(2.5 * one)
+    assert [id(entry[0]) for entry in kept.values()] == [id(c) for c in configs[-2:]]  # the newest stay

@@ -263,8 +263,8 @@ def test_pinhole_intrinsics_must_come_together():
 
 def test_ray_limit_is_read_at_validation_time(monkeypatch):
     monkeypatch.setattr(config_module, "MAX_RAYS_PER_SCAN", 1000)
-    with pytest.raises(InvalidInputError) as caught:
-        load_sensor("velodyne_vlp16")  # 16 x 1800 = 28,800 rays
+    with pytest.raises(InvalidInputError) as caught:  # (a mapping: a preset name may be parsed already)
+        load_sensor(config_module.read_yaml(presets_dir() / "velodyne_vlp16.yaml"))  # 16 x 1800 = 28,800 rays
     assert caught.value.field == "columns_per_rotation" and "28800" in caught.value.message
 
 
@@ -305,3 +305,37 @@ def test_unknown_preset_and_missing_file_are_named(tmp_path):
     assert "no such file" in caught.value.message
     with pytest.raises(InvalidInputError):
         load_sensor(42)
+
+
+# ---------------------------------------------------------------- presets parsed once
+
+
+def test_a_preset_is_parsed_once_and_again_when_its_file_changes(tmp_path, monkeypatch):
+    source = (presets_dir() / "velodyne_vlp16.yaml").read_text(encoding="utf-8")
+    (tmp_path / "mine.yaml").write_text(source.replace("name: velodyne_vlp16", "name: mine"), encoding="utf-8")
+    monkeypatch.setattr(config_module, "presets_dir", lambda: tmp_path)
+    parsed = []
+    real_read = config_module.read_yaml
+    monkeypatch.setattr(config_module, "read_yaml", lambda path: parsed.append(path) or real_read(path))
+
+    first = load_sensor("mine")
+    assert load_sensor("mine") is first and len(parsed) == 1
+    changed = source.replace("name: velodyne_vlp16", "name: mine").replace("range_max_m: 100.0", "range_max_m: 90.0")
+    assert changed != source.replace("name: velodyne_vlp16", "name: mine")
+    (tmp_path / "mine.yaml").write_text(changed, encoding="utf-8")
+    second = load_sensor("mine")
+    assert len(parsed) == 2 and second is not first and second.range_max_m == 90.0
+    (tmp_path / "mine.yaml").unlink()
+    with pytest.raises(InvalidInputError, match="unknown preset 'mine'"):
+        load_sensor("mine")
+
+
+def test_tune_allocator_applies_on_glibc_and_leaves_glibc_variables_to_the_user(monkeypatch):
+    import platform
+
+    from sensorsim.allocator import tune_allocator
+
+    monkeypatch.setenv("MALLOC_TRIM_THRESHOLD_", "131072")
+    assert tune_allocator() is False
+    monkeypatch.delenv("MALLOC_TRIM_THRESHOLD_")
+    assert tune_allocator() is (platform.libc_ver()[0] == "glibc")

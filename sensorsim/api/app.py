@@ -14,6 +14,7 @@ import anyio
 from fastapi import Depends, FastAPI
 
 from sensorsim import __version__
+from sensorsim.allocator import tune_allocator
 from sensorsim.api.body_limit import BodyLimitMiddleware
 from sensorsim.api.compute import ComputePool
 from sensorsim.api.errors import install_error_handlers
@@ -38,6 +39,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
 
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
+        tune_allocator()  # every worker process: freed arrays reused, not faulted in again (sensorsim.allocator)
         store = SceneStore(
             settings.data_dir,
             max_upload_bytes=settings.max_upload_bytes,

@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import math
 import re
+import threading
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Annotated, Any, Literal, Union
@@ -370,6 +371,8 @@ def load_sensor(spec: Any) -> SpinningLidarConfig | PatternLidarConfig | DepthCa
 
     A ``str`` that ends in ``.yaml``/``.yml`` or contains a path separator is a file path; any other
     ``str`` is a preset name. Raises :class:`InvalidInputError` naming the key path on any problem.
+    A preset is parsed once per process (again if its file changes): the same name gives the same
+    (frozen) config object, whose rays ``make_beams`` can then reuse.
     """
     if isinstance(spec, _CONFIG_TYPES):
         return spec
@@ -419,12 +422,30 @@ def _load_file(path: Path):
     return validate_sensor(read_yaml(path), origin=path.name)
 
 
+#: preset file -> ((mtime_ns, size) when parsed, its config): configs are frozen, so one parse
+#: serves every later load (PyYAML's pure-Python parser takes 10-20 ms a preset)
+_presets: dict[Path, tuple[tuple[int, int], Any]] = {}
+_presets_lock = threading.Lock()
+
+
 def _load_preset(name: str):
     path = presets_dir() / f"{name}.yaml"
-    if not path.is_file():
+    try:
+        stat = path.stat()
+    except OSError:
+        stat = None
+    if stat is None or not path.is_file():
         known = ", ".join(list_presets()) or "none found"
         raise InvalidInputError("sensor", f"unknown preset {name!r} (presets: {known}; or give a path to a .yaml file)")
-    return _load_file(path)
+    stamp = (stat.st_mtime_ns, stat.st_size)
+    with _presets_lock:
+        parsed = _presets.get(path)
+    if parsed is not None and parsed[0] == stamp:
+        return parsed[1]
+    config = _load_file(path)
+    with _presets_lock:
+        _presets[path] = (stamp, config)
+    return config
 
 
 # ---------------------------------------------------------------- pydantic errors -> InvalidInputError

@@ -189,13 +189,19 @@ def _reflectivity_value(key: str, value: Any) -> float:
 
 
 @dataclass
-class _Returns:
-    """What each ray of ``index`` reports (arrays of length n, in ``index`` order)."""
+class Returns:
+    """What each ray of ``index`` reports (arrays of length n, in ``index`` order): the first half
+    of a measurement (effects 1-3 of the module docstring), made by :func:`measure_returns`."""
 
     index: np.ndarray  # (n,) intp rays of the BeamSet
     valid: np.ndarray  # (n,) bool: the ray gives a return
     range_m: np.ndarray  # (n,) float64, reported range (meaningful where valid; inf or NaN elsewhere)
     depth_m: np.ndarray | None  # (n,) float64 z-depth, depth cameras only (same rule)
+
+    @property
+    def count(self) -> int:
+        """The number of returns: the points of these rays' cloud (``organized=False``)."""
+        return int(np.count_nonzero(self.valid))
 
 
 def _config_of(beams: BeamSet, config: Any) -> Any:
@@ -250,12 +256,35 @@ def _draws(config: Any, ideal: bool, rng: Any, count: int) -> tuple[np.ndarray |
     uniform = rng.random((count, columns))
     normal = None
     if noisy:
-        # Box-Muller: 1 - u lies in (0, 1], so the logarithm is finite.
-        normal = np.sqrt(-2.0 * np.log1p(-uniform[:, 0])) * np.cos(2.0 * np.pi * uniform[:, 1])
+        # Box-Muller: 1 - u lies in (0, 1], so the logarithm is finite. The cosine is taken in
+        # float32 (NumPy's is vectorised there, 10-20x faster than in float64): a relative error
+        # of about 1e-7 in the noise, nanometres for centimetre noise.
+        angle = np.multiply(uniform[:, 1], 2.0 * np.pi).astype(np.float32)
+        normal = np.sqrt(-2.0 * np.log1p(-uniform[:, 0]))
+        normal *= np.cos(angle)
     return normal, (uniform[:, -1] if dropout else None)
 
 
-def _returns(beams: BeamSet, hits: Any, config: Any, index: np.ndarray, ideal: bool, rng: Any) -> _Returns:
+def measure_returns(
+    beams: BeamSet,
+    hits: Any,
+    *,
+    config: Any = None,
+    ideal: bool = False,
+    rng: np.random.Generator | None = None,
+    index: Any = None,
+) -> Returns:
+    """Which rays ``beams[index]`` give a return, and their reported range: the part of
+    :func:`measure` that decides how many points there are (and draws every random number).
+
+    ``measure(..., returns=measure_returns(...))`` then makes the cloud without drawing again, so a writer
+    can learn a cloud's point count before any record is made (a PCD header declares it).
+    Arguments as :func:`measure`."""
+    config = _config_of(beams, config)
+    return _returns(beams, hits, config, _ray_index(beams, index), bool(ideal), rng)
+
+
+def _returns(beams: BeamSet, hits: Any, config: Any, index: np.ndarray, ideal: bool, rng: Any) -> Returns:
     count = index.shape[0]
     t = _hit_array(hits, "t_hit", count).astype(np.float64)  # a copy; inf on a miss
     normal, dropout_u = _draws(config, ideal, rng, count)
@@ -282,11 +311,11 @@ def _returns(beams: BeamSet, hits: Any, config: Any, index: np.ndarray, ideal: b
             valid = (range_m >= config.range_min_m) & (range_m <= config.range_max_m)
     if dropout_u is not None:
         valid &= dropout_u >= config.dropout_probability
-    return _Returns(index=index, valid=valid, range_m=range_m, depth_m=depth)
+    return Returns(index=index, valid=valid, range_m=range_m, depth_m=depth)
 
 
 def _intensity(
-    returns: _Returns, rows: np.ndarray, cosine: np.ndarray, hits: Any, reflectivity: Any, count: int
+    returns: Returns, rows: np.ndarray, cosine: np.ndarray, hits: Any, reflectivity: Any, count: int
 ) -> np.ndarray:
     """Intensity of the records ``rows`` (positions in the returns) that are valid."""
     default, table = reflectivity_table(reflectivity)
@@ -304,10 +333,11 @@ class _Surface:
     """The chosen records' beam directions (world) and, when first asked for, their surface normals,
     cosines and incidence angles."""
 
-    def __init__(self, beams: BeamSet, hits: Any, rays: np.ndarray, rows: np.ndarray, count: int):
+    def __init__(self, beams: BeamSet, hits: Any, rays: np.ndarray, rows: np.ndarray, count: int,
+                 directions: np.ndarray | None = None):
         self._beams, self._rays = beams, rays
         self._hits, self._rows, self._count = hits, rows, count
-        self._directions: np.ndarray | None = None
+        self._directions = directions
         self._normals: np.ndarray | None = None
         self._dot: np.ndarray | None = None
 
@@ -361,6 +391,8 @@ def measure(
     index: Any = None,
     organized: bool = False,
     scan_start_s: float = 0.0,
+    returns: Returns | None = None,
+    rays: tuple[np.ndarray, np.ndarray] | None = None,
 ) -> tuple[np.ndarray, CloudMeta]:
     """The point cloud that the rays ``beams[index]`` measure, given their ``hits``.
 
@@ -374,6 +406,10 @@ def measure(
     rng : the generator every random effect draws from (needed when one is configured and not ideal).
     reflectivity : see :func:`reflectivity_table`. index : (n,) ray indices (default: all rays).
     organized : one record per ray, NaN where there is no return. scan_start_s : for the meta.
+    returns : what :func:`measure_returns` gave for these very ``beams``, ``hits``, ``config``, ``index``
+        and ``ideal`` (then ``rng`` is not drawn from again); default: made here.
+    rays : ``(origins, directions)``, the (n, 3) rays of ``index`` in its order, as they were cast
+        (a caller that copied them out for the cast saves gathering them again); default: from ``beams``.
     Returns ``(cloud, meta)``: a structured array in the layout of ``sensorsim.io.cloud``.
     """
     config = _config_of(beams, config)
@@ -381,19 +417,29 @@ def measure(
         raise InvalidInputError("frame", f"must be one of {', '.join(FRAMES)}, got {frame!r}")
     optional = optional_fields(fields)
     index = _ray_index(beams, index)
-    returns = _returns(beams, hits, config, index, bool(ideal), rng)
+    if returns is None:
+        returns = _returns(beams, hits, config, index, bool(ideal), rng)
+    elif returns.index is not index and not np.array_equal(returns.index, index):
+        raise InvalidInputError("returns", "were made for other rays than index")
     count = index.shape[0]
+    if rays is not None and any(np.shape(a) != (count, 3) for a in rays):
+        raise InvalidInputError("rays", f"must be (origins, directions) of shape ({count}, 3), one ray per entry of index")
     rows = np.arange(count) if organized else np.flatnonzero(returns.valid)
     kept = returns.valid[rows]
-    rays = index[rows]
-    surface = _Surface(beams, hits, rays, rows, count)
+    chosen = index[rows]
+    if rays is None:
+        origins = np.take(beams.origins, chosen, axis=0)
+        surface = _Surface(beams, hits, chosen, rows, count)
+    else:
+        origins = np.take(rays[0], rows, axis=0)
+        surface = _Surface(beams, hits, chosen, rows, count, np.take(rays[1], rows, axis=0))
 
     pose = beams.pose
     rotation = pose.rotation_matrix
     distance = returns.range_m[rows]
     if organized:
         distance = np.where(kept, distance, np.nan)
-    points = np.take(beams.origins, rays, axis=0)
+    points = origins
     points += surface.directions * distance[:, None]
     if frame == "sensor":
         points -= pose.position
@@ -404,8 +450,8 @@ def measure(
     cloud["x"], cloud["y"], cloud["z"] = points[:, 0], points[:, 1], points[:, 2]
     intensity = _intensity(returns, rows, surface.cosine, hits, reflectivity, count)
     cloud["intensity"] = np.where(kept, intensity, 0.0) if organized else intensity
-    cloud["ring"] = beams.ring[rays]
-    cloud["time"] = beams.time_s[rays]
+    cloud["ring"] = beams.ring[chosen]
+    cloud["time"] = beams.time_s[chosen]
     _fill_optional(cloud, optional, kept, organized, distance, surface, hits, rows, count, rotation if frame == "sensor" else None)
     meta = CloudMeta(
         frame=frame,

@@ -136,12 +136,68 @@ def _prepare(sensor: Any, pose_or_trajectory: Any, reflectivity: Any, scene: Any
     return config, reflectivity
 
 
-def _cast(scene: Any, beams: BeamSet, index: np.ndarray, outputs: list[str], threads: Any):
-    origins = np.take(beams.origins, index, axis=0)
-    directions = np.take(beams.directions, index, axis=0)
+@dataclass(frozen=True)
+class FiringBlock:
+    """Firing-order positions ``start .. stop - 1`` of a scan and their rays, ready to cast.
+
+    index : (n,) intp BeamSet ray of each position (``firing_order(beams)[start:stop]``).
+    origins, directions : (n, 3) float64 C-contiguous, those rays in that order.
+    run : neighbours that come together (a column's beams, a row's pixels), for :func:`cast_runs`.
+    """
+
+    start: int
+    stop: int
+    index: np.ndarray
+    origins: np.ndarray
+    directions: np.ndarray
+    run: int
+
+
+def firing_blocks(beams: BeamSet, rays_per_block: int) -> Iterator[FiringBlock]:
+    """The firing order in consecutive blocks of ``rays_per_block`` rays (the last may be shorter),
+    each with its rays copied out in that order.
+
+    A spinning head's firing order is its BeamSet's columns with the rows bottom-up, so a block of
+    whole columns is a transposed copy of the row-major arrays (``rays_per_block`` must be a
+    multiple of the rows), far cheaper than gathering it ray by ray; every other sensor fires in
+    BeamSet order, and its blocks are slices."""
     rows, columns = beams.shape
-    run = rows if isinstance(beams.config, SpinningLidarConfig) and rows > 1 else columns  # see firing_order
-    return cast_runs(scene, origins, directions, run, float(beams.range_max_m), outputs, threads)
+    order = firing_order(beams)
+    if isinstance(beams.config, SpinningLidarConfig) and rows > 1:
+        if rays_per_block % rows:
+            raise ValueError(f"a block of a spinning head is whole columns: {rays_per_block} rays is not a multiple of {rows}")
+        # Row r of the firing order's column is BeamSet row rows - 1 - r (ring 0 first).
+        grid_origins = beams.origins.reshape(rows, columns, 3)[::-1]
+        grid_directions = beams.directions.reshape(rows, columns, 3)[::-1]
+        step = rays_per_block // rows
+        for c0 in range(0, columns, step):
+            c1 = min(columns, c0 + step)
+            yield FiringBlock(
+                c0 * rows, c1 * rows, order[c0 * rows : c1 * rows],
+                _transposed(grid_origins, c0, c1), _transposed(grid_directions, c0, c1), rows,
+            )
+        return
+    for start in range(0, beams.ray_count, rays_per_block):
+        stop = min(beams.ray_count, start + rays_per_block)
+        yield FiringBlock(start, stop, order[start:stop], beams.origins[start:stop], beams.directions[start:stop], columns)
+
+
+#: columns copied at a time by _transposed: their rows' pages stay in the TLB (4x faster than one copy)
+_TRANSPOSE_COLUMNS = 32
+
+
+def _transposed(grid: np.ndarray, c0: int, c1: int) -> np.ndarray:
+    """(n, 3) C-contiguous: columns ``c0 .. c1 - 1`` of a (rows, columns, 3) grid, column by column."""
+    rows = grid.shape[0]
+    out = np.empty((c1 - c0, rows, 3), dtype=grid.dtype)
+    for c in range(c0, c1, _TRANSPOSE_COLUMNS):
+        stop = min(c1, c + _TRANSPOSE_COLUMNS)
+        out[c - c0 : stop - c0] = grid[:, c:stop].transpose(1, 0, 2)
+    return out.reshape(-1, 3)
+
+
+def _cast(scene: Any, block: FiringBlock, t_max: float, outputs: list[str], threads: Any) -> RayHits:
+    return cast_runs(scene, block.origins, block.directions, block.run, t_max, outputs, threads)
 
 
 def cast_runs(scene: Any, origins: np.ndarray, directions: np.ndarray, run: int, t_max: float, outputs: Any,
@@ -192,11 +248,12 @@ def scan(
 
     started = time.perf_counter()
     beams = make_beams(config, pose_or_trajectory, start_time_s)
-    order = firing_order(beams)
+    block = next(firing_blocks(beams, beams.ray_count))
+    order = block.index
     made = time.perf_counter()
 
     outputs = cast_outputs(fields, reflectivity, intensity="cloud" in wanted)
-    hits = _cast(scene, beams, order, outputs, threads)
+    hits = _cast(scene, block, float(beams.range_max_m), outputs, threads)
     cast = time.perf_counter()
 
     cloud, meta, image = None, None, None
@@ -205,6 +262,7 @@ def scan(
         cloud, meta = measure(
             beams, hits, config=config, frame=frame, fields=fields, ideal=ideal, rng=rng,
             reflectivity=reflectivity, index=order, organized=organized, scan_start_s=start_time_s,
+            rays=(block.origins, block.directions),
         )
     if "image" in wanted:
         if state is not None:
@@ -252,14 +310,12 @@ def scan_blocks(
     config, reflectivity = _prepare(sensor, pose_or_trajectory, reflectivity, scene, frame, fields)
     rng = None if ideal else make_rng(seed)
     beams = make_beams(config, pose_or_trajectory, start_time_s)
-    order = firing_order(beams)
     outputs = cast_outputs(fields, reflectivity)
-    step = int(columns_per_block) * beams.shape[0]
-    for start in range(0, order.shape[0], step):
-        index = order[start : start + step]
-        hits = _cast(scene, beams, index, outputs, threads)
+    for block in firing_blocks(beams, int(columns_per_block) * beams.shape[0]):
+        hits = _cast(scene, block, float(beams.range_max_m), outputs, threads)
         cloud, meta = measure(
             beams, hits, config=config, frame=frame, fields=fields, ideal=ideal, rng=rng,
-            reflectivity=reflectivity, index=index, organized=organized, scan_start_s=start_time_s,
+            reflectivity=reflectivity, index=block.index, organized=organized, scan_start_s=start_time_s,
+            rays=(block.origins, block.directions),
         )
-        yield ScanBlock(cloud=cloud, meta=meta, start=start, stop=start + index.shape[0])
+        yield ScanBlock(cloud=cloud, meta=meta, start=block.start, stop=block.stop)

@@ -6,11 +6,18 @@ module places them in the world. With a fixed :class:`Pose` every ray starts at 
 With a :class:`Trajectory` each ray fires from the pose at ``start_time_s + time_s`` (motion
 distortion); the trajectory is sampled once per distinct firing time (once per column for a
 spinning head without firing offsets, once for a camera), not once per ray. Sensor models never cast rays.
+
+The body-frame rays of a spinning head or a depth camera depend on its config alone, so the last
+few are kept (``BODY_RAYS_CACHE_BYTES`` in all) for the very config objects they were made from:
+a job or a service scanning with one config again and again makes its rays once. The cached
+arrays are read-only; a rosette, whose rays depend on the scan's start time, is made every time.
 """
 
 from __future__ import annotations
 
 import math
+import threading
+from collections import OrderedDict
 from typing import Any
 
 import numpy as np
@@ -22,15 +29,38 @@ from sensorsim.sensors.config import DepthCameraConfig, PatternLidarConfig, Spin
 from sensorsim.sensors.pose import Pose, Trajectory, rotate_rows, rotation_matrices
 
 
+#: the body-frame rays kept for reuse, in bytes all told (a 128 x 2048 head's are about 12 MB)
+BODY_RAYS_CACHE_BYTES = 64 * 2**20
+_cache: OrderedDict[int, tuple[Any, SensorFrameRays, int]] = OrderedDict()  # id(config) -> (config, rays, bytes)
+_cache_lock = threading.Lock()
+
+
 def sensor_frame_rays(config: Any, start_time_s: float = 0.0) -> SensorFrameRays:
     """The body-frame rays of any sensor config (``start_time_s`` matters only to a rosette)."""
-    if isinstance(config, SpinningLidarConfig):
-        return spinning.sensor_frame_rays(config)
     if isinstance(config, PatternLidarConfig):
         return pattern.sensor_frame_rays(config, start_time_s)
-    if isinstance(config, DepthCameraConfig):
-        return depth_camera.sensor_frame_rays(config)
-    raise InvalidInputError("sensor", f"not a sensor config: {type(config).__name__}")
+    if not isinstance(config, (SpinningLidarConfig, DepthCameraConfig)):
+        raise InvalidInputError("sensor", f"not a sensor config: {type(config).__name__}")
+    with _cache_lock:
+        entry = _cache.get(id(config))
+        if entry is not None and entry[0] is config:  # the config is held, so its id is not reused
+            _cache.move_to_end(id(config))
+            return entry[1]
+    model = spinning if isinstance(config, SpinningLidarConfig) else depth_camera
+    rays = model.sensor_frame_rays(config)
+    size = 0
+    for array in rays:
+        if isinstance(array, np.ndarray):
+            array.setflags(write=False)
+            size += array.nbytes
+    if size <= BODY_RAYS_CACHE_BYTES:
+        with _cache_lock:
+            _cache[id(config)] = (config, rays, size)
+            total = sum(kept for _, _, kept in _cache.values())
+            while total > BODY_RAYS_CACHE_BYTES:
+                _, (_, _, freed) = _cache.popitem(last=False)
+                total -= freed
+    return rays
 
 
 def make_beams(config: Any, pose_or_trajectory: Pose | Trajectory, start_time_s: float = 0.0) -> BeamSet:

@@ -7,8 +7,6 @@ names are checked against a strict pattern and against the preset list before th
 
 from __future__ import annotations
 
-import functools
-
 import logging
 import re
 from typing import Any
@@ -69,14 +67,7 @@ def preset(name: Any, *, field: str = "name") -> Any:
     names = layer.list_presets()
     if name not in names:
         raise NotFoundError(field, f"unknown sensor preset {name!r} (presets: {', '.join(names) or 'none'})")
-    return _load_preset(name)
-
-
-@functools.lru_cache(maxsize=64)
-def _load_preset(name: str) -> Any:
-    # Presets ship with the package and configs are frozen models: parse each once per process
-    # (re-reading the YAML cost about 11 ms a request).
-    return sensor_layer().load_sensor(name)
+    return layer.load_sensor(name)  # parsed once per process (the sensor layer keeps presets)
 
 
 def resolve(spec: Any, *, field: str = "sensor") -> Any:
