@@ -116,6 +116,59 @@ def test_pcd_reads_back_with_pypcd4(served, organized):
         np.testing.assert_allclose(points[:, 0], 3.0, atol=1e-4)
 
 
+def test_every_format_reports_the_same_noisy_returns(served):
+    # frames measure each block as it is cast; PCD without misses casts and gates the whole sweep
+    # first (for the count in its header), then makes the records; organized PCD keeps every ray
+    client, _, wall = served
+    body = dict(sensor="velodyne_vlp16", seed=5, fields=["range"])
+    _, _, (streamed,), _, _ = decode_frames(scan(client, wall, **body).content)
+    whole = np.load(io.BytesIO(scan(client, wall, format="npy", **body).content))
+    organized = np.load(io.BytesIO(scan(client, wall, format="npy", organized=True, **body).content))
+    assert 0 < streamed.shape[0] < 16 * 1800
+    assert whole.tobytes() == streamed.tobytes()
+    returned = organized[~np.isnan(organized["x"])]
+    assert returned.tobytes() == streamed.tobytes()
+
+
+def test_organized_header_leaves_before_any_ray_is_cast_and_plain_after_every_block(tmp_path):
+    from sensorsim.geometry.scene import Scene
+    from sensorsim.sensors import Pose
+    from sensorsim.service import scans, sensors
+
+    vertices = np.array([[3.0, -50.0, -50.0], [3.0, 50.0, -50.0], [3.0, 0.0, 50.0]])
+    scene = Scene(vertices, np.array([[0, 1, 2]]))
+    casts = []
+
+    class Counting:
+        def cast_rays(self, *args, **kwargs):
+            casts.append(1)
+            return scene.cast_rays(*args, **kwargs)
+
+    config = sensors.resolve("ouster_os1_128")
+    blocks = -(-config.ray_count // scans.BLOCK_RAYS)
+
+    def chunks(organized):
+        plan = scans.ScanPlan(
+            scene=Counting(), config=config, sensor_name="ouster_os1_128", sweeps=[scans.Sweep(0, 0.0, Pose())],
+            dtype=scans.cloud_dtype_for(None, "sensor"), fields=None, format="pcd", frame="sensor",
+            organized=organized, ideal=False, seed=3, rays_per_sweep=config.ray_count,
+            limits=scans.Limits(10**9, 60.0, 1),
+        )
+        return scans.scan_chunks(plan)
+
+    casts.clear()
+    stream = chunks(True)
+    assert next(stream).startswith(b"# .PCD") and not casts
+    assert sum(len(chunk) for chunk in stream) > 0 and len(casts) == blocks
+    casts.clear()
+    stream = chunks(False)
+    header = next(stream)
+    assert header.startswith(b"# .PCD") and len(casts) == blocks
+    declared = int(next(line for line in header.decode().splitlines() if line.startswith("POINTS")).split()[1])
+    body = b"".join(stream)
+    assert 0 < declared < config.ray_count and len(body) == declared * scans.cloud_dtype_for(None, "sensor").itemsize
+
+
 @pytest.mark.parametrize("fmt", ["ply", "npy", "npz", "las"])
 def test_other_file_formats(served, fmt):
     client, room, _ = served
@@ -194,7 +247,7 @@ def test_time_limit_ends_the_stream_with_an_error_frame(tmp_path):
 
 @pytest.mark.parametrize("fmt, organized", [("pcd", False), ("pcd", True), ("ply", False), ("npy", False), ("las", False)])
 def test_time_limit_of_a_whole_file_format_is_a_json_error(tmp_path, fmt, organized):
-    # these formats cast (the first block of) the sweep before their first byte: the status can still say so
+    # these formats check the time limit (and most cast the sweep) before their first byte: the status can still say so
     with make_client(create_app(Settings(data_dir=tmp_path, request_timeout_s=1e-6))) as client:
         room = upload(client, room_obj()).json()["id"]
         response = client.post(

@@ -14,9 +14,10 @@ kind      payload
           ``shape`` ([rows, columns] of one sweep), ``organized`` (misses kept as NaN points)
 ``S``     start of a sweep. JSON: ``sweep`` (0-based), ``scan_start_s``, ``position`` [x, y, z],
           ``orientation`` [qx, qy, qz, qw] (the sensor pose at the sweep's start)
-``D``     points of one block of columns of the current sweep: ``length / itemsize`` records of
-          ``dtype`` (may be empty). Within a block the points go column by column, each column's
-          channels in ring order
+``D``     points of one block of the current sweep: ``length / itemsize`` records of
+          ``dtype`` (may be empty), in firing order: a spinning head's block is whole columns,
+          column by column, each column's channels in ring order (0 = lowest); other sensors'
+          blocks are whole rows of their pattern or image, row by row
 ``E``     an error after the stream started (e.g. the time limit): JSON ``{"error", "detail",
           "field"}``; it is the last frame
 ``Z``     the end, last frame. JSON: ``points``, ``rays``, ``sweeps``, ``seconds``

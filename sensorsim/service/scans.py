@@ -11,9 +11,11 @@ Output formats:
 
 - ``frames`` (see :mod:`sensorsim.service.framing`): truly incremental; any number of sweeps.
 - ``pcd``, ``ply``, ``npy``, ``npz``: whole files, one sweep. Their headers declare the point
-  count, so with ``organized: false`` (misses dropped, the default) the sweep is cast first and
-  the file then streamed; with ``organized: true`` (one point per ray, misses NaN) the header
-  leaves at once and each block follows as it is cast.
+  count, so with ``organized: false`` (misses dropped, the default) every block is cast and
+  gated first (which rays return: noise, range gate and dropout drawn), then the header leaves
+  and each block's records are made and sent in turn; with ``organized: true`` (one point per
+  ray, misses NaN) the header leaves before any ray is cast and each block follows as it is
+  cast.
 - ``las``: one sweep, misses dropped; the LAS header needs the bounds, so it comes at the end
   of the cast.
 """
@@ -238,23 +240,13 @@ class _Clock:
         return True
 
 
-def _column_blocks(shape: tuple[int, int]) -> Iterator[np.ndarray]:
-    """Ray indices of each block of columns: column by column, each column's rows in order."""
-    rows, cols = shape
-    step = max(1, BLOCK_RAYS // max(rows, 1))
-    row_offsets = np.arange(rows, dtype=np.int64) * cols
-    for c0 in range(0, cols, step):
-        columns = np.arange(c0, min(cols, c0 + step), dtype=np.int64)
-        yield (columns[:, None] + row_offsets[None, :]).ravel()
+def _block_rays(beams: Any) -> int:
+    """About ``BLOCK_RAYS``, in whole runs: columns of a spinning head, rows of pixels otherwise."""
+    from sensorsim.sensors import SpinningLidarConfig
 
-
-def _ring_order(index: np.ndarray, beams: Any) -> np.ndarray:
-    """Within each column, rays by ring (0 = lowest) as drivers publish them."""
-    rows = beams.shape[0]
-    block = index.reshape(-1, rows)
-    rings = beams.ring[block]
-    order = np.argsort(rings, axis=1, kind="stable")
-    return np.take_along_axis(block, order, axis=1).ravel()
+    rows, columns = beams.shape
+    run = rows if isinstance(beams.config, SpinningLidarConfig) and rows > 1 else columns
+    return max(1, BLOCK_RAYS // run) * run
 
 
 def _generator(ideal: bool, seed: int | None, sweep: int) -> np.random.Generator | None:
@@ -265,42 +257,68 @@ def _generator(ideal: bool, seed: int | None, sweep: int) -> np.random.Generator
     return np.random.default_rng([seed, sweep] if seed is not None else None)
 
 
-def _sweep_blocks(
-    plan: ScanPlan, sweep: Sweep, clock: _Clock, on_rays: Callable[[int], None]
-) -> Iterator[tuple[Any, np.ndarray]]:
-    """(beams, records) of each block of one sweep; stops early when the client has gone."""
+@dataclass
+class _Cast:
+    """One block of a sweep, cast and gated: its rays (firing order), hits and returns."""
+
+    beams: Any
+    block: Any  # sensorsim.sensors.scan.FiringBlock
+    hits: Any
+    returns: Any  # sensorsim.sensors.measure.Returns
+
+
+def _sweep_casts(plan: ScanPlan, sweep: Sweep, clock: _Clock, on_rays: Callable[[int], None]) -> Iterator[_Cast]:
+    """Each block of one sweep cast and gated (every random number drawn, in block order);
+    stops early when the client has gone."""
     from sensorsim.sensors import make_beams
-    from sensorsim.sensors.measure import cast_outputs, measure
-    from sensorsim.sensors.scan import cast_runs
+    from sensorsim.sensors.measure import cast_outputs, measure_returns
+    from sensorsim.sensors.scan import cast_runs, firing_blocks
 
     beams = make_beams(plan.config, sweep.motion, sweep.start_s)
     rng = _generator(plan.ideal, plan.seed, sweep.index)
     outputs = cast_outputs(plan.fields)
-    for index in _column_blocks(beams.shape):
+    for block in firing_blocks(beams, _block_rays(beams)):
         if not clock.check():
             return
-        index = _ring_order(index, beams)
-        hits = cast_runs(  # a block is whole columns, each column's rows together
-            plan.scene, beams.origins[index], beams.directions[index], beams.shape[0], float(beams.range_max_m),
-            outputs, plan.limits.threads,
+        hits = cast_runs(
+            plan.scene, block.origins, block.directions, block.run, float(beams.range_max_m), outputs, plan.limits.threads
         )
-        on_rays(int(index.shape[0]))
-        records, _ = measure(
-            beams, hits, frame=plan.frame, fields=plan.fields, ideal=plan.ideal, rng=rng, index=index,
-            organized=plan.organized, scan_start_s=sweep.start_s,
-        )
-        yield beams, records
+        on_rays(int(block.index.shape[0]))
+        returns = measure_returns(beams, hits, ideal=plan.ideal, rng=rng, index=block.index)
+        yield _Cast(beams, block, hits, returns)
 
 
-def _cloud_meta(plan: ScanPlan, beams: Any, sweep: Sweep) -> Any:
+def _records(plan: ScanPlan, sweep: Sweep, cast: _Cast) -> np.ndarray:
+    """The cloud records of one cast block."""
+    from sensorsim.sensors.measure import measure
+
+    block = cast.block
+    records, _ = measure(
+        cast.beams, cast.hits, frame=plan.frame, fields=plan.fields, ideal=plan.ideal, index=block.index,
+        organized=plan.organized, scan_start_s=sweep.start_s, returns=cast.returns,
+        rays=(block.origins, block.directions),
+    )
+    return records
+
+
+def _sweep_blocks(plan: ScanPlan, sweep: Sweep, clock: _Clock, on_rays: Callable[[int], None]) -> Iterator[np.ndarray]:
+    """The records of each block of one sweep, each block measured as soon as it is cast."""
+    for cast in _sweep_casts(plan, sweep, clock, on_rays):
+        yield _records(plan, sweep, cast)
+
+
+def _cloud_meta(plan: ScanPlan, sweep: Sweep) -> Any:
+    """The cloud metadata of a sweep: the sensor pose at its start (known before any ray is made)."""
     from sensorsim.io.cloud import CloudMeta
+    from sensorsim.sensors import Pose
 
+    pose = sweep.motion if isinstance(sweep.motion, Pose) else sweep.motion.at(sweep.start_s)
     return CloudMeta(
         frame=plan.frame,
         sensor=plan.sensor_name,
         scan_start_s=sweep.start_s,
-        position=tuple(float(v) for v in beams.pose.position),
-        orientation=tuple(float(v) for v in beams.pose.orientation),
+        position=tuple(float(v) for v in pose.position),
+        orientation=tuple(float(v) for v in pose.orientation),
     )
 
 
@@ -342,9 +360,9 @@ def _frames(plan: ScanPlan, clock: _Clock, on_rays: Callable[[int], None]) -> It
     try:
         for sweep in plan.sweeps:
             announced = False
-            for beams, records in _sweep_blocks(plan, sweep, clock, on_rays):
+            for records in _sweep_blocks(plan, sweep, clock, on_rays):
                 if not announced:
-                    meta = _cloud_meta(plan, beams, sweep)
+                    meta = _cloud_meta(plan, sweep)
                     yield framing.json_frame(
                         framing.SWEEP,
                         {"sweep": sweep.index, "scan_start_s": sweep.start_s,
@@ -367,39 +385,37 @@ def _frames(plan: ScanPlan, clock: _Clock, on_rays: Callable[[int], None]) -> It
 
 def _file(plan: ScanPlan, clock: _Clock, on_rays: Callable[[int], None]) -> Iterator[bytes]:
     sweep = plan.sweeps[0]
-    blocks = _sweep_blocks(plan, sweep, clock, on_rays)
+    if not clock.check():  # past the time limit already (planning took it): a JSON 504, not a cut file
+        return
     if plan.format == "las":
         from sensorsim.io.las import las_chunks
 
-        collected = list(blocks)
+        collected = list(_sweep_blocks(plan, sweep, clock, on_rays))
         if clock.stop.is_set() or not collected:
             return
-        meta = _cloud_meta(plan, collected[0][0], sweep)
-        yield from las_chunks((records for _, records in collected), plan.dtype, meta)
+        yield from las_chunks(iter(collected), plan.dtype, _cloud_meta(plan, sweep))
         return
+    meta = _cloud_meta(plan, sweep)
     if plan.organized:
-        first = next(blocks, None)
-        if first is None:
-            return
-        meta = _cloud_meta(plan, first[0], sweep)
+        # One record per ray: the header is known from the plan and leaves before any ray is cast.
         count = plan.rays_per_sweep
-
-        def records() -> Iterator[np.ndarray]:
-            yield first[1]
-            for _, block in blocks:
-                yield block
+        blocks = _sweep_blocks(plan, sweep, clock, on_rays)
     else:
-        collected = list(blocks)
-        if clock.stop.is_set() or not collected:
+        # The header declares the point count: every block is cast and gated first (the count
+        # is known then), and the records are made block by block as the body streams.
+        casts = list(_sweep_casts(plan, sweep, clock, on_rays))
+        if clock.stop.is_set() or not casts:
             return
-        meta = _cloud_meta(plan, collected[0][0], sweep)
-        count = sum(int(block.shape[0]) for _, block in collected)
+        count = sum(cast.returns.count for cast in casts)
+        blocks = _records_of(plan, sweep, casts)
+    yield from _encode(plan.format, blocks, plan.dtype, count, meta)
 
-        def records() -> Iterator[np.ndarray]:
-            for _, block in collected:
-                yield block
 
-    yield from _encode(plan.format, records(), plan.dtype, count, meta)
+def _records_of(plan: ScanPlan, sweep: Sweep, casts: list[_Cast]) -> Iterator[np.ndarray]:
+    """The records of cast blocks, in order; each block's hits are let go once its records are made."""
+    casts.reverse()
+    while casts:
+        yield _records(plan, sweep, casts.pop())
 
 
 def _encode(fmt: str, blocks: Iterator[np.ndarray], dtype: np.dtype, count: int, meta: Any) -> Iterator[bytes]:
