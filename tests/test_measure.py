@@ -532,3 +532,22 @@ def test_body_frame_rays_are_made_once_per_config_object_and_kept_within_their_b
     kept = sensor_models._cache
     assert len(kept) == 2 and sum(size for _, _, size in kept.values()) <= int(2.5 * one)
     assert [id(entry[0]) for entry in kept.values()] == [id(c) for c in configs[-2:]]  # the newest stay
+
+
+def test_a_still_sensor_measures_what_a_trajectory_standing_at_its_pose_does(delft_scenes, delft_pose):
+    # the still path computes t * d_sensor; a trajectory goes through world points (8.5e4, 4.5e5 m)
+    # and back: the same points to float32 rounding, and the same everything else
+    scene = delft_scenes[0]
+    turned = Pose(delft_pose.position, [0.0, 0.0, np.sin(0.4), np.cos(0.4)])
+    standing = Trajectory([0.0, 0.2], [turned, turned])
+    still = scan(scene, "velodyne_vlp16", turned, ideal=True, fields=["range", "normal"])
+    moving = scan(scene, "velodyne_vlp16", standing, ideal=True, fields=["range", "normal"])
+    assert still.beams.still and not moving.beams.still
+    a, b = still.cloud, moving.cloud
+    assert a.shape == b.shape and a.shape[0] > 10_000
+    for name in a.dtype.names:
+        if name not in ("x", "y", "z"):
+            assert np.array_equal(a[name], b[name]), name
+    xyz = lambda c: np.stack([c["x"], c["y"], c["z"]], axis=1).astype(np.float64)  # noqa: E731
+    ulp = np.spacing(np.abs(xyz(a)).astype(np.float32)).astype(np.float64)
+    assert np.all(np.abs(xyz(a) - xyz(b)) <= 2 * ulp + 1e-9)

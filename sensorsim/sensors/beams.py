@@ -65,6 +65,9 @@ class BeamSet:
     axial_factor      : (R,) float64 or None. Depth cameras only: cosine of each ray's angle to the
                         optical axis (body +x), so ``z_depth = t_hit * axial_factor`` for these unit rays
     config            : the sensor config the beams came from (or None)
+    still             : every ray fired from ``pose`` (the sensor stood still): ``origins`` are all
+                        ``pose.position`` and ``directions`` are ``directions_sensor`` turned by ``pose``,
+                        so a return at ``t`` is ``t * directions_sensor`` in the sensor frame
     """
 
     origins: np.ndarray
@@ -79,6 +82,7 @@ class BeamSet:
     pose: Pose
     axial_factor: np.ndarray | None = None
     config: Any = None
+    still: bool = False
 
     def __post_init__(self) -> None:
         rows, cols = self.shape

@@ -427,23 +427,24 @@ def measure(
     rows = np.arange(count) if organized else np.flatnonzero(returns.valid)
     kept = returns.valid[rows]
     chosen = index[rows]
-    if rays is None:
-        origins = np.take(beams.origins, chosen, axis=0)
-        surface = _Surface(beams, hits, chosen, rows, count)
-    else:
-        origins = np.take(rays[0], rows, axis=0)
-        surface = _Surface(beams, hits, chosen, rows, count, np.take(rays[1], rows, axis=0))
+    given = None if rays is None else np.take(rays[1], rows, axis=0)
+    surface = _Surface(beams, hits, chosen, rows, count, given)
 
     pose = beams.pose
     rotation = pose.rotation_matrix
     distance = returns.range_m[rows]
     if organized:
         distance = np.where(kept, distance, np.nan)
-    points = origins
-    points += surface.directions * distance[:, None]
-    if frame == "sensor":
-        points -= pose.position
-        points = rotate_rows(points, rotation)  # R^T (p - position), row by row
+    if frame == "sensor" and beams.still:
+        # Every ray left pose.position along R d_sensor: in the sensor frame the return is t d_sensor.
+        points = np.take(beams.directions_sensor, chosen, axis=0)
+        points *= distance[:, None]
+    else:
+        points = np.take(beams.origins, chosen, axis=0) if rays is None else np.take(rays[0], rows, axis=0)
+        points += surface.directions * distance[:, None]
+        if frame == "sensor":
+            points -= pose.position
+            points = rotate_rows(points, rotation)  # R^T (p - position), row by row
 
     dtype = cloud_dtype(optional, xyz=np.float64 if frame == "world" else np.float32)
     cloud = np.empty(rows.shape[0], dtype=dtype)

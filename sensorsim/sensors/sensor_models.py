@@ -112,4 +112,5 @@ def make_beams(config: Any, pose_or_trajectory: Pose | Trajectory, start_time_s:
         pose=pose,
         axial_factor=rays.axial_factor,
         config=config,
+        still=isinstance(pose_or_trajectory, Pose),
     )
