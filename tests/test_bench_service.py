@@ -35,15 +35,15 @@ def test_quick_run_passes_every_check(capsys):
 
 
 def test_a_failing_check_makes_the_exit_code_non_zero(monkeypatch, capsys):
-    # a small run whose PCD point threshold cannot be met
+    # a small run whose PCD point threshold cannot be met (by either PCD body)
     monkeypatch.setattr(service, "QUICK", service.Plan(repeat=1, poses=(2, 3), concurrent=2, duration_s=0.2))
     monkeypatch.setattr(service, "LOAD_CLIENTS", (1,))
     monkeypatch.setattr(service, "MIN_PCD_POINTS", 10**9)
     code = main(["bench", "service", "--quick", "--mesh", DELFT])
     printed = capsys.readouterr().out
     assert code == 1, printed
-    assert "FAIL  pcd: pypcd4 reads" in printed
-    assert " 1 failed" in printed
+    assert "FAIL  pcd: pypcd4 reads" in printed and "FAIL  pcd-organized: " in printed
+    assert " 2 failed" in printed
 
 
 def test_a_missing_mesh_is_a_one_line_error(tmp_path, capsys):

@@ -4,10 +4,11 @@ It starts ``sensorsim serve`` in a subprocess on a free loopback port with a tem
 folder, uploads the Delft block (``tests/data/delft.obj``) and then, as a client would:
 
 1. **First byte.** One ``ouster_os1_128`` sweep (128 x 2048 rays) from a street pose, as PCD
-   (misses dropped: the sweep is cast before the header can be written), as organized PCD (the
-   header leaves at once) and as the ``frames`` stream: time to the response headers, to the
-   first body byte, and to the last byte. The PCD body must read back with pypcd4 with
-   x, y, z, intensity, ring, time and more than 100k points.
+   (misses dropped: the whole sweep is cast and gated before the header, which declares the point
+   count, can be written; the records then stream block by block), as organized PCD (the header
+   leaves before any ray is cast) and as the ``frames`` stream: time to the response headers, to
+   the first body byte, and to the last byte. Both PCD bodies must read back with pypcd4 with
+   x, y, z, intensity, ring, time and more than 100k returns.
 2. **Memory.** Trajectories of 10 and of 100 poses (one sweep per pose), alternately, twice
    each, each streamed in one ``frames`` request and read as it arrives: the server's peak
    resident memory during each (``VmHWM`` reset through ``/proc/PID/clear_refs`` before it,
@@ -428,6 +429,7 @@ def first_byte(server: Server, scene_id: str, pose: tuple[float, float, float], 
         kept[key] = runs[-1]
         ratios[key] = first_s / total_s if total_s else 0.0
 
+    import numpy as np
     import pypcd4
 
     for key, expect_all in (("pcd", False), ("pcd-organized", True)):
@@ -440,15 +442,17 @@ def first_byte(server: Server, scene_id: str, pose: tuple[float, float, float], 
         check(set(REQUIRED_FIELDS) <= set(fields), f"{key}: pypcd4 reads fields {', '.join(fields)}")
         if expect_all:
             check(points == kept[key].rays, f"{key}: {points:,} points, one per ray ({kept[key].rays:,})")
+            returned = int(np.count_nonzero(~np.isnan(cloud.numpy(("x",))[:, 0])))
+            check(returned > MIN_PCD_POINTS, f"{key}: {returned:,} of them are returns, not NaN (> {MIN_PCD_POINTS:,})")
         else:
             check(points > MIN_PCD_POINTS, f"{key}: pypcd4 reads {points:,} points (> {MIN_PCD_POINTS:,})")
     totals = read_frame_stream(io.BytesIO(kept["frames"].body))
     check(totals.complete and totals.sweeps == 1 and totals.points == totals.end.get("points"),
           f"frames: decodes to {totals.points:,} points in {totals.sweeps} sweep, end frame present")
-    print(f"  note: PCD without misses declares its point count in the header, so the sweep is cast before the")
-    print(f"        first byte (first/total {ratios['pcd']:.2f}); organized PCD "
-          f"({ratios['pcd-organized']:.2f}) and frames ({ratios['frames']:.2f}) "
-          f"send theirs after the first block")
+    print("  note: PCD without misses declares its point count in its header, so the whole sweep is cast and gated")
+    print(f"        before the first byte, and the records follow block by block (first/total {ratios['pcd']:.2f});")
+    print(f"        organized PCD ({ratios['pcd-organized']:.2f}, one point per ray) and frames ({ratios['frames']:.2f}) "
+          "send their header before any ray is cast")
 
 
 def _trajectory(pose: tuple[float, float, float], count: int, sweep_s: float) -> list[dict]:
