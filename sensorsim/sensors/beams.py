@@ -66,7 +66,8 @@ class BeamSet:
                         optical axis (body +x), so ``z_depth = t_hit * axial_factor`` for these unit rays
     config            : the sensor config the beams came from (or None)
     still             : every ray fired from ``pose`` (the sensor stood still): ``origins`` are all
-                        ``pose.position`` and ``directions`` are ``directions_sensor`` turned by ``pose``,
+                        ``pose.position`` (one row seen R times, a stride-0 view: copy it before
+                        writing) and ``directions`` are ``directions_sensor`` turned by ``pose``,
                         so a return at ``t`` is ``t * directions_sensor`` in the sensor frame
     """
 

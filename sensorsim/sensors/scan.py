@@ -172,14 +172,19 @@ def firing_blocks(beams: BeamSet, rays_per_block: int) -> Iterator[FiringBlock]:
         step = rays_per_block // rows
         for c0 in range(0, columns, step):
             c1 = min(columns, c0 + step)
+            if beams.still:  # one origin for every ray
+                origins = np.empty(((c1 - c0) * rows, 3), dtype=np.float64)
+                origins[:] = beams.pose.position
+            else:
+                origins = _transposed(grid_origins, c0, c1)
             yield FiringBlock(
-                c0 * rows, c1 * rows, order[c0 * rows : c1 * rows],
-                _transposed(grid_origins, c0, c1), _transposed(grid_directions, c0, c1), rows,
+                c0 * rows, c1 * rows, order[c0 * rows : c1 * rows], origins, _transposed(grid_directions, c0, c1), rows
             )
         return
     for start in range(0, beams.ray_count, rays_per_block):
         stop = min(beams.ray_count, start + rays_per_block)
-        yield FiringBlock(start, stop, order[start:stop], beams.origins[start:stop], beams.directions[start:stop], columns)
+        origins = np.ascontiguousarray(beams.origins[start:stop])  # a still sensor's are one origin, repeated
+        yield FiringBlock(start, stop, order[start:stop], origins, beams.directions[start:stop], columns)
 
 
 #: columns copied at a time by _transposed: their rows' pages stay in the TLB (4x faster than one copy)

@@ -92,9 +92,8 @@ def make_beams(config: Any, pose_or_trajectory: Pose | Trajectory, start_time_s:
         index = rays.firing_index
     else:
         raise InvalidInputError("pose", f"must be a Pose or a Trajectory, got {type(pose_or_trajectory).__name__}")
-    if positions.shape[0] == 1:  # one pose for every ray: one matrix product
-        origins = np.empty((count, 3), dtype=np.float64)
-        origins[:] = positions[0]
+    if positions.shape[0] == 1:  # one pose for every ray: one matrix product, one origin (a read-only view)
+        origins = np.broadcast_to(positions[0], (count, 3))
         directions = rotate_rows(rays.directions, rotations[0].T)
     else:
         origins = positions[index]
