@@ -150,7 +150,9 @@ def load_job(source: Any, *, base_dir: str | Path | None = None) -> Job:
     try:
         model = JobFile.model_validate(data)
     except ValidationError as error:
-        raise _invalid_input(error, data, path.name if path else None) from None
+        from sensorsim.sensors.config import invalid_input
+
+        raise invalid_input(error, data, path.name if path else None, root="job") from None
     job = _resolve(model, base, path)
     from sensorsim.jobs.runner import plan_frames
 
@@ -288,52 +290,3 @@ def _check_pattern(pattern: str, key: str) -> None:
         pattern.format(sensor="sensor", frame=0, time=0.0)
     except (ValueError, TypeError) as error:
         raise InvalidInputError(key, f"{pattern!r} cannot be filled in: {error}") from None
-
-
-# ---------------------------------------------------------------- pydantic errors -> one line
-
-
-def _invalid_input(error: ValidationError, data: Any, origin: str | None) -> InvalidInputError:
-    problems = error.errors(include_url=False)
-    # A union (sensor: str | mapping, reflectivity) reports one problem per member: the one that got
-    # furthest into the value (the longest location) is the one that matches what was written.
-    first = max(problems, key=lambda problem: len(problem["loc"]))
-    key = _key_path(first["loc"], data)
-    kind = first["type"]
-    if kind == "missing":
-        message = "is required but missing"
-    elif kind == "extra_forbidden":
-        message = "is not a known key here (check the spelling and the unit in the name)"
-    else:
-        message = first["msg"]
-        if message.startswith("Value error, "):
-            message = message[len("Value error, ") :]
-        if message.startswith("Input should"):
-            message = message[len("Input ") :]
-        value = first.get("input")
-        if kind not in ("value_error",) and not isinstance(value, (Mapping, list)):
-            message = f"{message}, got {value!r}"
-    if origin:
-        message = f"{message} ({origin})"
-    return InvalidInputError(key, message)
-
-
-#: How pydantic names the members of a union in an error location (they are not keys of the file).
-_UNION_MEMBER = re.compile(r"^(str|int|float|bool|none|.*\[.*\].*)$")
-
-
-def _key_path(loc: tuple, data: Any) -> str:
-    """pydantic's location as a key path in the file; union member names left out."""
-    key = ""
-    node = data
-    for item in loc:
-        if isinstance(item, int) and isinstance(node, list):
-            key += f"[{item}]"
-            node = node[item] if 0 <= item < len(node) else None
-        elif isinstance(node, Mapping) and item in node:
-            key = f"{key}.{item}" if key else str(item)
-            node = node[item]
-        elif isinstance(item, str) and not _UNION_MEMBER.match(item):
-            key = f"{key}.{item}" if key else item  # a missing key
-            node = None
-    return key or "job"

@@ -396,7 +396,7 @@ def validate_sensor(data: Any, *, origin: str | None = None):
     try:
         return _ADAPTER.validate_python(data)
     except ValidationError as error:
-        raise _invalid_input(error, data, origin) from None
+        raise invalid_input(error, data, origin) from None
 
 
 def read_yaml(path: Path) -> Any:
@@ -451,21 +451,30 @@ def _load_preset(name: str):
 # ---------------------------------------------------------------- pydantic errors -> InvalidInputError
 
 
-def _invalid_input(error: ValidationError, data: Any, origin: str | None) -> InvalidInputError:
+#: How pydantic names the members of a plain union in an error location (they are not keys of the data).
+_UNION_MEMBER = re.compile(r"^(str|int|float|bool|none|.*\[.*\].*)$")
+
+
+def invalid_input(error: ValidationError, data: Any, origin: str | None = None, *, root: str = "sensor") -> InvalidInputError:
+    """A pydantic ``ValidationError`` of ``data`` as one line: the key path of the problem (``root``
+    for the whole value) and what is wrong, with the file ``origin`` if given. A plain union (a
+    preset name or a mapping, say) reports one problem per member: the one that got furthest into
+    the value (the longest location) matches what was written, and the other members' problems
+    are not counted among the "more problems". Used for sensor configs and for job files alike."""
     problems = error.errors(include_url=False)
-    first = problems[0]
-    key = _key_path(first["loc"], data)
+    first = max(problems, key=lambda problem: len(problem["loc"]))
+    key = _key_path(first["loc"], data, root)
     kind = first["type"]
     context = first.get("ctx") or {}
     cause = context.get("error")
     if isinstance(cause, _Problem):
-        key = _join(key, cause.key)
+        key = _join(key, cause.key, root)
         message = cause.message
     elif isinstance(cause, ValueError):
         message = str(cause)
     elif kind in ("union_tag_invalid", "union_tag_not_found"):
         tag = str(context.get("discriminator", "'type'")).strip("'")
-        key = _join(key, tag)
+        key = _join(key, tag, root)
         if kind == "union_tag_not_found":
             message = f"is missing; it says which kind of config this is ({context.get('expected_tags', _expected_tags(tag))})"
         else:
@@ -483,8 +492,12 @@ def _invalid_input(error: ValidationError, data: Any, origin: str | None) -> Inv
             message = f"{message}, got {value!r}"
     if origin:
         message = f"{message} ({origin})"
-    if len(problems) > 1:
-        message = f"{message} [and {len(problems) - 1} more problem{'s' if len(problems) > 2 else ''}]"
+    others = [
+        problem for problem in problems
+        if problem is not first and not any(isinstance(item, str) and _UNION_MEMBER.match(item) for item in problem["loc"])
+    ]
+    if others:
+        message = f"{message} [and {len(others)} more problem{'s' if len(others) > 1 else ''}]"
     return InvalidInputError(key, message)
 
 
@@ -494,24 +507,31 @@ def _expected_tags(tag: str) -> str:
     return "rosette, raster"
 
 
-def _key_path(loc: tuple, data: Any) -> str:
-    """pydantic's error location as a YAML key path, the discriminated-union tags left out."""
+def _key_path(loc: tuple, data: Any, root: str) -> str:
+    """pydantic's error location as a key path in the data; the names pydantic gives union members
+    (a discriminated union's tag value, a plain union's member type) left out."""
     key = ""
     node = data
     for item in loc:
+        if isinstance(node, Mapping) and item in node:
+            key = _join(key, str(item), root)
+            node = node[item]
+            continue
         if isinstance(item, int):
             key += f"[{item}]"
             node = node[item] if isinstance(node, list) and 0 <= item < len(node) else None
             continue
-        if isinstance(node, Mapping) and item not in node and any(node.get(tag) == item for tag in _TAG_KEYS):
+        if isinstance(node, Mapping) and any(node.get(tag) == item for tag in _TAG_KEYS):
             continue  # the tag pydantic inserts for the member of a discriminated union
-        key = _join(key, str(item))
-        node = node.get(item) if isinstance(node, Mapping) else None
-    return key or "sensor"
+        if _UNION_MEMBER.match(str(item)):
+            continue  # the member of a plain union
+        key = _join(key, str(item), root)  # a missing key
+        node = None
+    return key or root
 
 
-def _join(base: str, key: str) -> str:
-    if not base or base == "sensor":
+def _join(base: str, key: str, root: str = "sensor") -> str:
+    if not base or base == root:
         return key
     return f"{base}{key}" if key.startswith("[") else f"{base}.{key}"
 
