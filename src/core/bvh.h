@@ -37,7 +37,7 @@ static_assert(sizeof(WideNode) == 32 * kWidth, "a wide BVH node is 32 bytes per 
 /// placed at leaf position i (records are permuted into this order after the build).
 struct Bvh {
     PageVector<WideNode> nodes;
-    std::vector<uint32_t> order;
+    PageVector<uint32_t> order;
     uint32_t leaves = 0;
     uint32_t max_depth = 0;  ///< of the binary build tree
 };
@@ -69,6 +69,6 @@ struct BuildOptions {
 /// never sees triangles). Deterministic: the same input gives the same tree at any thread count.
 /// The binary build tree's depth is bounded (past depth 48 splits are by index, balanced), so
 /// the wide tree is at most 80 levels deep and a traversal stack of 576 entries (7 pending children a level) cannot overflow.
-Bvh build_bvh(const std::vector<Bounds3f>& bounds, const BuildOptions& options);
+Bvh build_bvh(const PageVector<Bounds3f>& bounds, const BuildOptions& options);
 
 }  // namespace sensorsim

@@ -46,44 +46,59 @@ struct alignas(16) PrimRef {
 static_assert(sizeof(PrimRef) == 32, "a primitive reference is 32 bytes");
 
 // A bin is plain data with no initialisers, so an array of them on the stack costs nothing
-// until the bins actually used are reset. Its bounds are four floats wide (the fourth lane is
-// junk) so that adding a primitive is two SIMD min/max operations.
+// until the bins actually used are reset. It holds the bounds of its primitives and of their
+// (doubled) centroids, each four floats wide (the fourth lane is junk), so that adding a
+// primitive is a few SIMD operations; the chosen split's bins then give both children their
+// bounds, and a child never makes a pass of its own to find them.
 struct alignas(16) Bin {
-    float lo[4], hi[4];
+    float lo[4], hi[4], clo[4], chi[4];
     uint32_t count;
     void reset() {
         for (int i = 0; i < 4; ++i) {
-            lo[i] = std::numeric_limits<float>::infinity();
-            hi[i] = -std::numeric_limits<float>::infinity();
+            lo[i] = clo[i] = std::numeric_limits<float>::infinity();
+            hi[i] = chi[i] = -std::numeric_limits<float>::infinity();
         }
         count = 0;
     }
     void add(const PrimRef& p) {
 #if defined(__SSE2__)
-        const float* pl = &p.lo.x;
-        const float* ph = &p.hi.x;
-        _mm_store_ps(lo, _mm_min_ps(_mm_load_ps(lo), _mm_load_ps(pl)));
-        _mm_store_ps(hi, _mm_max_ps(_mm_load_ps(hi), _mm_load_ps(ph)));
+        const __m128 l = _mm_load_ps(&p.lo.x);
+        const __m128 h = _mm_load_ps(&p.hi.x);
+        const __m128 c = _mm_add_ps(l, h);  // lanes 0-2: center2(0..2)
+        _mm_store_ps(lo, _mm_min_ps(_mm_load_ps(lo), l));
+        _mm_store_ps(hi, _mm_max_ps(_mm_load_ps(hi), h));
+        _mm_store_ps(clo, _mm_min_ps(_mm_load_ps(clo), c));
+        _mm_store_ps(chi, _mm_max_ps(_mm_load_ps(chi), c));
 #else
         for (int i = 0; i < 3; ++i) {
             lo[i] = std::min(lo[i], p.lo[i]);
             hi[i] = std::max(hi[i], p.hi[i]);
+            clo[i] = std::min(clo[i], p.center2(i));
+            chi[i] = std::max(chi[i], p.center2(i));
         }
 #endif
         ++count;
     }
-    Bounds3f box() const {
+    Bounds3f box() const { return bounds(lo, hi); }
+    Bounds3f centroids() const { return bounds(clo, chi); }
+    static Bounds3f bounds(const float* l, const float* h) {
         Bounds3f b;
-        b.lo = {lo[0], lo[1], lo[2]};
-        b.hi = {hi[0], hi[1], hi[2]};
+        b.lo = {l[0], l[1], l[2]};
+        b.hi = {h[0], h[1], h[2]};
         return b;
     }
+};
+
+/// The bounds of one side of a split: of its primitives and of their doubled centroids.
+struct SideBounds {
+    Bounds3f box, centroids;
 };
 static_assert(std::is_trivially_default_constructible<Bin>::value, "bins live uninitialised on the stack");
 
 // A node of the binary build tree. Plain data without initialisers: the sparse array of 2n
-// slots is allocated uninitialised, and only the slots a build writes are ever touched (read
-// only after build() wrote them), so most of its pages are never faulted in.
+// slots is allocated uninitialised (read only after build() wrote them), on 2 MiB pages like
+// every large scratch array of the build: faulting in 4 KiB pages one by one took a quarter of
+// a 2M-triangle build's time on the virtual machines this runs on.
 struct BuildNode {
     Vec3f lo, hi;
     uint32_t begin, count;  // primitive range
@@ -100,8 +115,8 @@ static_assert(std::is_trivially_default_constructible<BuildNode>::value, "build 
 
 class Builder {
 public:
-    Builder(const std::vector<Bounds3f>& bounds, const BuildOptions& options)
-        : opt_(options), refs_(bounds.size()), nodes_(new BuildNode[2 * bounds.size()]) {
+    Builder(const PageVector<Bounds3f>& bounds, const BuildOptions& options)
+        : opt_(options), refs_(bounds.size()), nodes_(HugePageAllocator<BuildNode>().allocate(2 * bounds.size())) {
         opt_.bins = std::clamp(opt_.bins, 2, kMaxBins);
         opt_.max_leaf = std::max<uint32_t>(opt_.max_leaf, 1);
         for (size_t i = 0; i < bounds.size(); ++i)
@@ -126,14 +141,21 @@ public:
 
 private:
     // Builds the node in `slot` over refs_[begin, end); its descendants go to slots from `region`.
-    void build(uint32_t slot, uint32_t begin, uint32_t end, uint32_t region, uint32_t depth) {
+    // `known`: the range's bounds when the parent's bins gave them (else one pass finds them).
+    void build(uint32_t slot, uint32_t begin, uint32_t end, uint32_t region, uint32_t depth,
+               const SideBounds* known = nullptr) {
         const uint32_t n = end - begin;
         Bounds3f box, cbox;
-        for (uint32_t i = begin; i < end; ++i) {
-            const PrimRef& p = refs_[i];
-            box.lo = {std::min(box.lo.x, p.lo.x), std::min(box.lo.y, p.lo.y), std::min(box.lo.z, p.lo.z)};
-            box.hi = {std::max(box.hi.x, p.hi.x), std::max(box.hi.y, p.hi.y), std::max(box.hi.z, p.hi.z)};
-            cbox.extend(Vec3f{p.center2(0), p.center2(1), p.center2(2)});
+        if (known != nullptr) {
+            box = known->box;
+            cbox = known->centroids;
+        } else {
+            for (uint32_t i = begin; i < end; ++i) {
+                const PrimRef& p = refs_[i];
+                box.lo = {std::min(box.lo.x, p.lo.x), std::min(box.lo.y, p.lo.y), std::min(box.lo.z, p.lo.z)};
+                box.hi = {std::max(box.hi.x, p.hi.x), std::max(box.hi.y, p.hi.y), std::max(box.hi.z, p.hi.z)};
+                cbox.extend(Vec3f{p.center2(0), p.center2(1), p.center2(2)});
+            }
         }
         BuildNode& node = nodes_[slot];
         node.lo = box.lo;
@@ -146,22 +168,26 @@ private:
 
         uint32_t mid = begin;
         bool split = false;
-        if (depth < kBinnedDepthLimit) split = sah_split(begin, end, box, cbox, mid);
+        SideBounds sides[2];
+        if (depth < kBinnedDepthLimit) split = sah_split(begin, end, box, cbox, mid, sides);
         if (!split && n <= opt_.max_leaf) return make_leaf();
-        if (!split || mid == begin || mid == end) mid = index_split(begin, end, cbox);
+        const bool binned = split && mid != begin && mid != end;
+        if (!binned) mid = index_split(begin, end, cbox);
         node.leaf = false;
         node.children = region;
 
         const uint32_t left_n = mid - begin;
         const uint32_t left_region = region + 2, right_region = region + 2 * left_n;
+        const SideBounds* left = binned ? &sides[0] : nullptr;
+        const SideBounds* right_side = binned ? &sides[1] : nullptr;
         if (n >= kParallelMinPrims && take_thread()) {
-            std::thread right([&] { build(region + 1, mid, end, right_region, depth + 1); });
-            build(region, begin, mid, left_region, depth + 1);
+            std::thread right([&] { build(region + 1, mid, end, right_region, depth + 1, right_side); });
+            build(region, begin, mid, left_region, depth + 1, left);
             right.join();
             spare_threads_.fetch_add(1);
         } else {
-            build(region, begin, mid, left_region, depth + 1);
-            build(region + 1, mid, end, right_region, depth + 1);
+            build(region, begin, mid, left_region, depth + 1, left);
+            build(region + 1, mid, end, right_region, depth + 1, right_side);
         }
     }
 
@@ -186,8 +212,10 @@ private:
     }
 
     // Chooses the cheapest SAH split over all axes; returns false when a leaf is cheaper (or no
-    // split separates the centroids). On true, refs_[begin, mid) and [mid, end) are the sides.
-    bool sah_split(uint32_t begin, uint32_t end, const Bounds3f& box, const Bounds3f& cbox, uint32_t& mid) {
+    // split separates the centroids). On true, refs_[begin, mid) and [mid, end) are the sides,
+    // and `sides` their bounds (from the bins of the chosen axis).
+    bool sah_split(uint32_t begin, uint32_t end, const Bounds3f& box, const Bounds3f& cbox, uint32_t& mid,
+                   SideBounds sides[2]) {
         const uint32_t n = end - begin;
         // Fewer bins for small nodes: their setup would cost more than the binning itself.
         const int bins = std::min<int>(opt_.bins, std::max<int>(2, static_cast<int>(n)));
@@ -242,6 +270,12 @@ private:
         }
         if (best_axis < 0) return false;
         const int a = best_axis;
+        sides[0] = sides[1] = SideBounds{};
+        for (int b = 0; b < bins; ++b) {
+            SideBounds& side = sides[b < best_split ? 0 : 1];
+            side.box.extend(bin[a][b].box());
+            side.centroids.extend(bin[a][b].centroids());
+        }
         const float lo = cbox.lo[a], s = scale[a];
         PrimRef* m = std::partition(refs_.data() + begin, refs_.data() + end, [&](const PrimRef& p) {
             return bin_of(p.center2(a), lo, s, bins) < best_split;
@@ -329,9 +363,13 @@ private:
         return w;
     }
 
+    struct FreeNodes {
+        void operator()(BuildNode* p) const { HugePageAllocator<BuildNode>().deallocate(p, 0); }
+    };
+
     BuildOptions opt_;
-    std::vector<PrimRef> refs_;
-    std::unique_ptr<BuildNode[]> nodes_;
+    PageVector<PrimRef> refs_;
+    std::unique_ptr<BuildNode[], FreeNodes> nodes_;
     std::atomic<int> spare_threads_{0};
     std::atomic<uint32_t> leaves_{0};  // of the binary build tree
     uint32_t wide_leaves_ = 0;         // of the wide tree
@@ -340,7 +378,7 @@ private:
 
 }  // namespace
 
-Bvh build_bvh(const std::vector<Bounds3f>& bounds, const BuildOptions& options) {
+Bvh build_bvh(const PageVector<Bounds3f>& bounds, const BuildOptions& options) {
     Builder builder(bounds, options);
     return builder.run();
 }

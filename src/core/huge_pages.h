@@ -1,4 +1,4 @@
-// huge_pages.h — an allocator for the scene's two big read-mostly arrays (records and nodes).
+// huge_pages.h — an allocator for the scene's big arrays (records and nodes) and the build's scratch.
 //
 // Rays that are not coherent touch the records and nodes of a large scene all over: on the
 // 2M-triangle terrain that is 150 MB, about 37,000 pages of 4 KiB, far more than a CPU's TLB
@@ -33,6 +33,7 @@ struct HugePageAllocator {
     HugePageAllocator(const HugePageAllocator<U>&) {}
 
     T* allocate(size_t n) {
+        if (n > (size_t(-1) >> 2) / sizeof(T)) throw std::bad_alloc();  // (bytes and their rounding fit a ptrdiff_t)
         const size_t bytes = n * sizeof(T);
         const bool huge = bytes >= kHugeFrom;
         const size_t align = huge ? kHugePage : (alignof(T) > 64 ? alignof(T) : 64);

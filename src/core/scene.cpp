@@ -60,7 +60,7 @@ Scene::Scene(const double* vertices, size_t nv, const int32_t* faces, size_t nf,
     faces_.assign(faces, nf, nv);
 
     // Records in input order, from the same float vertices the fallback reads.
-    std::vector<TriRecord> records(nf);
+    PageVector<TriRecord> records(nf);
     std::vector<uint8_t> status(nf);
     parallel_for(nf, threads, kBuildChunk, [&](size_t b, size_t e) {
         for (size_t i = b; i < e; ++i) {
@@ -72,7 +72,7 @@ Scene::Scene(const double* vertices, size_t nv, const int32_t* faces, size_t nf,
                                                          static_cast<uint32_t>(geometry[i]), records[i]));
         }
     });
-    std::vector<uint32_t> kept;
+    PageVector<uint32_t> kept;
     kept.reserve(nf);
     for (size_t i = 0; i < nf; ++i) {
         switch (static_cast<RecordStatus>(status[i])) {
@@ -84,7 +84,7 @@ Scene::Scene(const double* vertices, size_t nv, const int32_t* faces, size_t nf,
     stats_.triangles_kept = kept.size();
 
     if (!kept.empty()) {
-        std::vector<Bounds3f> bounds(kept.size());
+        PageVector<Bounds3f> bounds(kept.size());
         parallel_for(kept.size(), threads, kBuildChunk, [&](size_t b, size_t e) {
             for (size_t i = b; i < e; ++i) {
                 const int32_t* f = faces + 3 * static_cast<size_t>(kept[i]);
