@@ -2,10 +2,11 @@
 
 A scan is planned in full before the response starts, so that every problem with the request
 (unknown scene or sensor, a bad pose, too many rays, an unknown format or field) is an HTTP 4xx
-and not a cut stream. Producing then goes block by block — a block is a group of columns of one
-sweep, about ``BLOCK_RAYS`` rays — so memory stays bounded by a block (plus one sweep's beams),
-whatever the number of sweeps; between blocks the producer checks the time limit and whether the
-client is still there.
+and not a cut stream. Producing then goes block by block — a block is about ``BLOCK_RAYS`` rays
+of one sweep in firing order (whole columns of a spinning head, whole rows otherwise) — so
+memory stays bounded by a block (plus one sweep's beams; a file without misses, which holds one
+sweep, keeps that sweep's cast blocks until its header is out), whatever the number of sweeps;
+between blocks the producer checks the time limit and whether the client is still there.
 
 Output formats:
 
