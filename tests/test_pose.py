@@ -147,6 +147,12 @@ def test_bad_trajectories_are_rejected(times, poses, field):
     with pytest.raises(InvalidInputError) as caught:
         Trajectory(times, [Pose([float(k), 0.0, 0.0]) for k in range(poses)])
     assert caught.value.field == field
+    assert "np." not in caught.value.message  # plain numbers, not NumPy reprs
+
+
+def test_times_out_of_order_are_named_with_plain_numbers():
+    with pytest.raises(InvalidInputError, match=r"got 0\.5 after 1\.0$"):
+        Trajectory([1.0, 0.5], [Pose(), Pose()])
 
 
 def test_from_arrays_validates_and_normalises():

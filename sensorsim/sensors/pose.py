@@ -232,7 +232,7 @@ class Trajectory:
             index = int(np.flatnonzero(step <= 0.0)[0]) + 1
             raise InvalidInputError(
                 f"trajectory.times_s[{index}]",
-                f"times must increase strictly, got {times[index]!r} after {times[index - 1]!r}",
+                f"times must increase strictly, got {float(times[index])!r} after {float(times[index - 1])!r}",
             )
         for array in (times, positions, orientations):
             array.setflags(write=False)
@@ -269,7 +269,7 @@ class Trajectory:
     def sample(self, times_s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Positions ``(N, 3)`` and unit orientations ``(N, 4)`` at ``times_s (N,)``; rejects times outside the range."""
         times = np.asarray(times_s, dtype=np.float64).reshape(-1)
-        start, end = self._times[0], self._times[-1]
+        start, end = float(self._times[0]), float(self._times[-1])
         slack = 1e-9 * max(1.0, abs(start), abs(end))
         if times.size:
             if not np.all(np.isfinite(times)):
@@ -291,7 +291,7 @@ class Trajectory:
         return positions, orientations
 
     def __repr__(self) -> str:
-        return f"Trajectory({self._times.shape[0]} poses, {self.start_s!r}..{self.end_s!r} s)"
+        return f"Trajectory({self._times.shape[0]} poses, {float(self.start_s)!r}..{float(self.end_s)!r} s)"
 
 
 def rotate_rows(vectors: np.ndarray, matrix: np.ndarray) -> np.ndarray:
