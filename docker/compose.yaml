@@ -2,7 +2,8 @@
 #   SENSORSIM_API_KEY=$(openssl rand -hex 24) docker compose -f docker/compose.yaml up -d --build
 #   curl -H "X-API-Key: $SENSORSIM_API_KEY" http://127.0.0.1:8000/v1/sensors
 # (On machines where port mapping is not allowed, e.g. podman-compose on CI hosts, use
-#  `network_mode: host` instead of `ports:` and set SENSORSIM_HOST=127.0.0.1.)
+#  `network_mode: host` instead of `ports:` and set SENSORSIM_HOST=127.0.0.1: docker/smoke.sh
+#  runs this file that way in CI, and checks the key and that scenes outlive `down` and `up`.)
 services:
   sensorsim:
     build:

@@ -3,7 +3,9 @@
 # a local Debian bookworm base from debootstrap, runc, explicit ulimits, storage in a temporary
 # folder, host networking with the server on 127.0.0.1 and a free port. Builds the image, starts a
 # container with the API key on, waits for /healthz, uploads a small mesh, runs one scan, checks
-# the answers, and removes everything it made (container, images, storage, overlay mounts).
+# the answers; then runs docker/compose.yaml with podman-compose (the key on, a scene kept on the
+# named volume across down and up), and removes everything it made (containers, images, volumes,
+# storage, overlay mounts).
 #
 #   sudo bash docker/smoke.sh            (run as root from anywhere in the checkout)
 #
@@ -33,7 +35,8 @@ cleanup() {
   if command -v podman >/dev/null 2>&1 && [ -f "$W/storage.conf" ]; then
     export CONTAINERS_STORAGE_CONF=$W/storage.conf CONTAINERS_CONF=$W/containers.conf
     podman rm -f -t 5 "$NAME" >/dev/null 2>&1
-    podman rmi -f "$IMAGE" "$BASE" >/dev/null 2>&1
+    podman ps -aq --filter "label=io.podman.compose.project=sensorsim-smoke-$$" | xargs -r podman rm -f -t 5 >/dev/null 2>&1
+    podman rmi -f "$IMAGE" "$BASE" localhost/sensorsim:latest >/dev/null 2>&1
   fi
   # overlay (and any other) mounts under the temporary folder, deepest first
   findmnt -rn -o TARGET 2>/dev/null | grep -F "$W" | sort -r | while read -r mount; do umount -l "$mount"; done
@@ -135,5 +138,50 @@ print(f"smoke: scan ok, {end['points']} points in {kinds.count(b'D')} data frame
 PY
 presets=$(c -H "X-API-Key: $KEY" "$URL/v1/sensors" | python3 -c 'import json, sys; print(len(json.load(sys.stdin)["sensors"]))')
 echo "smoke: $presets sensor presets in the image"
+podman rm -f -t 5 "$NAME" >/dev/null
+
+step "compose"
+# docker/compose.yaml as it ships, run by podman-compose (PyPI) on the image built above, with two
+# changes this host needs (see shared notes): host networking on a free loopback port instead of
+# the port mapping, and the image already built. Checks the key, then that a scene uploaded
+# before `down` is still there after `up` again: it lives on the named volume.
+python3 -m venv "$W/compose-venv" && "$W/compose-venv/bin/pip" install --quiet "podman-compose==1.6.0"
+PROJECT="sensorsim-smoke-$$"
+podman tag "$IMAGE" localhost/sensorsim:latest
+CPORT=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+"$W/compose-venv/bin/python" - docker/compose.yaml "$W/compose.yaml" "$CPORT" <<'PY'
+import sys, yaml
+with open(sys.argv[1]) as f:
+    spec = yaml.safe_load(f)
+service = spec["services"]["sensorsim"]
+service.pop("ports")
+service.pop("build")
+service["network_mode"] = "host"
+service["image"] = "localhost/sensorsim:latest"
+service["environment"].update({"SENSORSIM_HOST": "127.0.0.1", "SENSORSIM_PORT": sys.argv[3]})
+with open(sys.argv[2], "w") as f:
+    yaml.safe_dump(spec, f)
+PY
+compose() { SENSORSIM_API_KEY="$KEY" "$W/compose-venv/bin/podman-compose" -p "$PROJECT" -f "$W/compose.yaml" "$@" >>"$W/compose.log" 2>&1; }
+CURL="http://127.0.0.1:$CPORT"
+wait_up() {
+  for _ in $(seq 1 120); do c -o /dev/null "$CURL/healthz" 2>/dev/null && return 0; sleep 0.5; done
+  echo "smoke: the compose service did not answer /healthz"; tail -20 "$W/compose.log"; return 1
+}
+compose up -d || { tail -20 "$W/compose.log"; exit 1; }
+wait_up
+status=$(c -o /dev/null -w '%{http_code}' "$CURL/v1/scenes")
+[ "$status" = 401 ] || { echo "smoke: compose /v1 without the key answered $status, not 401"; exit 1; }
+c -H "X-API-Key: $KEY" -F "file=@$W/room.obj" "$CURL/v1/scenes" > "$W/compose-scene.json"
+KEPT=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["id"])' "$W/compose-scene.json")
+compose down
+compose up -d || { tail -20 "$W/compose.log"; exit 1; }
+wait_up
+c -H "X-API-Key: $KEY" "$CURL/v1/scenes" | python3 -c '
+import json, sys
+ids = [scene["id"] for scene in json.load(sys.stdin)["scenes"]]
+sys.exit(0 if sys.argv[1] in ids else f"smoke: scene {sys.argv[1]} is gone after compose down and up: {ids}")' "$KEPT"
+echo "smoke: compose up with the key on; scene $KEPT kept on the named volume across down and up"
+compose down -v
 
 step "done"
