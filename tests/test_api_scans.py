@@ -228,6 +228,20 @@ def test_inline_sensor_config(served):
     assert cloud.shape[0] == 16 * 360 == end["rays"]
 
 
+def test_a_long_rosette_streams_in_blocks_of_at_most_block_rays(served):
+    # a rosette is one row: a row longer than a block is cut, not sent whole
+    from sensorsim.service.scans import BLOCK_RAYS
+
+    client, room, _ = served
+    config = client.get("/v1/sensors/livox_mid40").json()["config"]
+    config["pattern"]["points_per_second"] = 1.5e6  # 150,000 rays in its 0.1 s
+    body = scan(client, room, sensor=config, ideal=True).content
+    sizes = [len(payload) for kind, payload in framing.read_frames(io.BytesIO(body)) if kind == framing.DATA]
+    _, _, (cloud,), end, _ = decode_frames(body)
+    assert end["rays"] == 150_000 == cloud.shape[0]
+    assert len(sizes) == -(-150_000 // BLOCK_RAYS) and max(sizes) <= BLOCK_RAYS * cloud.dtype.itemsize
+
+
 def test_scan_with_an_evicted_scene_rebuilds_it(tmp_path):
     with make_client(create_app(Settings(data_dir=tmp_path, scene_cache_size=0))) as client:
         room = upload(client, room_obj()).json()["id"]

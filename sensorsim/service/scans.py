@@ -242,11 +242,14 @@ class _Clock:
 
 
 def _block_rays(beams: Any) -> int:
-    """About ``BLOCK_RAYS``, in whole runs: columns of a spinning head, rows of pixels otherwise."""
+    """About ``BLOCK_RAYS``, in whole runs: columns of a spinning head, rows of pixels or of a
+    pattern otherwise; a row longer than that (a rosette's one row) is cut into ``BLOCK_RAYS``."""
     from sensorsim.sensors import SpinningLidarConfig
 
     rows, columns = beams.shape
     run = rows if isinstance(beams.config, SpinningLidarConfig) and rows > 1 else columns
+    if run > BLOCK_RAYS:
+        return BLOCK_RAYS
     return max(1, BLOCK_RAYS // run) * run
 
 
