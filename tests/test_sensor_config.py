@@ -339,3 +339,20 @@ def test_tune_allocator_applies_on_glibc_and_leaves_glibc_variables_to_the_user(
     assert tune_allocator() is False
     monkeypatch.delenv("MALLOC_TRIM_THRESHOLD_")
     assert tune_allocator() is (platform.libc_ver()[0] == "glibc")
+
+
+def test_a_shared_preset_cannot_be_changed_in_place():
+    # load_sensor hands every caller the same preset object: nothing in it may change
+    config = load_sensor("velodyne_vlp16")
+    with pytest.raises(AttributeError):
+        config.channels.pop()
+    with pytest.raises(TypeError):
+        config.channels[0] = config.channels[1]
+    with pytest.raises(Exception, match="frozen"):
+        config.rotation_hz = 20.0
+    again = load_sensor("velodyne_vlp16")
+    assert again is config and again.shape == (16, 1800)
+    dumped = config.model_dump()  # a plain, editable copy, lists as in the YAML
+    assert isinstance(dumped["channels"], list) and isinstance(dumped["channels"][0], dict)
+    rosette = load_sensor("livox_mid40")
+    assert isinstance(rosette.pattern.rotor_frequencies_hz, tuple)

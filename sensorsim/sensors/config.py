@@ -24,10 +24,20 @@ import re
 import threading
 from collections.abc import Mapping
 from pathlib import Path
-from typing import Annotated, Any, Literal, Union
+from typing import Annotated, Any, Literal, TypeVar, Union
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, TypeAdapter, ValidationError, field_validator, model_validator
+from pydantic import (
+    BaseModel,
+    BeforeValidator,
+    ConfigDict,
+    Field,
+    TypeAdapter,
+    ValidationError,
+    WrapSerializer,
+    field_validator,
+    model_validator,
+)
 
 from sensorsim.errors import InvalidInputError
 
@@ -51,6 +61,21 @@ class _Problem(ValueError):
 
 class _Model(BaseModel):
     model_config = ConfigDict(extra="forbid", strict=True, allow_inf_nan=False, frozen=True)
+
+
+def _as_tuple(value: Any) -> Any:
+    return tuple(value) if isinstance(value, list) else value
+
+
+T = TypeVar("T")
+#: A sequence field: YAML and JSON give lists, a config keeps a tuple, so that frozen is frozen all
+#: the way down (a preset is one object shared by every caller of the process, see load_sensor);
+#: ``model_dump`` gives a list again, as it was read.
+_Tuple = Annotated[
+    tuple[T, ...],
+    BeforeValidator(_as_tuple),
+    WrapSerializer(lambda value, serialize: list(serialize(value))),
+]
 
 
 def _check_ray_count(count: int, key: str, what: str) -> None:
@@ -102,7 +127,7 @@ class ChannelConfig(_Model):
 class SpinningLidarConfig(_RangeFields):
     """A multi-channel LiDAR spinning about the body +z axis (Velodyne, Ouster, Hesai).
 
-    ``channels`` is a list with one entry per channel, in the order the vendor numbers them (laser
+    ``channels`` lists one entry per channel (a tuple once loaded), in the order the vendor numbers them (laser
     id); ``ring`` numbers are assigned by elevation, 0 = lowest, whatever that order. One rotation
     is ``columns_per_rotation`` columns (or ``360 / azimuth_resolution_deg``, which must come out a
     whole number); column ``c`` starts at ``c / (columns_per_rotation * rotation_hz)`` seconds and
@@ -114,7 +139,7 @@ class SpinningLidarConfig(_RangeFields):
     type: Literal["spinning_lidar"]
     name: str = Field(default="custom", min_length=1)
     source: str | None = None
-    channels: list[ChannelConfig] = Field(min_length=1, max_length=MAX_RINGS)
+    channels: _Tuple[ChannelConfig] = Field(min_length=1, max_length=MAX_RINGS)
     columns_per_rotation: int | None = Field(default=None, ge=1)
     azimuth_resolution_deg: float | None = Field(default=None, gt=0.0, le=360.0)
     rotation_hz: float = Field(gt=0.0)
@@ -191,18 +216,18 @@ class RosettePattern(_Model):
     """
 
     kind: Literal["rosette"]
-    rotor_frequencies_hz: list[float] = Field(min_length=2, max_length=2)
-    rotor_phases_deg: list[float] = Field(default=[0.0, 0.0], min_length=2, max_length=2)
+    rotor_frequencies_hz: _Tuple[float] = Field(min_length=2, max_length=2)
+    rotor_phases_deg: _Tuple[float] = Field(default=(0.0, 0.0), min_length=2, max_length=2)
     points_per_second: float = Field(gt=0.0)
     fov_deg: float = Field(gt=0.0, lt=180.0, description="full angle of the circular field of view")
 
     @field_validator("rotor_frequencies_hz")
     @classmethod
-    def _frequencies(cls, value: list[float]) -> list[float]:
+    def _frequencies(cls, value: tuple[float, ...]) -> tuple[float, ...]:
         if any(f == 0.0 for f in value):
-            raise ValueError(f"both prisms must rotate (non-zero frequencies), got {value!r}")
+            raise ValueError(f"both prisms must rotate (non-zero frequencies), got {list(value)!r}")
         if value[0] == value[1]:
-            raise ValueError(f"prisms turning together at one rate trace a single point, got {value!r}")
+            raise ValueError(f"prisms turning together at one rate trace a single point, got {list(value)!r}")
         return value
 
 
