@@ -43,7 +43,10 @@ ray uses a fixed number of draws whether or not it hit (two uniforms for range n
 Gaussian by the Box-Muller transform; one for dropout), so the draws of ray ``index[k]`` depend
 only on the generator's state and ``k``: measuring a scan whole or in consecutive blocks with
 one generator gives the same numbers. A config with random effects and ``ideal=False`` needs a
-generator (``rng=None`` is an error, never a silent fallback).
+generator (``rng=None`` is an error, never a silent fallback). A seed gives the same scan every
+time on one machine; on a CPU with other SIMD extensions NumPy may pick other vectorised loops
+for ``log1p`` (here) and for the ``tan``/``arctan`` of depth-camera rays, whose results can
+differ in the last bit (a 1e-16 relative change, below any range resolution).
 
 Fields. Every cloud has x, y, z, intensity, ring, time; ``fields`` adds optional ones:
 ``range`` (reported, metres along the beam from the origin it fired from), ``primitive_id`` and
@@ -256,12 +259,13 @@ def _draws(config: Any, ideal: bool, rng: Any, count: int) -> tuple[np.ndarray |
     uniform = rng.random((count, columns))
     normal = None
     if noisy:
-        # Box-Muller: 1 - u lies in (0, 1], so the logarithm is finite. The cosine is taken in
-        # float32 (NumPy's is vectorised there, 10-20x faster than in float64): a relative error
-        # of about 1e-7 in the noise, nanometres for centimetre noise.
-        angle = np.multiply(uniform[:, 1], 2.0 * np.pi).astype(np.float32)
+        # Box-Muller: 1 - u lies in (0, 1], so the logarithm is finite. The cosine is float64 on
+        # a contiguous copy (twice as fast as on the strided column). float32's, 10x faster, is
+        # not used: NumPy's vectorised float32 cosine gives other last bits on other CPUs, where
+        # its float64 sine and cosine do not (see "Randomness" above for log1p).
+        angle = np.multiply(uniform[:, 1], 2.0 * np.pi)
         normal = np.sqrt(-2.0 * np.log1p(-uniform[:, 0]))
-        normal *= np.cos(angle)
+        normal *= np.cos(angle, out=angle)
     return normal, (uniform[:, -1] if dropout else None)
 
 
