@@ -363,3 +363,19 @@ def test_bench_scan_prints_its_stage_table(capsys, tmp_path):
     figures = json.loads(report.read_text())
     assert figures["beams"] == 128 * 2048 and figures["points"] > 0
     assert all(figures["seconds"][k] > 0 for k in ("rays", "cast", "measure", "write"))
+
+
+def test_job_errors_count_the_other_problems_but_not_the_other_members_of_a_union():
+    from sensorsim.jobs.model import load_job
+
+    base = {"scene": "builtin:street", "poses": [{"position": [0.0, 0.0, 0.0]}]}
+    # `sensor` is a preset name or a mapping: 5 fails as both, which is one problem
+    with pytest.raises(InvalidInputError) as one:
+        load_job({**base, "sensors": [{"sensor": 5}]})
+    assert one.value.field == "sensors[0].sensor" and "more problem" not in one.value.message
+    with pytest.raises(InvalidInputError) as two:
+        load_job({**base, "sensors": [{"sensor": 5}], "outptus": {}})
+    assert two.value.field == "sensors[0].sensor" and two.value.message.endswith("[and 1 more problem]")
+    with pytest.raises(InvalidInputError) as three:
+        load_job({**base, "sensors": [{"sensor": 5}, {"sensor": 6}], "outptus": {}})
+    assert three.value.message.endswith("[and 2 more problems]")

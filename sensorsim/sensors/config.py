@@ -517,13 +517,21 @@ def invalid_input(error: ValidationError, data: Any, origin: str | None = None, 
             message = f"{message}, got {value!r}"
     if origin:
         message = f"{message} ({origin})"
-    others = [
-        problem for problem in problems
-        if problem is not first and not any(isinstance(item, str) and _UNION_MEMBER.match(item) for item in problem["loc"])
-    ]
+    chosen = _union_site(first["loc"])
+    others = {_union_site(problem["loc"]) or (k,) for k, problem in enumerate(problems) if problem is not first}
+    others.discard(chosen)  # the other members of the union the chosen problem went through
     if others:
         message = f"{message} [and {len(others)} more problem{'s' if len(others) > 1 else ''}]"
     return InvalidInputError(key, message)
+
+
+def _union_site(loc: tuple) -> tuple | None:
+    """The location of the plain union ``loc`` goes through (its members' problems are all one
+    value tried as several types: one problem of what was written), or None."""
+    for depth, item in enumerate(loc):
+        if isinstance(item, str) and _UNION_MEMBER.match(item):
+            return ("union", *loc[:depth])
+    return None
 
 
 def _expected_tags(tag: str) -> str:
