@@ -12,8 +12,9 @@ The server and the ``scan``, ``run`` and ``demo`` commands call :func:`tune_allo
 start; importing sensorsim as a library changes nothing (a program that wants it calls it). The
 benchmarks against other engines do not: their resident-memory figures would count memory kept
 for reuse. A scene build still hands its scratch back (``malloc_trim`` after every build).
-Setting ``MALLOC_MMAP_THRESHOLD_`` or ``MALLOC_TRIM_THRESHOLD_`` yourself (glibc's own variables)
-leaves glibc's settings to you.
+Setting ``MALLOC_MMAP_THRESHOLD_`` or ``MALLOC_TRIM_THRESHOLD_``, or any ``glibc.malloc`` tunable
+in ``GLIBC_TUNABLES`` (glibc's own variables), leaves glibc's settings to you. The settings hold
+for the rest of the process: there is no undoing them.
 """
 
 from __future__ import annotations
@@ -32,10 +33,12 @@ _M_MMAP_THRESHOLD = -3
 
 
 def tune_allocator() -> bool:
-    """Apply the settings above; False (and nothing changed) off glibc, or when the user set glibc's variables."""
+    """Apply the settings above; False (and nothing changed) off glibc, or when the user set glibc's own."""
     if platform.libc_ver()[0] != "glibc":
         return False
     if any(name in os.environ for name in ("MALLOC_MMAP_THRESHOLD_", "MALLOC_TRIM_THRESHOLD_")):
+        return False
+    if "glibc.malloc." in os.environ.get("GLIBC_TUNABLES", ""):
         return False
     try:
         libc = ctypes.CDLL(ctypes.util.find_library("c") or "libc.so.6")

@@ -330,15 +330,27 @@ def test_a_preset_is_parsed_once_and_again_when_its_file_changes(tmp_path, monke
         load_sensor("mine")
 
 
-def test_tune_allocator_applies_on_glibc_and_leaves_glibc_variables_to_the_user(monkeypatch):
+def test_tune_allocator_applies_on_glibc_and_leaves_glibc_variables_to_the_user():
+    # in a child process: mallopt cannot be undone, and this one runs the other tests
+    import os
     import platform
+    import subprocess
+    import sys
 
-    from sensorsim.allocator import tune_allocator
+    root = Path(__file__).resolve().parents[1]
+    script = "from sensorsim.allocator import tune_allocator; print(tune_allocator())"
 
-    monkeypatch.setenv("MALLOC_TRIM_THRESHOLD_", "131072")
-    assert tune_allocator() is False
-    monkeypatch.delenv("MALLOC_TRIM_THRESHOLD_")
-    assert tune_allocator() is (platform.libc_ver()[0] == "glibc")
+    def tuned(**extra):
+        env = {k: v for k, v in os.environ.items() if k not in ("MALLOC_TRIM_THRESHOLD_", "MALLOC_MMAP_THRESHOLD_", "GLIBC_TUNABLES")}
+        env.update(PYTHONPATH=os.pathsep.join([str(root), os.environ.get("PYTHONPATH", "")]), **extra)
+        done = subprocess.run([sys.executable, "-c", script], env=env, capture_output=True, text=True, timeout=60)
+        assert done.returncode == 0, done.stderr[-2000:]
+        return done.stdout.strip()
+
+    assert tuned() == str(platform.libc_ver()[0] == "glibc")
+    assert tuned(MALLOC_TRIM_THRESHOLD_="131072") == "False"
+    assert tuned(GLIBC_TUNABLES="glibc.malloc.mmap_threshold=65536") == "False"
+
 
 
 def test_a_shared_preset_cannot_be_changed_in_place():
