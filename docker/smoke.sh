@@ -165,14 +165,15 @@ PY
 compose() { SENSORSIM_API_KEY="$KEY" "$W/compose-venv/bin/podman-compose" -p "$PROJECT" -f "$W/compose.yaml" "$@" >>"$W/compose.log" 2>&1; }
 CURL="http://127.0.0.1:$CPORT"
 wait_up() {
-  for _ in $(seq 1 120); do c -o /dev/null "$CURL/healthz" 2>/dev/null && return 0; sleep 0.5; done
+  for _ in $(seq 1 120); do c -f -o /dev/null "$CURL/healthz" 2>/dev/null && return 0; sleep 0.5; done
   echo "smoke: the compose service did not answer /healthz"; tail -20 "$W/compose.log"; return 1
 }
 compose up -d || { tail -20 "$W/compose.log"; exit 1; }
 wait_up
 status=$(c -o /dev/null -w '%{http_code}' "$CURL/v1/scenes")
 [ "$status" = 401 ] || { echo "smoke: compose /v1 without the key answered $status, not 401"; exit 1; }
-c -H "X-API-Key: $KEY" -F "file=@$W/room.obj" "$CURL/v1/scenes" > "$W/compose-scene.json"
+status=$(c -H "X-API-Key: $KEY" -F "file=@$W/room.obj" -o "$W/compose-scene.json" -w '%{http_code}' "$CURL/v1/scenes")
+[ "$status" = 201 ] || { echo "smoke: compose upload answered $status: $(head -c 300 "$W/compose-scene.json")"; exit 1; }
 KEPT=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["id"])' "$W/compose-scene.json")
 compose down
 compose up -d || { tail -20 "$W/compose.log"; exit 1; }
