@@ -67,12 +67,12 @@ def _as_tuple(value: Any) -> Any:
     return tuple(value) if isinstance(value, list) else value
 
 
-T = TypeVar("T")
+_T = TypeVar("_T")
 #: A sequence field: YAML and JSON give lists, a config keeps a tuple, so that frozen is frozen all
 #: the way down (a preset is one object shared by every caller of the process, see load_sensor);
 #: ``model_dump`` gives a list again, as it was read.
 _Tuple = Annotated[
-    tuple[T, ...],
+    tuple[_T, ...],
     BeforeValidator(_as_tuple),
     WrapSerializer(lambda value, serialize: list(serialize(value))),
 ]

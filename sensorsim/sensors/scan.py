@@ -153,6 +153,13 @@ class FiringBlock:
     run: int
 
 
+def firing_run(beams: BeamSet) -> int:
+    """How many neighbours come together in the firing order: a spinning head's column (its
+    rows), else a row of the pattern or image. Blocks of whole runs trace fastest."""
+    rows, columns = beams.shape
+    return rows if isinstance(beams.config, SpinningLidarConfig) and rows > 1 else columns
+
+
 def firing_blocks(beams: BeamSet, rays_per_block: int) -> Iterator[FiringBlock]:
     """The firing order in consecutive blocks of ``rays_per_block`` rays (the last may be shorter),
     each with its rays copied out in that order.
@@ -163,7 +170,8 @@ def firing_blocks(beams: BeamSet, rays_per_block: int) -> Iterator[FiringBlock]:
     BeamSet order, and its blocks are slices."""
     rows, columns = beams.shape
     order = firing_order(beams)
-    if isinstance(beams.config, SpinningLidarConfig) and rows > 1:
+    run = firing_run(beams)
+    if isinstance(beams.config, SpinningLidarConfig) and rows > 1:  # run == rows
         if rays_per_block % rows:
             raise ValueError(f"a block of a spinning head is whole columns: {rays_per_block} rays is not a multiple of {rows}")
         # Row r of the firing order's column is BeamSet row rows - 1 - r (ring 0 first).
@@ -178,13 +186,13 @@ def firing_blocks(beams: BeamSet, rays_per_block: int) -> Iterator[FiringBlock]:
             else:
                 origins = _transposed(grid_origins, c0, c1)
             yield FiringBlock(
-                c0 * rows, c1 * rows, order[c0 * rows : c1 * rows], origins, _transposed(grid_directions, c0, c1), rows
+                c0 * rows, c1 * rows, order[c0 * rows : c1 * rows], origins, _transposed(grid_directions, c0, c1), run
             )
         return
     for start in range(0, beams.ray_count, rays_per_block):
         stop = min(beams.ray_count, start + rays_per_block)
         origins = np.ascontiguousarray(beams.origins[start:stop])  # a still sensor's are one origin, repeated
-        yield FiringBlock(start, stop, order[start:stop], origins, beams.directions[start:stop], columns)
+        yield FiringBlock(start, stop, order[start:stop], origins, beams.directions[start:stop], run)
 
 
 #: columns copied at a time by _transposed: their rows' pages stay in the TLB (4x faster than one copy)

@@ -244,13 +244,10 @@ class _Clock:
 def _block_rays(beams: Any) -> int:
     """About ``BLOCK_RAYS``, in whole runs: columns of a spinning head, rows of pixels or of a
     pattern otherwise; a row longer than that (a rosette's one row) is cut into ``BLOCK_RAYS``."""
-    from sensorsim.sensors import SpinningLidarConfig
+    from sensorsim.sensors.scan import firing_run
 
-    rows, columns = beams.shape
-    run = rows if isinstance(beams.config, SpinningLidarConfig) and rows > 1 else columns
-    if run > BLOCK_RAYS:
-        return BLOCK_RAYS
-    return max(1, BLOCK_RAYS // run) * run
+    run = firing_run(beams)
+    return BLOCK_RAYS if run > BLOCK_RAYS else max(1, BLOCK_RAYS // run) * run
 
 
 def _generator(ideal: bool, seed: int | None, sweep: int) -> np.random.Generator | None:
