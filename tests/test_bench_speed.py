@@ -37,7 +37,8 @@ def test_quick_run_prints_both_tables_and_writes_json(quick_run, capsys):
     code = main(arguments)
     printed = capsys.readouterr().out
     assert code == 0
-    assert "Build time and memory" in printed and "End-to-end throughput" in printed
+    assert "Build time (median) and memory" in printed and "End-to-end throughput" in printed
+    assert "Every order of the sweep and the frame" in printed
     for scene in ("street", "terrain"):
         assert scene in printed
     for workload in ("lidar", "camera", "random"):
@@ -45,10 +46,20 @@ def test_quick_run_prints_both_tables_and_writes_json(quick_run, capsys):
     document = json.loads(quick_run.read_text())
     assert document["quick"] is True and document["threads"] == 2
     assert len(document["cast"]) == 6
+    assert document["engine_descriptions"]["sensorsim"]["outputs"] == ["t_hit", "primitive_ids"]
     for row in document["cast"]:
         for name, entry in row["engines"].items():
             assert "error" not in entry, (name, entry)
             assert entry["mrays_s"] > 0
+            # Every engine gets the coherent rays in both orders (sensorsim its grid too), and its
+            # figure is the median of its best order.
+            expected = {"lidar": {"row-major", "tiles"}, "camera": {"row-major", "tiles"}, "random": {"as drawn"}}
+            orders = set(entry["orders"])
+            assert orders == expected[row["workload"]] | ({"grid"} if name == "sensorsim" and row["workload"] != "random" else set())
+            assert entry["mrays_s"] == max(o["mrays_s"] for o in entry["orders"].values())
+            assert all(len(o["times_s"]) == 1 for o in entry["orders"].values())
+            if name == "sensorsim":
+                assert entry["orders_identical"] is True  # the same bits in every order
             if "hit_agreement" in entry:
                 # Same scene, same rays: engines must nearly always agree on hit or miss.
                 assert entry["hit_agreement"] > 0.99, (row["scene"], row["workload"], name)
@@ -57,15 +68,17 @@ def test_quick_run_prints_both_tables_and_writes_json(quick_run, capsys):
         assert row["build_s"] > 0
 
 
-def test_a_missing_anchor_is_reported_not_raised(monkeypatch, capsys):
+def test_a_missing_anchor_is_reported_not_raised(monkeypatch, tmp_path, capsys):
     if not _core_built() and "open3d" not in FOUND_ANCHORS:
         pytest.skip("needs one engine besides the one pretended missing")
-
-    class Missing:
-        def __init__(self):
-            raise ModuleNotFoundError("No module named 'embreex'", name="embreex")
-
-    monkeypatch.setitem(engines.ENGINE_CLASSES, "embreex", Missing)
+    # Each engine loads in a worker process, which gets this process's sys.path: a stand-in
+    # package first on it makes the worker's import of embreex fail as a missing one does.
+    fake = tmp_path / "embreex"
+    fake.mkdir()
+    (fake / "__init__.py").write_text(
+        "raise ModuleNotFoundError(\"No module named 'embreex'\", name='embreex')\n"
+    )
+    monkeypatch.syspath_prepend(str(tmp_path))
     code = main(
         ["bench", "speed", "--quick", "--repeat", "1", "--no-rss", "--scenes", "street",
          "--workloads", "random", "--anchors", "open3d,embreex"]

@@ -7,14 +7,19 @@ conversions, tensor wrapping, splitting over threads, mapping the miss values to
 - ``build(vertices (N,3) float64, faces (M,3) int32, threads)`` -> a scene ready to cast (a lazy
   build is forced by casting one ray);
 - ``cast(scene, origins (R,3) float32, directions (R,3) float32, threads)`` ->
-  ``(t_hit (R,) float32, inf on a miss; primitive_ids (R,) int32, -1 on a miss)``.
+  ``(t_hit (R,) float32, inf on a miss; primitive_ids (R,) int32, -1 on a miss)``;
+- ``describe()`` -> the package versions, the settings used and the outputs the engine computes
+  per ray (some compute more than the two returned: that work is part of their figure).
 
-Engines that cannot be imported are reported with a reason instead of raising.
+Each adapter uses its engine as that engine's own documentation and examples do for speed; the
+rays come in whatever order the caller chose (``sensorsim.bench.rays.ORDERS``). Engines that
+cannot be imported are reported with a reason instead of raising.
 """
 
 from __future__ import annotations
 
 import gc
+import importlib.metadata
 import json
 import os
 import subprocess
@@ -51,6 +56,10 @@ class Engine:
         """The engine's own count of its memory per triangle, if it keeps one."""
         return None
 
+    def describe(self) -> dict:
+        """``{"versions": {package: version}, "settings": str, "outputs": [names computed per ray]}``."""
+        return {"versions": {}, "settings": "", "outputs": []}
+
     def close(self) -> None:
         """Release worker threads and the like."""
 
@@ -81,6 +90,14 @@ class SensorsimEngine(Engine):
     def reported_bytes_per_triangle(self, scene):
         return float(scene.stats["bytes_per_triangle"])
 
+    def describe(self):
+        return {
+            "versions": _versions("sensorsim", "numpy"),
+            "settings": "Scene(v, f, threads=N); cast_rays(..., outputs=('primitive_ids',), threads=N): "
+            "flat (R, 3) rays, or a sweep / frame as its (rows, columns, 3) grid",
+            "outputs": ["t_hit", "primitive_ids"],
+        }
+
 
 class Open3DEngine(Engine):
     name = "open3d"
@@ -110,6 +127,14 @@ class Open3DEngine(Engine):
         # INVALID_ID is 2**32 - 1: as int32 that is exactly the -1 the others use.
         primitive_ids = result["primitive_ids"].numpy().view(np.int32)
         return t_hit, primitive_ids
+
+    def describe(self):
+        return {
+            "versions": _versions("open3d-cpu", "open3d"),
+            "settings": "t.geometry.RaycastingScene(nthreads=N).cast_rays(one (R, 6) float32 tensor, nthreads=N)",
+            # cast_rays has no way to ask for fewer: it always fills all five.
+            "outputs": ["t_hit", "geometry_ids", "primitive_ids", "primitive_uvs", "primitive_normals"],
+        }
 
 
 class EmbreexEngine(Engine):
@@ -164,6 +189,14 @@ class EmbreexEngine(Engine):
         t_hit[primitive_ids < 0] = np.inf  # embreex leaves tfar at its 1e37 start value on a miss
         return t_hit, np.asarray(primitive_ids, dtype=np.int32)
 
+    def describe(self):
+        return {
+            "versions": _versions("embreex"),
+            "settings": f"EmbreeScene + TriangleMesh; run(O, D, output=1) (rtcIntersect1 per ray) on N Python "
+            f"threads pulling chunks of {EMBREEX_CHUNK:,} rays (run releases the GIL)",
+            "outputs": ["tfar", "primID", "geomID", "u", "v", "Ng"],
+        }
+
     def close(self) -> None:
         if self._pool is not None:
             self._pool.shutdown(wait=True)
@@ -209,18 +242,30 @@ class MitsubaEngine(Engine):
         return scene
 
     def cast(self, scene, origins, directions, threads, grid=None):
-        mi = self._mi
+        mi, dr = self._mi, self._dr
         self._threads(threads)
-        o = np.ascontiguousarray(origins, dtype=np.float32)
-        d = np.ascontiguousarray(directions, dtype=np.float32)
-        ray = mi.Ray3f(mi.Point3f(o[:, 0], o[:, 1], o[:, 2]), mi.Vector3f(d[:, 0], d[:, 1], d[:, 2]))
+        # One contiguous transfer per array; unravel's gather fuses into the trace kernel.
+        o = mi.Float(np.ascontiguousarray(origins, dtype=np.float32).reshape(-1))
+        d = mi.Float(np.ascontiguousarray(directions, dtype=np.float32).reshape(-1))
+        ray = mi.Ray3f(dr.unravel(mi.Point3f, o), dr.unravel(mi.Vector3f, d))
         hit = scene.ray_intersect_preliminary(ray, coherent=self.coherent)
-        t_hit = np.array(hit.t, dtype=np.float32)
-        primitive_ids = np.array(hit.prim_index).astype(np.int32)
+        # Both outputs in one kernel: converting hit.t and then hit.prim_index one after the other
+        # would make Dr.Jit evaluate each on its own, tracing every ray twice.
+        dr.eval(hit.t, hit.prim_index)
+        t_hit = np.array(hit.t.numpy(), dtype=np.float32)  # copies: Dr.Jit's buffers may be shared
+        primitive_ids = np.array(hit.prim_index.numpy()).view(np.int32)
         missed = ~np.isfinite(t_hit)
         t_hit[missed] = np.inf
         primitive_ids[missed] = -1
         return t_hit, primitive_ids
+
+    def describe(self):
+        return {
+            "versions": _versions("mitsuba", "drjit"),
+            "settings": f"variant llvm_ad_rgb, dr.set_thread_count(N); scene.ray_intersect_preliminary(ray, "
+            f"coherent={self.coherent}); dr.eval(t, prim_index) once, then .numpy()",
+            "outputs": ["t", "prim_index", "shape", "instance", "prim_uv"],
+        }
 
 
 class MitsubaCoherentEngine(MitsubaEngine):
@@ -257,6 +302,17 @@ def load_engine(name: str) -> tuple[Engine | None, str]:
     except Exception as error:  # e.g. Mitsuba without a usable LLVM backend
         first_line = str(error).splitlines()[0] if str(error) else type(error).__name__
         return None, f"not usable ({first_line})"
+
+
+def _versions(*packages: str) -> dict[str, str]:
+    """The installed version of each distribution that is installed."""
+    found = {}
+    for package in packages:
+        try:
+            found[package] = importlib.metadata.version(package)
+        except importlib.metadata.PackageNotFoundError:
+            continue
+    return found
 
 
 # --- memory: RSS growth around one build, measured in a fresh interpreter ------------------------

@@ -97,3 +97,28 @@ def random_rays(bounds, n: int = 1_000_000, seed: int = 0) -> tuple[np.ndarray, 
         directions[degenerate] = rng.standard_normal(size=(int(degenerate.sum()), 3))
     directions /= np.linalg.norm(directions, axis=1, keepdims=True)
     return np.ascontiguousarray(origins, dtype=np.float32), np.ascontiguousarray(directions, dtype=np.float32)
+
+
+#: The orders a sweep or a frame can be handed to an engine in, all as flat (R, 3) arrays:
+#: "row-major" as the grid is laid out, "tiles" in 4 x 4 tiles of neighbours, tile after tile
+#: (each tile row-major), the order packet tracers want (an Embree packet of 16, or of 8 as
+#: two 4 x 2 halves). sensorsim also takes the grid itself ("grid": its (rows, columns, 3) view).
+ORDERS = ("row-major", "tiles")
+TILE = 4
+
+
+def tile_order(rows: int, columns: int, tile: int = TILE) -> np.ndarray:
+    """(rows * columns,) intp: the row-major indices of a grid taken tile by tile.
+
+    Tiles of ``tile x tile`` cells cover the grid left to right, then top to bottom; a cell's
+    index within its tile is row-major. Tiles on the last rows or columns are cut to fit, so
+    every cell appears exactly once (the result is a permutation of ``arange(rows * columns)``).
+    """
+    if rows < 1 or columns < 1 or tile < 1:
+        raise ValueError(f"rows, columns and tile must be positive, got {rows}, {columns}, {tile}")
+    row = np.arange(rows)[:, None]
+    column = np.arange(columns)[None, :]
+    tile_row, tile_column = row // tile, column // tile
+    # Sort key: tile row, then tile column, then the cell's row, then its column.
+    key = ((tile_row * ((columns + tile - 1) // tile) + tile_column) * tile + row % tile) * columns + column
+    return np.argsort(key.reshape(-1), kind="stable").astype(np.intp)
