@@ -57,6 +57,7 @@ def test_quick_run_prints_both_tables_and_writes_json(quick_run, capsys):
             orders = set(entry["orders"])
             assert orders == expected[row["workload"]] | ({"grid"} if name == "sensorsim" and row["workload"] != "random" else set())
             assert entry["mrays_s"] == max(o["mrays_s"] for o in entry["orders"].values())
+            assert entry["orders"][entry["order"]]["mrays_s"] == entry["mrays_s"]  # the order named is the best
             assert all(len(o["times_s"]) == 1 for o in entry["orders"].values())
             if name == "sensorsim":
                 assert entry["orders_identical"] is True  # the same bits in every order

@@ -22,9 +22,11 @@ from __future__ import annotations
 import argparse
 import json
 import multiprocessing
+import os
 import sys
 import tempfile
 import textwrap
+import time
 from pathlib import Path
 from typing import Any
 
@@ -181,6 +183,10 @@ class EngineProcess:
 class EngineError(RuntimeError):
     """An engine's call failed (the message says how); the other engines go on."""
 
+
+#: Pause before each timed cast: long enough for the thread pools of the engine timed before
+#: (in their own processes) to stop spinning and sleep, so that they take no core from this one.
+SETTLE_S = float(os.environ.get("SENSORSIM_BENCH_SETTLE_S", "0.05"))
 
 #: How long a worker may take over one command (a build of the 2M terrain takes seconds).
 WORKER_TIMEOUT_S = 900
@@ -372,6 +378,10 @@ def _measure_workload(scene_name, triangles, workload, label, origins, direction
                 if name in errors:
                     continue
                 try:
+                    time.sleep(SETTLE_S)
+                    # An untimed cast first puts this engine's scene and rays back in the caches
+                    # that the engine before it used: each is timed warm, as a loop of scans runs.
+                    workers[name].call("cast", threads, run_grid, False)
                     samples[(name, run_order)].append(workers[name].call("cast", threads, run_grid, False)["seconds"])
                 except EngineError as error:
                     errors[name] = str(error)
@@ -399,7 +409,7 @@ def _measure_workload(scene_name, triangles, workload, label, origins, direction
                     if engine == name:
                         agreement = _agreement(results[reference_key], answer)
                         if worst is None or agreement["hit_agreement"] < worst["hit_agreement"]:
-                            worst = {**agreement, "order": order}
+                            worst = {**agreement, "agreement_order": order}
                 entry.update(worst or {})
             else:  # the same engine in another order must give the very same answers
                 entry["orders_identical"] = all(
