@@ -61,6 +61,11 @@ def test_quick_run_prints_both_tables_and_writes_json(quick_run, capsys):
             assert all(len(o["times_s"]) == 1 for o in entry["orders"].values())
             if name == "sensorsim":
                 assert entry["orders_identical"] is True  # the same bits in every order
+            else:  # one ratio per round, of the two engines' times in that round
+                assert len(entry["ratio_rounds"]) == 1
+                mine = row["engines"]["sensorsim"]
+                ratio = entry["orders"][entry["order"]]["times_s"][0] / mine["orders"][mine["order"]]["times_s"][0]
+                assert entry["ratio_sensorsim_over_this"] == pytest.approx(ratio, rel=1e-12)
             if "hit_agreement" in entry:
                 # Same scene, same rays: engines must nearly always agree on hit or miss.
                 assert entry["hit_agreement"] > 0.99, (row["scene"], row["workload"], name)

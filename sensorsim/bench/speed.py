@@ -186,7 +186,7 @@ class EngineError(RuntimeError):
 
 #: Pause before each timed cast: long enough for the thread pools of the engine timed before
 #: (in their own processes) to stop spinning and sleep, so that they take no core from this one.
-SETTLE_S = float(os.environ.get("SENSORSIM_BENCH_SETTLE_S", "0.05"))
+SETTLE_S = float(os.environ.get("SENSORSIM_BENCH_SETTLE_S", "0.1"))
 
 #: How long a worker may take over one command (a build of the 2M terrain takes seconds).
 WORKER_TIMEOUT_S = 900
@@ -423,16 +423,26 @@ def _measure_workload(scene_name, triangles, workload, label, origins, direction
         row["engines"][name] = entry
     speeds = {name: e["mrays_s"] for name, e in row["engines"].items() if "mrays_s" in e}
     if "sensorsim" in speeds:
-        for name, speed in speeds.items():
+        mine = samples[("sensorsim", row["engines"]["sensorsim"]["order"])]
+        for name in speeds:
             if name != "sensorsim":
-                row["engines"][name]["ratio_sensorsim_over_this"] = speeds["sensorsim"] / speed
+                theirs = samples[(name, row["engines"][name]["order"])]
+                # Each round's ratio of the two engines' times, cast moments apart: the machine's
+                # slow drifts cancel in it, which they do not in a ratio of two medians.
+                ratios = [other / own for own, other in zip(mine, theirs)]
+                row["engines"][name]["ratio_sensorsim_over_this"] = float(np.median(ratios))
+                row["engines"][name]["ratio_rounds"] = ratios
         anchors = {name: speed for name, speed in speeds.items() if name != "sensorsim"}
         if anchors:
             best_anchor = max(anchors, key=anchors.get)
             row["best_anchor"] = best_anchor
-            row["ratio_sensorsim_over_best_anchor"] = speeds["sensorsim"] / anchors[best_anchor]
+            row["ratio_sensorsim_over_best_anchor"] = row["engines"][best_anchor]["ratio_sensorsim_over_this"]
+            ratios = row["engines"][best_anchor]["ratio_rounds"]
+            row["ratio_best_anchor_range"] = [float(min(ratios)), float(max(ratios))]
             if "flat_mrays_s" in row["engines"]["sensorsim"]:
-                row["ratio_sensorsim_flat_over_best_anchor"] = row["engines"]["sensorsim"]["flat_mrays_s"] / anchors[best_anchor]
+                flat = samples[("sensorsim", row["engines"]["sensorsim"]["flat_order"])]
+                theirs = samples[(best_anchor, row["engines"][best_anchor]["order"])]
+                row["ratio_sensorsim_flat_over_best_anchor"] = float(np.median([b / a for a, b in zip(flat, theirs)]))
     return row
 
 
@@ -535,7 +545,8 @@ def _report(args, status, descriptions, reference, build_rows, cast_rows, target
         if name != "sensorsim" and "sensorsim" in present:
             columns.append((name, "ratio"))
     if "sensorsim" in present and anchors:
-        columns += [("vs best anchor", "anchor"), ("vs best anchor", "ratio"), ("vs best anchor", "flat ratio")]
+        columns += [("vs best anchor", "anchor"), ("vs best anchor", "ratio"), ("vs best anchor", "rounds"),
+                    ("vs best anchor", "flat ratio")]
     rows = []
     for r in cast_rows:
         entries = r["engines"]
@@ -550,7 +561,9 @@ def _report(args, status, descriptions, reference, build_rows, cast_rows, target
             if name != "sensorsim" and "sensorsim" in present:
                 row.append(_f(e.get("ratio_sensorsim_over_this"), 2, "x"))
         if "sensorsim" in present and anchors:
+            spread = r.get("ratio_best_anchor_range")
             row += [r.get("best_anchor", "-"), _f(r.get("ratio_sensorsim_over_best_anchor"), 2, "x"),
+                    "-" if spread is None else f"{spread[0]:.2f}-{spread[1]:.2f}",
                     _f(r.get("ratio_sensorsim_flat_over_best_anchor"), 2, "x")]
         rows.append(row)
     lines.append("End-to-end throughput, each engine in its best order (median Mrays/s)")
@@ -639,8 +652,9 @@ def _report(args, status, descriptions, reference, build_rows, cast_rows, target
             "trim, which also counts build scratch the allocator kept, is in --json as rss_bytes_untrimmed)."
         )
     if "sensorsim" in present and anchors:
-        notes.append("  ratio = sensorsim Mrays/s / that engine's (above 1: sensorsim is faster); "
-                     "spread = (max - min) / median of the rounds.")
+        notes.append("  ratio = the median over the rounds of that engine's time / sensorsim's in the same round, "
+                     "each in its best order (above 1: sensorsim is faster); rounds = the lowest and highest "
+                     "of those ratios; spread = (max - min) / median of an engine's times.")
     if len(present) > 1:
         notes.append(
             f"  hits = share of rays that hit ({reference}); hit/miss = share of rays on which {reference} "
