@@ -22,7 +22,6 @@ from __future__ import annotations
 import argparse
 import json
 import multiprocessing
-import os
 import sys
 import tempfile
 import textwrap
@@ -186,7 +185,7 @@ class EngineError(RuntimeError):
 
 #: Pause before each timed cast: long enough for the thread pools of the engine timed before
 #: (in their own processes) to stop spinning and sleep, so that they take no core from this one.
-SETTLE_S = float(os.environ.get("SENSORSIM_BENCH_SETTLE_S", "0.1"))
+SETTLE_S = 0.1
 
 #: How long a worker may take over one command (a build of the 2M terrain takes seconds).
 WORKER_TIMEOUT_S = 900
@@ -297,7 +296,7 @@ def _run_once(args: argparse.Namespace) -> tuple[int, dict]:
 def _build_row(worker, engine_module, scene_name, triangles, vertices_path, faces_path, threads, repeat,
                rss, targets) -> dict:
     row: dict[str, Any] = {"scene": scene_name, "triangles": triangles, "engine": worker.name,
-                           "build_note": worker_build_note(worker.name)}
+                           "build_note": _build_note(worker.name)}
     try:
         built = worker.call("build", vertices_path, faces_path, threads, repeat)
         stats = _spread(built["times_s"])
@@ -324,7 +323,7 @@ def _build_row(worker, engine_module, scene_name, triangles, vertices_path, face
     return row
 
 
-def worker_build_note(name: str) -> str:
+def _build_note(name: str) -> str:
     from sensorsim.bench.engines import ENGINE_CLASSES
 
     return ENGINE_CLASSES[name].build_note
@@ -339,22 +338,19 @@ def _measure_workload(scene_name, triangles, workload, label, origins, direction
     n = int(origins.shape[0])
     row: dict[str, Any] = {"scene": scene_name, "triangles": triangles, "workload": workload,
                            "rays_label": label, "rays": n, "engines": {}}
-    runs: list[tuple[str, str, np.ndarray | None, tuple[int, int] | None]] = []  # engine, order, permutation, grid
-    for order in _orders(workload):
-        permutation = rays_module.tile_order(*grid) if order == "tiles" else None
-        runs += [(name, order, permutation, None) for name in workers]
-        if order == "row-major" and "sensorsim" in workers:
-            runs.append(("sensorsim", "grid", None, grid))
     results: dict[tuple[str, str], tuple[np.ndarray, np.ndarray]] = {}
     samples: dict[tuple[str, str], list[float]] = {}
     errors: dict[str, str] = {}
     for order in _orders(workload):
         permutation = rays_module.tile_order(*grid) if order == "tiles" else None
+        # (engine, order, permutation, grid) of each cast of this order; sensorsim's grid goes with row-major
+        these = [(name, order, permutation, None) for name in workers]
+        if order == "row-major" and "sensorsim" in workers:
+            these.append(("sensorsim", "grid", None, grid))
         o_path, d_path = folder / "origins.npy", folder / "directions.npy"
         np.save(o_path, origins if permutation is None else origins[permutation])
         np.save(d_path, directions if permutation is None else directions[permutation])
-        these = [run for run in runs if run[1] == order or (order == "row-major" and run[1] == "grid")]
-        for name in dict.fromkeys(run[0] for run in these):
+        for name in workers:
             if name in errors:
                 continue
             try:
@@ -370,7 +366,8 @@ def _measure_workload(scene_name, triangles, workload, label, origins, direction
                 continue
             t_hit, primitive_ids = cast["result"]
             if run_permutation is not None:  # back to the row-major order of the rays as made
-                t_hit, primitive_ids = t_hit[np.argsort(run_permutation)], primitive_ids[np.argsort(run_permutation)]
+                inverse = np.argsort(run_permutation)
+                t_hit, primitive_ids = t_hit[inverse], primitive_ids[inverse]
             results[(name, run_order)] = (t_hit, primitive_ids)
             samples[(name, run_order)] = []
         for _ in range(repeat):
