@@ -26,7 +26,9 @@ nanobind_add_module(_core NB_STATIC NOSTRIP ${_domain}
   src/core/trace_sse2.cpp
   src/core/trace_avx2.cpp
   src/core/trace_avx512.cpp
-  src/core/bvh_build.cpp)
+  src/core/bvh_build.cpp
+  src/core/measure.cpp
+  src/core/ray_rows.cpp)
 target_link_libraries(_core PRIVATE Threads::Threads)
 # Numerics are part of the contract: IEEE semantics (NaN, inf, signed zero) and no fused
 # multiply-add contraction, so that the watertight test's shared-edge values are bit-identical

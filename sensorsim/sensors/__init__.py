@@ -1,6 +1,8 @@
 """The sensor layer: configs and presets, poses and trajectories, and the rays of one scan.
 
-NumPy and pydantic only: it makes rays (:func:`make_beams` -> :class:`BeamSet`) and never casts them.
+NumPy and pydantic, plus the native row copies and measurement kernel that the geometry package
+offers (the only way it reaches the core): it makes rays (:func:`make_beams` -> :class:`BeamSet`) and
+turns hits into measurements, and never casts them.
 
     from sensorsim.sensors import load_sensor, make_beams, Pose
     beams = make_beams(load_sensor("velodyne_vlp16"), Pose([0, 0, 1.8]))

@@ -1,4 +1,4 @@
-"""Hits to measurements: what a sensor reports for the rays of a BeamSet (NumPy only).
+"""Hits to measurements: what a sensor reports for the rays of a BeamSet (the model and its NumPy reference).
 
 ``measure`` turns the hits of a BeamSet's rays into a point cloud (the structured array of
 :mod:`sensorsim.io.cloud`) with its :class:`~sensorsim.io.cloud.CloudMeta`; ``measure_image``
@@ -48,6 +48,15 @@ time on one machine; on a CPU with other SIMD extensions NumPy may pick other ve
 for ``log1p`` (here) and for the ``tan``/``arctan`` of depth-camera rays, whose results can
 differ in the last bit (a 1e-16 relative change, below any range resolution).
 
+Engines. The model runs on the native kernel (``engine="native"``,
+:mod:`~sensorsim.sensors.measure_native`, on ``threads`` threads: no Python per point) or on the
+NumPy code of this module (``engine="numpy"``), which is its reference: the two give the same
+bits. ``"auto"`` (the default) takes the native kernel when the core is built and the hits are
+``Scene.cast_rays``'s float32 ones (the float64 ``ReferenceScene``'s go to NumPy). The native
+kernel draws a PCG64 generator's numbers itself (the same stream, then moves the generator on as
+``random`` would), and leaves to NumPy the two steps whose NumPy loops round unlike libm:
+``log1p`` above and the ``arctan2`` of the incidence angle.
+
 Fields. Every cloud has x, y, z, intensity, ring, time; ``fields`` adds optional ones:
 ``range`` (reported, metres along the beam from the origin it fired from), ``primitive_id`` and
 ``geometry_id`` (-1 for none), ``return_number`` and ``number_of_returns`` (single return: 1, 1),
@@ -72,6 +81,7 @@ import numpy as np
 from sensorsim.errors import InvalidInputError
 from sensorsim.io.cloud import FRAMES, OPTIONAL_FIELDS, REQUIRED_FIELDS, CloudMeta, cloud_dtype
 from sensorsim.io.image import DepthImage, ImageMeta, Intrinsics, RangeImage
+from sensorsim.sensors import measure_native
 from sensorsim.sensors.beams import BeamSet
 from sensorsim.sensors.config import DepthCameraConfig, PatternLidarConfig, SpinningLidarConfig
 from sensorsim.sensors.pose import rotate_rows
@@ -90,6 +100,9 @@ IMAGE_CHANNELS = ("intensity", "range", "primitive_id", "geometry_id", "normal_x
 
 _NORMAL_FIELDS = ("normal_x", "normal_y", "normal_z")
 _LIDARS = (SpinningLidarConfig, PatternLidarConfig)
+
+#: The implementations of the model a caller may choose (see "Engines" above).
+ENGINES = ("auto", "native", "numpy")
 
 
 # ---------------------------------------------------------------- what to ask for
@@ -244,19 +257,46 @@ def _noise_sigma(config: Any) -> bool:
     return config.range_noise_sigma_m > 0.0
 
 
-def _draws(config: Any, ideal: bool, rng: Any, count: int) -> tuple[np.ndarray | None, np.ndarray | None]:
-    """(standard normals or None, dropout uniforms or None) for ``count`` rays: a fixed number per ray."""
-    noisy = not ideal and _noise_sigma(config)
-    dropout = not ideal and config.dropout_probability > 0.0
-    columns = 2 * noisy + dropout
-    if columns == 0:
-        return None, None
-    if not isinstance(rng, np.random.Generator):
+def _engine(engine: Any, hits: Any) -> str:
+    """"native" or "numpy": the implementation that measures these hits (see "Engines" above)."""
+    if not isinstance(engine, str) or engine not in ENGINES:
+        raise InvalidInputError("engine", f"must be one of {', '.join(ENGINES)}, got {engine!r}")
+    if engine == "numpy":
+        return engine
+    fits = measure_native.available() and measure_native.fits(hits)
+    if engine == "native" and not fits:
+        raise InvalidInputError(
+            "engine", "the native kernel needs the built core and float32 hits as Scene.cast_rays gives them"
+        )
+    return "native" if fits else "numpy"
+
+
+def _random_effects(config: Any, ideal: bool, rng: Any) -> tuple[bool, bool]:
+    """(noisy, dropout): the random effects that apply; ``rng`` must be a Generator if any does."""
+    noisy = bool(not ideal and _noise_sigma(config))
+    dropout = bool(not ideal and config.dropout_probability > 0.0)
+    if (noisy or dropout) and not isinstance(rng, np.random.Generator):
         effects = " and ".join(n for n, on in (("noise", noisy), ("dropout", dropout)) if on)
         raise InvalidInputError(
             "rng", f"the sensor config has {effects}: pass a numpy.random.Generator (seeded) or ideal=True"
         )
-    uniform = rng.random((count, columns))
+    return noisy, dropout
+
+
+def _uniforms(config: Any, ideal: bool, rng: Any, count: int) -> tuple[np.ndarray | None, bool, bool]:
+    """(uniform draws (count, columns) or None, noisy, dropout): ``2 * noisy + dropout`` draws per ray."""
+    noisy, dropout = _random_effects(config, ideal, rng)
+    columns = 2 * noisy + dropout
+    if columns == 0:
+        return None, False, False
+    return rng.random((count, columns)), noisy, dropout
+
+
+def _draws(config: Any, ideal: bool, rng: Any, count: int) -> tuple[np.ndarray | None, np.ndarray | None]:
+    """(standard normals or None, dropout uniforms or None) for ``count`` rays: a fixed number per ray."""
+    uniform, noisy, dropout = _uniforms(config, ideal, rng, count)
+    if uniform is None:
+        return None, None
     normal = None
     if noisy:
         # Box-Muller: 1 - u lies in (0, 1], so the logarithm is finite. The cosine is float64 on
@@ -277,6 +317,8 @@ def measure_returns(
     ideal: bool = False,
     rng: np.random.Generator | None = None,
     index: Any = None,
+    threads: int | None = None,
+    engine: str = "auto",
 ) -> Returns:
     """Which rays ``beams[index]`` give a return, and their reported range: the part of
     :func:`measure` that decides how many points there are (and draws every random number).
@@ -285,11 +327,20 @@ def measure_returns(
     can learn a cloud's point count before any record is made (a PCD header declares it).
     Arguments as :func:`measure`."""
     config = _config_of(beams, config)
-    return _returns(beams, hits, config, _ray_index(beams, index), bool(ideal), rng)
+    index = _ray_index(beams, index)
+    engine = _engine(engine, hits)
+    return _returns(beams, hits, config, index, bool(ideal), rng, engine, measure_native.thread_count(threads))
 
 
-def _returns(beams: BeamSet, hits: Any, config: Any, index: np.ndarray, ideal: bool, rng: Any) -> Returns:
+def _returns(beams: BeamSet, hits: Any, config: Any, index: np.ndarray, ideal: bool, rng: Any, engine: str = "numpy",
+             threads: int = 1) -> Returns:
     count = index.shape[0]
+    if engine == "native":
+        t = _hit_array(hits, "t_hit", count)
+        noisy, dropout = _random_effects(config, ideal, rng)
+        valid, range_m, depth = measure_native.returns(
+            config, ideal, t, index, beams.axial_factor, rng, noisy, dropout, threads)
+        return Returns(index=index, valid=valid, range_m=range_m, depth_m=depth)
     t = _hit_array(hits, "t_hit", count).astype(np.float64)  # a copy; inf on a miss
     normal, dropout_u = _draws(config, ideal, rng, count)
     depth = None
@@ -397,6 +448,8 @@ def measure(
     scan_start_s: float = 0.0,
     returns: Returns | None = None,
     rays: tuple[np.ndarray, np.ndarray] | None = None,
+    threads: int | None = None,
+    engine: str = "auto",
 ) -> tuple[np.ndarray, CloudMeta]:
     """The point cloud that the rays ``beams[index]`` measure, given their ``hits``.
 
@@ -414,6 +467,8 @@ def measure(
         and ``ideal`` (then ``rng`` is not drawn from again); default: made here.
     rays : ``(origins, directions)``, the (n, 3) rays of ``index`` in its order, as they were cast
         (a caller that copied them out for the cast saves gathering them again); default: from ``beams``.
+    threads : the native kernel's threads (default: every core, as ``Scene.cast_rays``).
+    engine : "auto", "native" or "numpy" (see "Engines" in the module docstring).
     Returns ``(cloud, meta)``: a structured array in the layout of ``sensorsim.io.cloud``.
     """
     config = _config_of(beams, config)
@@ -421,13 +476,67 @@ def measure(
         raise InvalidInputError("frame", f"must be one of {', '.join(FRAMES)}, got {frame!r}")
     optional = optional_fields(fields)
     index = _ray_index(beams, index)
+    engine = _engine(engine, hits)
+    threads = measure_native.thread_count(threads)
     if returns is None:
-        returns = _returns(beams, hits, config, index, bool(ideal), rng)
+        returns = _returns(beams, hits, config, index, bool(ideal), rng, engine, threads)
     elif returns.index is not index and not np.array_equal(returns.index, index):
         raise InvalidInputError("returns", "were made for other rays than index")
     count = index.shape[0]
     if rays is not None and any(np.shape(a) != (count, 3) for a in rays):
         raise InvalidInputError("rays", f"must be (origins, directions) of shape ({count}, 3), one ray per entry of index")
+    if engine == "native":
+        cloud = _native_cloud(beams, hits, returns, optional, frame, organized, reflectivity, rays, threads)
+    else:
+        cloud = _numpy_cloud(beams, hits, returns, optional, frame, organized, reflectivity, rays)
+    pose = beams.pose
+    meta = CloudMeta(
+        frame=frame,
+        sensor=str(getattr(config, "name", "")),
+        scan_start_s=scan_start_s,
+        position=tuple(float(v) for v in pose.position),
+        orientation=tuple(float(v) for v in pose.orientation),
+    )
+    return cloud, meta
+
+
+def _flat_hits(hits: Any, names: Sequence[str], count: int) -> dict[str, np.ndarray]:
+    """The named cast outputs, checked (``_hit_array``) in the order given, flat and C-contiguous."""
+    arrays: dict[str, np.ndarray] = {}
+    for name in names:
+        tail = (3,) if name == "primitive_normals" else ()
+        arrays[name] = np.ascontiguousarray(_hit_array(hits, name, count, tail))
+    return arrays
+
+
+def _native_cloud(beams, hits, returns, optional, frame, organized, reflectivity, rays, threads) -> np.ndarray:
+    """The cloud of :func:`measure` from the native kernel (the cast outputs checked in the order
+    the NumPy path reads them, so a missing one is reported alike)."""
+    count = returns.index.shape[0]
+    names = ["primitive_normals"]  # the intensity's cosine
+    _, table = reflectivity_table(reflectivity)
+    if table is not None:
+        names.append("geometry_ids")
+    names += [output for field, output in (("primitive_id", "primitive_ids"), ("geometry_id", "geometry_ids"))
+              if field in optional]
+    arrays = _flat_hits(hits, dict.fromkeys(names), count)
+    dtype = cloud_dtype(optional, xyz=np.float64 if frame == "world" else np.float32)
+    cloud = np.empty(count if organized else returns.count, dtype=dtype)
+    measure_native.cloud_records(cloud, beams, returns, arrays, reflectivity_table(reflectivity), frame=frame,
+                                 organized=organized, rays=rays, threads=threads)
+    if "incidence_deg" in optional:
+        rows = np.arange(count) if organized else np.flatnonzero(returns.valid)
+        given = None if rays is None else np.take(rays[1], rows, axis=0)
+        surface = _Surface(beams, hits, returns.index[rows], rows, count, given)
+        incidence = surface.incidence_deg()
+        cloud["incidence_deg"] = np.where(returns.valid[rows], incidence, np.nan) if organized else incidence
+    return cloud
+
+
+def _numpy_cloud(beams, hits, returns, optional, frame, organized, reflectivity, rays) -> np.ndarray:
+    """The cloud of :func:`measure`, in NumPy: the reference implementation of the model."""
+    index = returns.index
+    count = index.shape[0]
     rows = np.arange(count) if organized else np.flatnonzero(returns.valid)
     kept = returns.valid[rows]
     chosen = index[rows]
@@ -458,14 +567,7 @@ def measure(
     cloud["ring"] = beams.ring[chosen]
     cloud["time"] = beams.time_s[chosen]
     _fill_optional(cloud, optional, kept, organized, distance, surface, hits, rows, count, rotation if frame == "sensor" else None)
-    meta = CloudMeta(
-        frame=frame,
-        sensor=str(getattr(config, "name", "")),
-        scan_start_s=scan_start_s,
-        position=tuple(float(v) for v in pose.position),
-        orientation=tuple(float(v) for v in pose.orientation),
-    )
-    return cloud, meta
+    return cloud
 
 
 def _fill_optional(out, names, kept, organized, distance, surface, hits, rows, count, rotation) -> None:
@@ -507,6 +609,8 @@ def measure_image(
     reflectivity: Any = None,
     index: Any = None,
     scan_start_s: float = 0.0,
+    threads: int | None = None,
+    engine: str = "auto",
 ) -> RangeImage | DepthImage:
     """The image the rays measure: a DepthImage (z-depth) for a depth camera, a RangeImage for a LiDAR.
 
@@ -519,8 +623,78 @@ def measure_image(
     """
     config = _config_of(beams, config)
     channels_wanted = optional_fields(fields, allowed=IMAGE_CHANNELS)
+    in_order = index is None  # every ray in BeamSet order: the kernel can write the image in place
     index = _ray_index(beams, index)
-    returns = _returns(beams, hits, config, index, bool(ideal), rng)
+    engine = _engine(engine, hits)
+    threads = measure_native.thread_count(threads)
+    returns = _returns(beams, hits, config, index, bool(ideal), rng, engine, threads)
+    if engine == "native":
+        image, channels = _native_image(beams, hits, config, returns, channels_wanted, reflectivity, in_order, threads)
+    else:
+        image, channels = _numpy_image(beams, hits, config, returns, channels_wanted, reflectivity)
+    shape = beams.shape
+    pose = beams.pose
+    common = dict(
+        sensor=str(getattr(config, "name", "")),
+        scan_start_s=scan_start_s,
+        position=tuple(float(v) for v in pose.position),
+        orientation=tuple(float(v) for v in pose.orientation),
+    )
+    if isinstance(config, DepthCameraConfig):
+        meta = ImageMeta(kind="depth", intrinsics=Intrinsics(*config.intrinsics), **common)
+        return DepthImage(image.reshape(shape), meta, channels)
+    return RangeImage(image.reshape(shape), ImageMeta(kind="range", **common), channels)
+
+
+def _channel_fill(name: str) -> tuple[Any, Any]:
+    """(dtype, value where there is no return) of an image channel."""
+    if name in ("primitive_id", "geometry_id"):
+        return np.int32, -1
+    return np.float32, (0.0 if name == "intensity" else np.nan)
+
+
+def _native_image(beams, hits, config, returns, channels_wanted, reflectivity, in_order, threads):
+    """The image and channels of :func:`measure_image` from the native kernel: written in place
+    when the rays come in BeamSet order, else per ray and then put where ``index`` says (as the
+    NumPy path does, so a repeated index ends the same way)."""
+    index = returns.index
+    count = index.shape[0]
+    names = []
+    table_spec = (DEFAULT_REFLECTIVITY, None)
+    if "intensity" in channels_wanted:
+        names.append("primitive_normals")
+        table_spec = reflectivity_table(reflectivity)
+        if table_spec[1] is not None:
+            names.append("geometry_ids")
+    names += [output for field, output in (("primitive_id", "primitive_ids"), ("geometry_id", "geometry_ids"))
+              if field in channels_wanted]
+    if any(name in channels_wanted for name in (*_NORMAL_FIELDS, "incidence_deg")):
+        names.append("primitive_normals")
+    arrays = _flat_hits(hits, dict.fromkeys(names), count)
+    source = returns.depth_m if isinstance(config, DepthCameraConfig) else returns.range_m
+    per_ray = {name: np.empty(count, dtype=_channel_fill(name)[0]) for name in channels_wanted}
+    values = np.empty(count, dtype=np.float32)
+    measure_native.image_pixels(values, per_ray, beams, returns, arrays, table_spec, source=source, threads=threads)
+    if "incidence_deg" in channels_wanted:
+        rows = np.arange(count)
+        incidence = _Surface(beams, hits, index, rows, count).incidence_deg()
+        per_ray["incidence_deg"][:] = np.where(returns.valid, incidence, np.nan)
+    if in_order:
+        return values, {name: per_ray[name].reshape(beams.shape) for name in channels_wanted}
+    image = np.full(beams.ray_count, np.nan, dtype=np.float32)
+    image[index] = values
+    channels = {}
+    for name in channels_wanted:
+        dtype, missing = _channel_fill(name)
+        full = np.full(beams.ray_count, missing, dtype=dtype)
+        full[index] = per_ray[name]
+        channels[name] = full.reshape(beams.shape)
+    return image, channels
+
+
+def _numpy_image(beams, hits, config, returns, channels_wanted, reflectivity):
+    """The image and channels of :func:`measure_image`, in NumPy: the reference implementation."""
+    index = returns.index
     count = index.shape[0]
     rows = np.arange(count)
     kept = returns.valid
@@ -540,20 +714,8 @@ def measure_image(
     _fill_optional(per_ray, channels_wanted, kept, True, distance, surface, hits, rows, count, beams.pose.rotation_matrix)
     channels = {}
     for name in channels_wanted:
-        integer = name in ("primitive_id", "geometry_id")
-        full = np.full(beams.ray_count, -1 if integer else (0.0 if name == "intensity" else np.nan),
-                       dtype=np.int32 if integer else np.float32)
+        dtype, missing = _channel_fill(name)
+        full = np.full(beams.ray_count, missing, dtype=dtype)
         full[index] = per_ray[name]
         channels[name] = full.reshape(shape)
-
-    pose = beams.pose
-    common = dict(
-        sensor=str(getattr(config, "name", "")),
-        scan_start_s=scan_start_s,
-        position=tuple(float(v) for v in pose.position),
-        orientation=tuple(float(v) for v in pose.orientation),
-    )
-    if isinstance(config, DepthCameraConfig):
-        meta = ImageMeta(kind="depth", intrinsics=Intrinsics(*config.intrinsics), **common)
-        return DepthImage(image.reshape(shape), meta, channels)
-    return RangeImage(image.reshape(shape), ImageMeta(kind="range", **common), channels)
+    return image, channels

@@ -4,9 +4,16 @@
 #include <nanobind/nanobind.h>
 #include <nanobind/ndarray.h>
 #include <nanobind/stl/optional.h>
+#include <nanobind/stl/vector.h>
 
+#include <algorithm>
+#include <cstring>
 #include <optional>
+#include <vector>
 
+#include "../core/bounded_cosine.h"
+#include "../core/measure.h"
+#include "../core/ray_rows.h"
 #include "../core/scene.h"
 
 namespace nb = nanobind;
@@ -21,6 +28,15 @@ using OutId = std::optional<nb::ndarray<int32_t, nb::shape<-1>, nb::c_contig, nb
 using OutUv = std::optional<nb::ndarray<float, nb::shape<-1, 2>, nb::c_contig, nb::device::cpu>>;
 using OutN = std::optional<nb::ndarray<float, nb::shape<-1, 3>, nb::c_contig, nb::device::cpu>>;
 using OutB = nb::ndarray<bool, nb::shape<-1>, nb::c_contig, nb::device::cpu>;
+
+// The measurement kernel's arrays (measure.h): flat, C-contiguous, on the CPU.
+template <typename T>
+using Flat = nb::ndarray<T, nb::shape<-1>, nb::c_contig, nb::device::cpu>;
+template <typename T>
+using Rows3 = nb::ndarray<T, nb::shape<-1, 3>, nb::c_contig, nb::device::cpu>;
+using Uniform = nb::ndarray<const double, nb::shape<-1, -1>, nb::c_contig, nb::device::cpu>;
+using Matrix3 = nb::ndarray<const double, nb::shape<3, 3>, nb::c_contig, nb::device::cpu>;
+using Point3 = nb::ndarray<const double, nb::shape<3>, nb::c_contig, nb::device::cpu>;
 
 template <typename A>
 static auto ptr(A& a) -> decltype(a->data()) {
@@ -43,11 +59,154 @@ static void occluded(const Scene& s, Rays o, Rays d, double t_min, double t_max,
     s.occluded(o.data(), d.data(), o.shape(0), t_min, t_max, p, threads);
 }
 
+template <typename A>
+static auto cptr(const std::optional<A>& a) -> decltype(a->data()) {
+    return a ? a->data() : nullptr;
+}
+
+// A PCG64 state as NumPy's bit_generator.state holds it: two 128-bit integers, in 64-bit halves.
+static sensorsim::Pcg64 pcg64(uint64_t state_hi, uint64_t state_lo, uint64_t inc_hi, uint64_t inc_lo) {
+    sensorsim::Pcg64 stream;
+    stream.state = (static_cast<unsigned __int128>(state_hi) << 64) | state_lo;
+    stream.inc = (static_cast<unsigned __int128>(inc_hi) << 64) | inc_lo;
+    return stream;
+}
+
+static void measure_returns(const sensorsim::ReturnModel& model, Flat<const float> t, Flat<const int64_t> index,
+                            std::optional<Flat<const double>> axial, std::optional<Uniform> uniform,
+                            std::optional<Flat<const double>> log_term, size_t columns, uint64_t state_hi,
+                            uint64_t state_lo, uint64_t inc_hi, uint64_t inc_lo, Flat<uint8_t> valid,
+                            Flat<double> range, std::optional<Flat<double>> depth, int threads) {
+    sensorsim::Draws draws;
+    draws.uniform = cptr(uniform);
+    draws.log_term = cptr(log_term);
+    draws.columns = uniform ? uniform->shape(1) : columns;
+    draws.stream = pcg64(state_hi, state_lo, inc_hi, inc_lo);
+    double* depth_out = depth ? depth->data() : nullptr;
+    nb::gil_scoped_release release;
+    sensorsim::measure_returns(model, t.shape(0), t.data(), index.data(), cptr(axial), draws, valid.data(),
+                               range.data(), depth_out, threads);
+}
+
+static void negated_first_draws(uint64_t state_hi, uint64_t state_lo, uint64_t inc_hi, uint64_t inc_lo,
+                                size_t columns, Flat<double> out, int threads) {
+    const sensorsim::Pcg64 stream = pcg64(state_hi, state_lo, inc_hi, inc_lo);
+    nb::gil_scoped_release release;
+    sensorsim::negated_first_draws(stream, out.shape(0), columns, out.data(), threads);
+}
+
+static size_t write_records(Flat<const int64_t> index, Flat<const uint8_t> valid, Flat<const double> range,
+                            std::optional<Flat<const double>> value, std::optional<Rows3<const float>> normal,
+                            std::optional<Flat<const int32_t>> primitive, std::optional<Flat<const int32_t>> geometry,
+                            std::optional<Rows3<const double>> origins, int origin_source,
+                            std::optional<Rows3<const double>> directions, int direction_source,
+                            std::optional<Rows3<const double>> directions_sensor,
+                            std::optional<Flat<const uint16_t>> ring, std::optional<Flat<const double>> time_s,
+                            bool still_sensor, bool to_sensor, bool rotate_normals, Point3 position, Matrix3 rotation,
+                            double default_reflectivity, std::optional<Flat<const double>> reflectivity,
+                            double reference_range_m, std::vector<std::optional<Flat<uint8_t>>> fields,
+                            std::vector<size_t> strides, bool xyz64, int placement, int threads) {
+    sensorsim::RecordInputs in;
+    in.n = index.shape(0);
+    in.index = index.data();
+    in.valid = valid.data();
+    in.range = range.data();
+    in.value = cptr(value);
+    in.normal = cptr(normal);
+    in.primitive = cptr(primitive);
+    in.geometry = cptr(geometry);
+    in.origins = cptr(origins);
+    in.origin_source = static_cast<sensorsim::RowSource>(origin_source);
+    in.directions = cptr(directions);
+    in.direction_source = static_cast<sensorsim::RowSource>(direction_source);
+    in.directions_sensor = cptr(directions_sensor);
+    in.ring = cptr(ring);
+    in.time_s = cptr(time_s);
+    in.still_sensor = still_sensor;
+    in.to_sensor = to_sensor;
+    in.rotate_normals = rotate_normals;
+    std::memcpy(in.position, position.data(), sizeof(in.position));
+    std::memcpy(in.rotation, rotation.data(), sizeof(in.rotation));
+    in.default_reflectivity = default_reflectivity;
+    in.reflectivity = cptr(reflectivity);
+    in.reflectivity_count = reflectivity ? reflectivity->shape(0) : 0;
+    in.reference_range_m = reference_range_m;
+    sensorsim::RecordOutputs out;
+    const size_t count = std::min<size_t>(std::min(fields.size(), strides.size()), sensorsim::kRecordFields);
+    for (size_t f = 0; f < count; ++f) {
+        out.fields[f] = cptr(fields[f]);
+        out.strides[f] = strides[f];
+    }
+    out.xyz64 = xyz64;
+    nb::gil_scoped_release release;
+    return sensorsim::write_records(in, out, static_cast<sensorsim::Placement>(placement), threads);
+}
+
+static void bounded_cosine(Flat<const double> angles, Flat<double> out) {
+    for (size_t i = 0; i < angles.shape(0); ++i) out.data()[i] = sensorsim::bounded_cosine(angles.data()[i]);
+}
+
+static void rotate_rows(Rows3<const double> rows, Matrix3 m, Rows3<double> out, int threads) {
+    nb::gil_scoped_release release;
+    sensorsim::rotate_rows(rows.data(), rows.shape(0), m.data(), out.data(), threads);
+}
+
+static void take_rows(Rows3<const double> rows, Flat<const int64_t> index, Rows3<double> out, int threads) {
+    nb::gil_scoped_release release;
+    sensorsim::take_rows(rows.data(), index.data(), index.shape(0), out.data(), threads);
+}
+
+static void repeat_row(Point3 row, Rows3<double> out, int threads) {
+    nb::gil_scoped_release release;
+    sensorsim::repeat_row(row.data(), out.shape(0), out.data(), threads);
+}
+
 NB_MODULE(_core, m) {
     m.doc() = "sensorsim native ray caster (private; use sensorsim.Scene)";
     m.def("isa_available", [](int isa) {
         return isa >= 0 && isa <= 2 && sensorsim::isa_available(static_cast<sensorsim::Isa>(isa));
     });
+    nb::class_<sensorsim::ReturnModel>(m, "ReturnModel")
+        .def(nb::init<>())
+        .def_rw("depth_camera", &sensorsim::ReturnModel::depth_camera)
+        .def_rw("noise", &sensorsim::ReturnModel::noise)
+        .def_rw("quantise", &sensorsim::ReturnModel::quantise)
+        .def_rw("dropout", &sensorsim::ReturnModel::dropout)
+        .def_rw("sigma_m", &sensorsim::ReturnModel::sigma_m)
+        .def_rw("step_m", &sensorsim::ReturnModel::step_m)
+        .def_rw("range_min_m", &sensorsim::ReturnModel::range_min_m)
+        .def_rw("range_max_m", &sensorsim::ReturnModel::range_max_m)
+        .def_rw("c0_m", &sensorsim::ReturnModel::c0_m)
+        .def_rw("c1", &sensorsim::ReturnModel::c1)
+        .def_rw("c2_per_m", &sensorsim::ReturnModel::c2_per_m)
+        .def_rw("depth_min_m", &sensorsim::ReturnModel::depth_min_m)
+        .def_rw("depth_max_m", &sensorsim::ReturnModel::depth_max_m)
+        .def_rw("dropout_probability", &sensorsim::ReturnModel::dropout_probability);
+    // measure.h: effects 1-3 of n rays into valid (n), range (n) and depth (n).
+    // Without uniform, the draws come from the PCG64 state given (columns per ray).
+    m.def("measure_returns", &measure_returns, nb::arg("model"), nb::arg("t"), nb::arg("index"),
+          nb::arg("axial").none(), nb::arg("uniform").none(), nb::arg("log_term").none(), nb::arg("columns"),
+          nb::arg("state_hi"), nb::arg("state_lo"), nb::arg("inc_hi"), nb::arg("inc_lo"), nb::arg("valid"),
+          nb::arg("range"), nb::arg("depth").none(), nb::arg("threads"));
+    // measure.h: out[k] = -(ray k's first draw) from a PCG64 state, columns draws per ray.
+    m.def("negated_first_draws", &negated_first_draws, nb::arg("state_hi"), nb::arg("state_lo"),
+          nb::arg("inc_hi"), nb::arg("inc_lo"), nb::arg("columns"), nb::arg("out"), nb::arg("threads"));
+    // measure.h: the records of n rays into the field arrays; returns how many were written.
+    m.def("write_records", &write_records, nb::arg("index"), nb::arg("valid"), nb::arg("range"),
+          nb::arg("value").none(), nb::arg("normal").none(), nb::arg("primitive").none(), nb::arg("geometry").none(),
+          nb::arg("origins").none(), nb::arg("origin_source"), nb::arg("directions").none(),
+          nb::arg("direction_source"), nb::arg("directions_sensor").none(), nb::arg("ring").none(),
+          nb::arg("time_s").none(), nb::arg("still_sensor"), nb::arg("to_sensor"), nb::arg("rotate_normals"),
+          nb::arg("position"), nb::arg("rotation"), nb::arg("default_reflectivity"), nb::arg("reflectivity").none(),
+          nb::arg("reference_range_m"), nb::arg("fields"), nb::arg("strides"), nb::arg("xyz64"),
+          nb::arg("placement"), nb::arg("threads"));
+    // bounded_cosine.h: out = cos(angles) within kBoundedCosineError (for the tests that check it).
+    m.def("bounded_cosine", &bounded_cosine, nb::arg("angles"), nb::arg("out"));
+    m.attr("bounded_cosine_error") = sensorsim::kBoundedCosineError;
+    // ray_rows.h: out = rows @ m; out = rows[index]; out[:] = row.
+    m.def("rotate_rows", &rotate_rows, nb::arg("rows"), nb::arg("m"), nb::arg("out"), nb::arg("threads"));
+    m.def("take_rows", &take_rows, nb::arg("rows"), nb::arg("index"), nb::arg("out"), nb::arg("threads"));
+    m.def("repeat_row", &repeat_row, nb::arg("row"), nb::arg("out"), nb::arg("threads"));
     nb::class_<Scene>(m, "Scene")
         .def(
             "__init__",

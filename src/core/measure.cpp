@@ -1,0 +1,295 @@
+// measure.cpp — the measurement model of measure.h, ray by ray, on the thread pool.
+//
+// Each expression below mirrors one NumPy expression of sensorsim/sensors/measure.py, with its
+// evaluation order written out (NumPy evaluates a * b * c as (a * b) * c); a change to either
+// side must be made to both, and tests/test_measure_native.py compares them bit for bit.
+#include "measure.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <vector>
+
+#include "bounded_cosine.h"
+#include "parallel_for.h"
+
+namespace sensorsim {
+namespace {
+
+// Rays per work item: enough work to amortise handing it out, small enough to balance two cores.
+constexpr size_t kChunk = 8192;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kTwoPi = 2.0 * 3.141592653589793;  // Python's 2.0 * np.pi, exactly
+
+// NumPy's minimum, maximum and clip for floats: NaN in, NaN out (std::min and std::max return
+// their first argument when a comparison fails, which is not symmetric).
+inline double np_minimum(double a, double b) { return (std::isnan(a) || a < b) ? a : b; }
+inline double np_maximum(double a, double b) { return (std::isnan(a) || a > b) ? a : b; }
+inline double np_clip(double x, double lo, double hi) {
+    if (std::isnan(x)) return x;
+    x = x > lo ? x : lo;
+    return x < hi ? x : hi;
+}
+
+// The sign of cos(a) for a double a in [0, 2 pi), as libm's cos gives it: negative exactly when
+// pi/2 < a < 3 pi/2. No double equals either bound (pi is irrational); the constants are the
+// largest doubles below pi/2 and 3 pi/2 (0x3FF921FB54442D18, 0x4012D97C7F3321D2), and near them
+// |cos a| is about 1e-16, far above cos's error of less than one unit in its last place, so
+// libm's rounding cannot flip the sign.
+inline bool cosine_is_negative(double a) {
+    constexpr double kBelowHalfPi = 0x1.921fb54442d18p+0;
+    constexpr double kBelowThreeHalvesPi = 0x1.2d97c7f3321d2p+2;
+    return a > kBelowHalfPi && a <= kBelowThreeHalvesPi;
+}
+
+// A noisy, quantised LiDAR range without libm's cosine: rint((hit + sigma * radius * cos a) / step)
+// * step depends on the cosine only through which integer is nearest, so when the quotient made
+// with bounded_cosine is farther from a half-integer than that quotient can be from the one made
+// with libm's cos, both round to the same integer and `out` is the reference's range, bit for
+// bit. The distance allowed, propagated through each rounded operation (u = 2^-53, each |x|
+// at most 1 + 4u times its counterpart): the normal radius * c differs by radius * (E + 2.3e-16)
+// (E = kBoundedCosineError; libm's cos is within one ulp, 2.3e-16) plus u per rounding of each,
+// the sum by that times sigma plus u |r| twice, the quotient by that over step plus u |q| twice.
+// Doubling the whole covers the second-order terms. False (nothing decided) when too close, or
+// for NaN, which the caller then measures with libm's cos.
+inline bool quantised_range(const ReturnModel& m, double hit, double radius, double angle, double& out) {
+    constexpr double kU = 1.1102230246251565e-16;  // 2^-53
+    const double r = hit + m.sigma_m * (radius * bounded_cosine(angle));
+    const double q = r / m.step_m;
+    const double slack =
+        2.0 * ((m.sigma_m * radius * (kBoundedCosineError + 4.0 * kU) + 4.0 * kU * std::fabs(r)) / m.step_m +
+               4.0 * kU * std::fabs(q));
+    const double fraction = q - std::floor(q);
+    if (!(std::fabs(fraction - 0.5) > slack)) return false;
+    out = std::nearbyint(q) * m.step_m;
+    return true;
+}
+
+template <typename T>
+inline void put(const RecordOutputs& out, int field, size_t position, T value) {
+    std::memcpy(out.fields[field] + position * out.strides[field], &value, sizeof(T));
+}
+
+inline const double* row(const double* base, RowSource source, size_t k, int64_t index) {
+    switch (source) {
+        case RowSource::ByIndex: return base + 3 * static_cast<size_t>(index);
+        case RowSource::One: return base;
+        default: return base + 3 * k;
+    }
+}
+
+// rotate_rows (sensorsim/sensors/pose.py): out_j = v0 m[0, j] + v1 m[1, j] + v2 m[2, j], summed
+// left to right; with m = R this turns a world vector into the body frame (R^T v).
+inline void rotate_row(const double v[3], const double m[9], double out[3]) {
+    for (int j = 0; j < 3; ++j) out[j] = (v[0] * m[j] + v[1] * m[3 + j]) + v[2] * m[6 + j];
+}
+
+// Rays ahead whose BeamSet rows are fetched early: a spinning head's firing order reads those
+// rows a whole image row apart, where the hardware prefetchers do not follow.
+constexpr size_t kPrefetchAhead = 16;
+
+// Asks for the BeamSet rows record k will read.
+inline void prefetch_rows(const RecordInputs& in, size_t k) {
+    if (k >= in.n) return;
+    const size_t index = static_cast<size_t>(in.index[k]);
+    if (in.still_sensor) __builtin_prefetch(in.directions_sensor + 3 * index);
+    if (in.time_s) __builtin_prefetch(in.time_s + index);
+    if (in.ring) __builtin_prefetch(in.ring + index);
+    if (in.direction_source == RowSource::ByIndex) __builtin_prefetch(in.directions + 3 * index);
+}
+
+// Which groups of fields a call writes, decided once per call rather than per record.
+struct RecordPlan {
+    bool xyz = false, normals = false, surface = false;  // surface: the normal and its cosine are read
+
+    explicit RecordPlan(const RecordOutputs& out) {
+        xyz = out.fields[kX] || out.fields[kY] || out.fields[kZ];
+        normals = out.fields[kNormalX] || out.fields[kNormalY] || out.fields[kNormalZ];
+        surface = normals || out.fields[kIntensity];
+    }
+};
+
+// One record. `in` and `out` are the caller's local copies: the compiler then knows that the
+// records written through out.fields cannot change them, and keeps their fields in registers.
+__attribute__((always_inline)) inline void write_record(const RecordInputs& in, const RecordOutputs& out,
+                                                        const RecordPlan& plan, size_t k, size_t position,
+                                                        bool organized) {
+    prefetch_rows(in, k + kPrefetchAhead);
+    const int64_t index = in.index[k];
+    const bool kept = in.valid[k] != 0;
+    const bool missing = organized && !kept;
+    const double distance = missing ? kNaN : in.range[k];
+
+    const bool want_xyz = plan.xyz;
+    const bool want_normals = plan.normals;
+    const double* d = (want_xyz || plan.surface) && in.directions ? row(in.directions, in.direction_source, k, index)
+                                                                  : nullptr;
+
+    if (want_xyz) {
+        double p[3];
+        if (in.still_sensor) {
+            const double* s = in.directions_sensor + 3 * static_cast<size_t>(index);
+            for (int i = 0; i < 3; ++i) p[i] = s[i] * distance;
+        } else {
+            const double* o = row(in.origins, in.origin_source, k, index);
+            for (int i = 0; i < 3; ++i) p[i] = o[i] + d[i] * distance;
+            if (in.to_sensor) {
+                double local[3];
+                for (int i = 0; i < 3; ++i) local[i] = p[i] - in.position[i];
+                rotate_row(local, in.rotation, p);
+            }
+        }
+        for (int i = 0; i < 3; ++i) {
+            if (!out.fields[kX + i]) continue;
+            if (out.xyz64) put<double>(out, kX + i, position, p[i]);
+            else put<float>(out, kX + i, position, static_cast<float>(p[i]));
+        }
+    }
+
+    double n[3] = {0.0, 0.0, 0.0}, dot = 0.0;
+    if (plan.surface && in.normal) {
+        const float* nf = in.normal + 3 * k;
+        for (int i = 0; i < 3; ++i) n[i] = static_cast<double>(nf[i]);
+        dot = (n[0] * d[0] + n[1] * d[1]) + n[2] * d[2];
+    }
+    if (out.fields[kIntensity]) {
+        float value = 0.0f;
+        if (!missing) {
+            double rho = in.default_reflectivity;
+            if (in.reflectivity) {
+                const int32_t g = in.geometry[k];
+                if (g >= 0 && static_cast<size_t>(g) < in.reflectivity_count) rho = in.reflectivity[g];
+            }
+            const double cosine = np_minimum(std::fabs(dot), 1.0);
+            const double reach = in.reference_range_m / np_maximum(in.range[k], in.reference_range_m);
+            value = static_cast<float>(np_clip(((rho * cosine) * reach) * reach, 0.0, 1.0));
+        }
+        put<float>(out, kIntensity, position, value);
+    }
+    if (out.fields[kRing]) put<uint16_t>(out, kRing, position, in.ring[index]);
+    if (out.fields[kTime]) put<float>(out, kTime, position, static_cast<float>(in.time_s[index]));
+    if (out.fields[kRange]) put<float>(out, kRange, position, static_cast<float>(distance));
+    if (out.fields[kPrimitiveId]) put<int32_t>(out, kPrimitiveId, position, missing ? -1 : in.primitive[k]);
+    if (out.fields[kGeometryId]) put<int32_t>(out, kGeometryId, position, missing ? -1 : in.geometry[k]);
+    const uint8_t returns = missing ? 0 : 1;  // single return: 1 of 1
+    if (out.fields[kReturnNumber]) put<uint8_t>(out, kReturnNumber, position, returns);
+    if (out.fields[kNumberOfReturns]) put<uint8_t>(out, kNumberOfReturns, position, returns);
+    if (want_normals) {
+        double facing[3];
+        // np.where(dot > 0, -n, n): negated in double, so a zero component becomes -0.0 there too.
+        for (int i = 0; i < 3; ++i) facing[i] = dot > 0.0 ? -n[i] : n[i];
+        double turned[3];
+        if (in.rotate_normals) rotate_row(facing, in.rotation, turned);
+        else std::memcpy(turned, facing, sizeof(turned));
+        for (int i = 0; i < 3; ++i) {
+            if (out.fields[kNormalX + i])
+                put<float>(out, kNormalX + i, position, missing ? NAN : static_cast<float>(turned[i]));
+        }
+    }
+    if (out.fields[kValue]) put<float>(out, kValue, position, static_cast<float>(kept ? in.value[k] : kNaN));
+}
+
+}  // namespace
+
+void measure_returns(const ReturnModel& m, size_t n, const float* t, const int64_t* index, const double* axial,
+                     const Draws& draws, uint8_t* valid, double* range, double* depth, int threads) {
+    const size_t columns = draws.columns;
+    parallel_for(n, threads, kChunk, [&](size_t begin, size_t end) {
+        Pcg64 stream = draws.stream;
+        if (!draws.uniform && columns) stream.advance(static_cast<uint64_t>(begin * columns));
+        double drawn[3];
+        for (size_t k = begin; k < end; ++k) {
+            const double* u = draws.uniform ? draws.uniform + k * columns : drawn;
+            if (!draws.uniform)
+                for (size_t j = 0; j < columns; ++j) drawn[j] = stream.next_double();
+            const double hit = static_cast<double>(t[k]);
+            double normal = 0.0;
+            bool rounded = false;  // the LiDAR range below is already final
+            double r = 0.0;
+            if (m.noise) {
+                // Box-Muller, as _draws: sqrt(-2 log1p(-u0)) * cos(u1 * 2 pi).
+                const double angle = u[1] * kTwoPi;
+                if (hit != kInf) {
+                    const double radius = std::sqrt(-2.0 * draws.log_term[k]);
+                    if (!m.depth_camera && m.quantise) rounded = quantised_range(m, hit, radius, angle, r);
+                    if (!rounded) normal = radius * std::cos(angle);
+                } else {
+                    // A miss only needs the draw's sign and whether it is zero (inf plus or times it
+                    // is inf, -inf or NaN), and the cosine is most of a ray's cost here.
+                    normal = (draws.log_term[k] == 0.0 ? 0.0 : 1.0) * (cosine_is_negative(angle) ? -1.0 : 1.0);
+                }
+            }
+            bool ok;
+            if (m.depth_camera) {
+                const double a = axial[index[k]];
+                double z = hit * a;
+                if (m.noise) {
+                    const double sigma = m.c0_m + z * (m.c1 + m.c2_per_m * z);
+                    z += sigma * normal;
+                }
+                ok = z >= m.depth_min_m && z <= m.depth_max_m;
+                depth[k] = z;
+                range[k] = z / a;
+            } else {
+                if (!rounded) {
+                    r = hit;
+                    if (m.noise) r += m.sigma_m * normal;
+                    if (m.quantise) r = std::nearbyint(r / m.step_m) * m.step_m;  // np.round: half to even
+                }
+                ok = r >= m.range_min_m && r <= m.range_max_m;
+                range[k] = r;
+            }
+            if (m.dropout) ok = ok && u[columns - 1] >= m.dropout_probability;
+            valid[k] = ok ? 1 : 0;
+        }
+    });
+}
+
+void negated_first_draws(const Pcg64& start, size_t n, size_t columns, double* out, int threads) {
+    parallel_for(n, threads, kChunk, [&](size_t begin, size_t end) {
+        Pcg64 stream = start;
+        stream.advance(static_cast<uint64_t>(begin * columns));
+        for (size_t k = begin; k < end; ++k) {
+            out[k] = -stream.next_double();
+            for (size_t j = 1; j < columns; ++j) stream.next64();
+        }
+    });
+}
+
+size_t write_records(const RecordInputs& in, const RecordOutputs& out, Placement placement, int threads) {
+    const size_t n = in.n;
+    const RecordPlan plan(out);
+    if (placement == Placement::Organized) {
+        parallel_for(n, threads, kChunk, [&](size_t begin, size_t end) {
+            const RecordInputs local_in = in;
+            const RecordOutputs local_out = out;
+            for (size_t k = begin; k < end; ++k) write_record(local_in, local_out, plan, k, k, true);
+        });
+        return n;
+    }
+    // Packed in k order: each chunk's first position is the number of valid rays before it.
+    const size_t chunks = (n + kChunk - 1) / kChunk;
+    std::vector<size_t> first(chunks + 1, 0);
+    parallel_for(chunks, threads, 1, [&](size_t begin, size_t end) {
+        for (size_t c = begin; c < end; ++c) {
+            size_t count = 0;
+            for (size_t k = c * kChunk, stop = std::min(n, k + kChunk); k < stop; ++k) count += in.valid[k];
+            first[c + 1] = count;
+        }
+    });
+    for (size_t c = 0; c < chunks; ++c) first[c + 1] += first[c];
+    parallel_for(n, threads, kChunk, [&](size_t begin, size_t end) {
+        const RecordInputs local_in = in;
+        const RecordOutputs local_out = out;
+        size_t position = first[begin / kChunk];
+        for (size_t k = begin; k < end; ++k) {
+            if (!local_in.valid[k]) continue;
+            write_record(local_in, local_out, plan, k, position++, false);
+        }
+    });
+    return first[chunks];
+}
+
+}  // namespace sensorsim
