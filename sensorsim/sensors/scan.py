@@ -27,6 +27,7 @@ from typing import Any, Sequence
 import numpy as np
 
 from sensorsim.errors import InvalidInputError
+from sensorsim.geometry import ray_rows
 from sensorsim.geometry.hits import RayHits
 from sensorsim.io.cloud import FRAMES, CloudMeta
 from sensorsim.io.image import DepthImage, RangeImage
@@ -160,53 +161,44 @@ def firing_run(beams: BeamSet) -> int:
     return rows if isinstance(beams.config, SpinningLidarConfig) and rows > 1 else columns
 
 
-def firing_blocks(beams: BeamSet, rays_per_block: int) -> Iterator[FiringBlock]:
+def fires_in_beamset_order(beams: BeamSet) -> bool:
+    """True when the firing order is the BeamSet's own row-major order (every sensor but a
+    spinning head of several rows), so that ``index=None`` means the same rays in the same order."""
+    return not (isinstance(beams.config, SpinningLidarConfig) and beams.shape[0] > 1)
+
+
+def firing_blocks(beams: BeamSet, rays_per_block: int, threads: int | None = None) -> Iterator[FiringBlock]:
     """The firing order in consecutive blocks of ``rays_per_block`` rays (the last may be shorter),
-    each with its rays copied out in that order.
+    each with its rays copied out in that order (on ``threads`` threads; default every core).
 
     A spinning head's firing order is its BeamSet's columns with the rows bottom-up, so a block of
-    whole columns is a transposed copy of the row-major arrays (``rays_per_block`` must be a
-    multiple of the rows), far cheaper than gathering it ray by ray; every other sensor fires in
-    BeamSet order, and its blocks are slices."""
+    whole columns is a gathered copy of the row-major arrays (``rays_per_block`` must be a
+    multiple of the rows); every other sensor fires in BeamSet order, and its blocks are slices.
+    A still sensor's origins are its one position, repeated."""
     rows, columns = beams.shape
     order = firing_order(beams)
     run = firing_run(beams)
-    if isinstance(beams.config, SpinningLidarConfig) and rows > 1:  # run == rows
+    if not fires_in_beamset_order(beams):  # run == rows
         if rays_per_block % rows:
             raise ValueError(f"a block of a spinning head is whole columns: {rays_per_block} rays is not a multiple of {rows}")
-        # Row r of the firing order's column is BeamSet row rows - 1 - r (ring 0 first).
-        grid_origins = beams.origins.reshape(rows, columns, 3)[::-1]
-        grid_directions = beams.directions.reshape(rows, columns, 3)[::-1]
         step = rays_per_block // rows
         for c0 in range(0, columns, step):
             c1 = min(columns, c0 + step)
-            if beams.still:  # one origin for every ray
-                origins = np.empty(((c1 - c0) * rows, 3), dtype=np.float64)
-                origins[:] = beams.pose.position
+            index = order[c0 * rows : c1 * rows]
+            if beams.still:
+                origins = ray_rows.repeat_row(beams.pose.position, index.shape[0], threads)
             else:
-                origins = _transposed(grid_origins, c0, c1)
-            yield FiringBlock(
-                c0 * rows, c1 * rows, order[c0 * rows : c1 * rows], origins, _transposed(grid_directions, c0, c1), run
-            )
+                origins = ray_rows.take_rows(beams.origins, index, threads)
+            yield FiringBlock(c0 * rows, c1 * rows, index, origins, ray_rows.take_rows(beams.directions, index, threads),
+                              run)
         return
     for start in range(0, beams.ray_count, rays_per_block):
         stop = min(beams.ray_count, start + rays_per_block)
-        origins = np.ascontiguousarray(beams.origins[start:stop])  # a still sensor's are one origin, repeated
+        if beams.still:
+            origins = ray_rows.repeat_row(beams.pose.position, stop - start, threads)
+        else:
+            origins = np.ascontiguousarray(beams.origins[start:stop])
         yield FiringBlock(start, stop, order[start:stop], origins, beams.directions[start:stop], run)
-
-
-#: columns copied at a time by _transposed: their rows' pages stay in the TLB (4x faster than one copy)
-_TRANSPOSE_COLUMNS = 32
-
-
-def _transposed(grid: np.ndarray, c0: int, c1: int) -> np.ndarray:
-    """(n, 3) C-contiguous: columns ``c0 .. c1 - 1`` of a (rows, columns, 3) grid, column by column."""
-    rows = grid.shape[0]
-    out = np.empty((c1 - c0, rows, 3), dtype=grid.dtype)
-    for c in range(c0, c1, _TRANSPOSE_COLUMNS):
-        stop = min(c1, c + _TRANSPOSE_COLUMNS)
-        out[c - c0 : stop - c0] = grid[:, c:stop].transpose(1, 0, 2)
-    return out.reshape(-1, 3)
 
 
 def _cast(scene: Any, block: FiringBlock, t_max: float, outputs: list[str], threads: Any) -> RayHits:
@@ -250,7 +242,8 @@ def scan(
     pose_or_trajectory : a Pose (standing still) or a Trajectory covering the scan (motion distortion).
     frame, fields, ideal, reflectivity, organized : as in :func:`sensorsim.sensors.measure.measure`
         (``reflectivity`` may also name geometries by ``scene.geometry_names``).
-    seed : see the module docstring. threads : for the cast (default: all cores).
+    seed : see the module docstring. threads : for every native stage, ray generation, cast and
+        measurement alike (default: all cores).
     start_time_s : scan start on the trajectory's clock. products : "cloud", "image" or both
         (default: the cloud for a LiDAR, the image for a depth camera); ``fields`` are the
         cloud's optional fields and the image's extra channels alike.
@@ -260,8 +253,8 @@ def scan(
     rng = None if ideal else make_rng(seed)
 
     started = time.perf_counter()
-    beams = make_beams(config, pose_or_trajectory, start_time_s)
-    block = next(firing_blocks(beams, beams.ray_count))
+    beams = make_beams(config, pose_or_trajectory, start_time_s, threads)
+    block = next(firing_blocks(beams, beams.ray_count, threads))
     order = block.index
     made = time.perf_counter()
 
@@ -275,14 +268,15 @@ def scan(
         cloud, meta = measure(
             beams, hits, config=config, frame=frame, fields=fields, ideal=ideal, rng=rng,
             reflectivity=reflectivity, index=order, organized=organized, scan_start_s=start_time_s,
-            rays=(block.origins, block.directions),
+            rays=(block.origins, block.directions), threads=threads,
         )
     if "image" in wanted:
         if state is not None:
             rng.bit_generator.state = state  # the image reports the very returns the cloud holds
-        image = measure_image(
+        image = measure_image(  # index None: the BeamSet's order, which lets the image be written in place
             beams, hits, config=config, fields=optional_fields(fields, allowed=IMAGE_CHANNELS), ideal=ideal, rng=rng,
-            reflectivity=reflectivity, index=order, scan_start_s=start_time_s,
+            reflectivity=reflectivity, index=None if fires_in_beamset_order(beams) else order,
+            scan_start_s=start_time_s, threads=threads,
         )
     if meta is None:
         meta = CloudMeta(
@@ -322,13 +316,13 @@ def scan_blocks(
         raise InvalidInputError("columns_per_block", f"must be a positive integer, got {columns_per_block!r}")
     config, reflectivity = _prepare(sensor, pose_or_trajectory, reflectivity, scene, frame, fields)
     rng = None if ideal else make_rng(seed)
-    beams = make_beams(config, pose_or_trajectory, start_time_s)
+    beams = make_beams(config, pose_or_trajectory, start_time_s, threads)
     outputs = cast_outputs(fields, reflectivity)
-    for block in firing_blocks(beams, int(columns_per_block) * beams.shape[0]):
+    for block in firing_blocks(beams, int(columns_per_block) * beams.shape[0], threads):
         hits = _cast(scene, block, float(beams.range_max_m), outputs, threads)
         cloud, meta = measure(
             beams, hits, config=config, frame=frame, fields=fields, ideal=ideal, rng=rng,
             reflectivity=reflectivity, index=block.index, organized=organized, scan_start_s=start_time_s,
-            rays=(block.origins, block.directions),
+            rays=(block.origins, block.directions), threads=threads,
         )
         yield ScanBlock(cloud=cloud, meta=meta, start=block.start, stop=block.stop)

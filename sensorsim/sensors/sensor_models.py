@@ -23,10 +23,11 @@ from typing import Any
 import numpy as np
 
 from sensorsim.errors import InvalidInputError
+from sensorsim.geometry import ray_rows
 from sensorsim.sensors import depth_camera, pattern, spinning
 from sensorsim.sensors.beams import BeamSet, SensorFrameRays
 from sensorsim.sensors.config import DepthCameraConfig, PatternLidarConfig, SpinningLidarConfig, load_sensor
-from sensorsim.sensors.pose import Pose, Trajectory, rotate_rows, rotation_matrices
+from sensorsim.sensors.pose import Pose, Trajectory, rotation_matrices
 
 
 #: the body-frame rays kept for reuse, in bytes all told (a 128 x 2048 head's are about 12 MB)
@@ -63,13 +64,15 @@ def sensor_frame_rays(config: Any, start_time_s: float = 0.0) -> SensorFrameRays
     return rays
 
 
-def make_beams(config: Any, pose_or_trajectory: Pose | Trajectory, start_time_s: float = 0.0) -> BeamSet:
+def make_beams(config: Any, pose_or_trajectory: Pose | Trajectory, start_time_s: float = 0.0,
+               threads: int | None = None) -> BeamSet:
     """The BeamSet of one scan that starts at ``start_time_s``.
 
     config             : a sensor config, or anything :func:`load_sensor` accepts (preset name, path, mapping)
     pose_or_trajectory : a :class:`Pose` (the sensor stands still) or a :class:`Trajectory` that covers
                          ``start_time_s .. start_time_s + scan duration`` (else InvalidInputError naming ``time_s``)
     start_time_s       : scan start on the trajectory's clock; ``BeamSet.time_s`` counts from it
+    threads            : threads that turn a still sensor's rays into the world (default: every core)
     """
     config = load_sensor(config)
     if isinstance(start_time_s, bool) or not isinstance(start_time_s, (int, float, np.integer, np.floating)):
@@ -94,7 +97,7 @@ def make_beams(config: Any, pose_or_trajectory: Pose | Trajectory, start_time_s:
         raise InvalidInputError("pose", f"must be a Pose or a Trajectory, got {type(pose_or_trajectory).__name__}")
     if positions.shape[0] == 1:  # one pose for every ray: one matrix product, one origin (a read-only view)
         origins = np.broadcast_to(positions[0], (count, 3))
-        directions = rotate_rows(rays.directions, rotations[0].T)
+        directions = ray_rows.rotate_rows(rays.directions, rotations[0].T, threads)
     else:
         origins = positions[index]
         directions = np.einsum("nij,nj->ni", rotations[index], rays.directions)

@@ -275,17 +275,18 @@ def _sweep_casts(plan: ScanPlan, sweep: Sweep, clock: _Clock, on_rays: Callable[
     from sensorsim.sensors.measure import cast_outputs, measure_returns
     from sensorsim.sensors.scan import cast_runs, firing_blocks
 
-    beams = make_beams(plan.config, sweep.motion, sweep.start_s)
+    threads = plan.limits.threads
+    beams = make_beams(plan.config, sweep.motion, sweep.start_s, threads)
     rng = _generator(plan.ideal, plan.seed, sweep.index)
     outputs = cast_outputs(plan.fields)
-    for block in firing_blocks(beams, _block_rays(beams)):
+    for block in firing_blocks(beams, _block_rays(beams), threads):
         if not clock.check():
             return
         hits = cast_runs(
-            plan.scene, block.origins, block.directions, block.run, float(beams.range_max_m), outputs, plan.limits.threads
+            plan.scene, block.origins, block.directions, block.run, float(beams.range_max_m), outputs, threads
         )
         on_rays(int(block.index.shape[0]))
-        returns = measure_returns(beams, hits, ideal=plan.ideal, rng=rng, index=block.index)
+        returns = measure_returns(beams, hits, ideal=plan.ideal, rng=rng, index=block.index, threads=threads)
         yield _Cast(beams, block, hits, returns)
 
 
@@ -297,7 +298,7 @@ def _records(plan: ScanPlan, sweep: Sweep, cast: _Cast) -> np.ndarray:
     records, _ = measure(
         cast.beams, cast.hits, frame=plan.frame, fields=plan.fields, ideal=plan.ideal, index=block.index,
         organized=plan.organized, scan_start_s=sweep.start_s, returns=cast.returns,
-        rays=(block.origins, block.directions),
+        rays=(block.origins, block.directions), threads=plan.limits.threads,
     )
     return records
 
@@ -474,7 +475,7 @@ def depth_exr(
     scene = store.scene(record.id)
     started = time.monotonic()
     sweep = sweeps[0]
-    beams = make_beams(config, sweep.motion, sweep.start_s)
+    beams = make_beams(config, sweep.motion, sweep.start_s, limits.threads)
     outputs = cast_outputs(fields, intensity=bool(fields) and "intensity" in fields)
     hits = cast_runs(  # the BeamSet's own layout: rows of columns
         scene, beams.origins, beams.directions, beams.shape[1], float(beams.range_max_m), outputs, limits.threads
@@ -483,6 +484,7 @@ def depth_exr(
     if time.monotonic() - started > limits.request_timeout_s:
         raise RequestTimeoutError("request", f"the image took longer than the time limit of {limits.request_timeout_s:g} s")
     image = measure_image(
-        beams, hits, fields=fields, ideal=ideal, rng=_generator(ideal, seed, 0), scan_start_s=sweep.start_s
+        beams, hits, fields=fields, ideal=ideal, rng=_generator(ideal, seed, 0), scan_start_s=sweep.start_s,
+        threads=limits.threads,
     )
     return exr_bytes(image)
