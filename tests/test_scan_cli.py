@@ -355,14 +355,23 @@ def test_dry_run_lists_the_files_without_writing(tmp_path, monkeypatch, capsys):
 
 def test_bench_scan_prints_its_stage_table(capsys, tmp_path):
     report = tmp_path / "bench.json"
-    code, out, _ = run_cli(["bench", "scan", "--quick", "--repeat", "1", "--json", str(report)], capsys)
+    code, out, _ = run_cli(["bench", "scan", "--quick", "--repeat", "1", "--threads", "1,2", "--json", str(report)],
+                           capsys)
     assert code == 0
     for stage in ("ray generation", "casting", "measurement", "writing", "end to end"):
         assert stage in out
     assert "points/s" in out and "ouster_os1_128" in out
+    assert "1 thread " in out and "2 threads" in out and "end to end / cast" in out
     figures = json.loads(report.read_text())
     assert figures["beams"] == 128 * 2048 and figures["points"] > 0
     assert all(figures["seconds"][k] > 0 for k in ("rays", "cast", "measure", "write"))
+    assert [run["threads"] for run in figures["runs"]] == [1, 2]
+    for run in figures["runs"]:
+        ratio = run["seconds"]["total"] / run["seconds"]["cast"]
+        assert run["end_to_end_over_cast"] == pytest.approx(ratio) and ratio > 1.0
+        assert run["beams_per_s"] == pytest.approx(128 * 2048 / run["seconds"]["total"])
+    code, _, err = run_cli(["bench", "scan", "--quick", "--threads", "1,0"], capsys)
+    assert code == 2 and "--threads" in err
 
 
 def test_job_errors_count_the_other_problems_but_not_the_other_members_of_a_union():
