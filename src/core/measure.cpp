@@ -44,6 +44,18 @@ inline bool cosine_is_negative(double a) {
     return a > kBelowHalfPi && a <= kBelowThreeHalvesPi;
 }
 
+// |x| below which round_half_even is exact.
+constexpr double kRoundLimit = 0x1p51;
+
+// rint(x) for |x| < 2^51 in the default rounding mode, without a library call: adding 1.5 * 2^52
+// leaves no fraction bits and rounds half to even as rint does; taking it away again is exact.
+// (IEEE arithmetic, no fast-math, so the compiler does not simplify (x + c) - c to x.)
+inline double round_half_even(double x) {
+    constexpr double kShift = 0x1.8p52;
+    const double shifted = x + kShift;
+    return shifted - kShift;
+}
+
 // A noisy, quantised LiDAR range without libm's cosine: rint((hit + sigma * radius * cos a) / step)
 // * step depends on the cosine only through which integer is nearest, so when the quotient made
 // with bounded_cosine is farther from a half-integer than that quotient can be from the one made
@@ -61,9 +73,10 @@ inline bool quantised_range(const ReturnModel& m, double hit, double radius, dou
     const double slack =
         2.0 * ((m.sigma_m * radius * (kBoundedCosineError + 4.0 * kU) + 4.0 * kU * std::fabs(r)) / m.step_m +
                4.0 * kU * std::fabs(q));
-    const double fraction = q - std::floor(q);
-    if (!(std::fabs(fraction - 0.5) > slack)) return false;
-    out = std::nearbyint(q) * m.step_m;
+    if (!(std::fabs(q) < kRoundLimit)) return false;
+    const double nearest = round_half_even(q);
+    if (!(0.5 - std::fabs(q - nearest) > slack)) return false;
+    out = nearest * m.step_m;
     return true;
 }
 
@@ -88,35 +101,41 @@ inline void rotate_row(const double v[3], const double m[9], double out[3]) {
 
 // Rays ahead whose BeamSet rows are fetched early: a spinning head's firing order reads those
 // rows a whole image row apart, where the hardware prefetchers do not follow.
-constexpr size_t kPrefetchAhead = 16;
+constexpr size_t kPrefetchAhead = 64;
 
-// Asks for the BeamSet rows record k will read.
-inline void prefetch_rows(const RecordInputs& in, size_t k) {
-    if (k >= in.n) return;
-    const size_t index = static_cast<size_t>(in.index[k]);
-    if (in.still_sensor) __builtin_prefetch(in.directions_sensor + 3 * index);
-    if (in.time_s) __builtin_prefetch(in.time_s + index);
-    if (in.ring) __builtin_prefetch(in.ring + index);
-    if (in.direction_source == RowSource::ByIndex) __builtin_prefetch(in.directions + 3 * index);
-}
-
-// Which groups of fields a call writes, decided once per call rather than per record.
+// Which groups of fields a call writes, and which BeamSet rows it reads, decided once per call.
 struct RecordPlan {
     bool xyz = false, normals = false, surface = false;  // surface: the normal and its cosine are read
+    bool sensor_rows = false, direction_rows = false, ring = false, time = false;  // read at index[k]
 
-    explicit RecordPlan(const RecordOutputs& out) {
+    RecordPlan(const RecordInputs& in, const RecordOutputs& out) {
         xyz = out.fields[kX] || out.fields[kY] || out.fields[kZ];
         normals = out.fields[kNormalX] || out.fields[kNormalY] || out.fields[kNormalZ];
         surface = normals || out.fields[kIntensity];
+        sensor_rows = xyz && in.still_sensor;
+        direction_rows = (xyz || surface) && in.directions && in.direction_source == RowSource::ByIndex;
+        ring = out.fields[kRing] != nullptr;
+        time = out.fields[kTime] != nullptr;
     }
 };
 
-// One record. `in` and `out` are the caller's local copies: the compiler then knows that the
-// records written through out.fields cannot change them, and keeps their fields in registers.
-__attribute__((always_inline)) inline void write_record(const RecordInputs& in, const RecordOutputs& out,
-                                                        const RecordPlan& plan, size_t k, size_t position,
+// Asks for the BeamSet rows record k will read.
+inline void prefetch_rows(const RecordInputs& in, const RecordPlan& plan, size_t k) {
+    if (k >= in.n) return;
+    const size_t index = static_cast<size_t>(in.index[k]);
+    if (plan.sensor_rows) __builtin_prefetch(in.directions_sensor + 3 * index);
+    if (plan.time) __builtin_prefetch(in.time_s + index);
+    if (plan.ring) __builtin_prefetch(in.ring + index);
+    if (plan.direction_rows) __builtin_prefetch(in.directions + 3 * index);
+}
+
+// One record. `in` and `out` are taken by value into this inlined function: the compiler can then
+// keep their fields in registers, where through a reference it would load them again after every
+// byte store (a byte store may alias anything whose address has been taken).
+__attribute__((always_inline)) inline void write_record(const RecordInputs in, const RecordOutputs out,
+                                                        const RecordPlan plan, size_t k, size_t position,
                                                         bool organized) {
-    prefetch_rows(in, k + kPrefetchAhead);
+    prefetch_rows(in, plan, k + kPrefetchAhead);
     const int64_t index = in.index[k];
     const bool kept = in.valid[k] != 0;
     const bool missing = organized && !kept;
@@ -193,17 +212,31 @@ __attribute__((always_inline)) inline void write_record(const RecordInputs& in, 
 
 }  // namespace
 
-void measure_returns(const ReturnModel& m, size_t n, const float* t, const int64_t* index, const double* axial,
-                     const Draws& draws, uint8_t* valid, double* range, double* depth, int threads) {
-    const size_t columns = draws.columns;
+void measure_returns(const ReturnModel& model, size_t n, const float* t_in, const int64_t* index_in,
+                     const double* axial_in, const Draws& draws, uint8_t* valid_out, double* range_out,
+                     double* depth_out, int threads) {
     parallel_for(n, threads, kChunk, [&](size_t begin, size_t end) {
-        Pcg64 stream = draws.stream;
-        if (!draws.uniform && columns) stream.advance(static_cast<uint64_t>(begin * columns));
-        double drawn[3];
+        // Local copies: the byte stores to valid could alias anything the lambda refers to, so the
+        // compiler would load every captured value again after each one.
+        const ReturnModel m = model;
+        const size_t columns = draws.columns;
+        const float* const t = t_in;
+        const int64_t* const index = index_in;
+        const double* const axial = axial_in;
+        const double* const log_term = draws.log_term;
+        uint8_t* const valid = valid_out;
+        double* const range = range_out;
+        double* const depth = depth_out;
+        std::vector<double> drawn;  // this chunk's uniforms, when they are drawn here
+        if (!draws.uniform && columns) {
+            Pcg64 stream = draws.stream;
+            stream.advance(static_cast<uint64_t>(begin * columns));
+            drawn.resize((end - begin) * columns);
+            stream.fill(drawn.data(), drawn.size());
+        }
+        const double* const uniform = draws.uniform ? draws.uniform + begin * columns : drawn.data();
         for (size_t k = begin; k < end; ++k) {
-            const double* u = draws.uniform ? draws.uniform + k * columns : drawn;
-            if (!draws.uniform)
-                for (size_t j = 0; j < columns; ++j) drawn[j] = stream.next_double();
+            const double* u = uniform + (k - begin) * columns;
             const double hit = static_cast<double>(t[k]);
             double normal = 0.0;
             bool rounded = false;  // the LiDAR range below is already final
@@ -212,13 +245,13 @@ void measure_returns(const ReturnModel& m, size_t n, const float* t, const int64
                 // Box-Muller, as _draws: sqrt(-2 log1p(-u0)) * cos(u1 * 2 pi).
                 const double angle = u[1] * kTwoPi;
                 if (hit != kInf) {
-                    const double radius = std::sqrt(-2.0 * draws.log_term[k]);
+                    const double radius = std::sqrt(-2.0 * log_term[k]);
                     if (!m.depth_camera && m.quantise) rounded = quantised_range(m, hit, radius, angle, r);
                     if (!rounded) normal = radius * std::cos(angle);
                 } else {
                     // A miss only needs the draw's sign and whether it is zero (inf plus or times it
                     // is inf, -inf or NaN), and the cosine is most of a ray's cost here.
-                    normal = (draws.log_term[k] == 0.0 ? 0.0 : 1.0) * (cosine_is_negative(angle) ? -1.0 : 1.0);
+                    normal = (log_term[k] == 0.0 ? 0.0 : 1.0) * (cosine_is_negative(angle) ? -1.0 : 1.0);
                 }
             }
             bool ok;
@@ -251,16 +284,15 @@ void negated_first_draws(const Pcg64& start, size_t n, size_t columns, double* o
     parallel_for(n, threads, kChunk, [&](size_t begin, size_t end) {
         Pcg64 stream = start;
         stream.advance(static_cast<uint64_t>(begin * columns));
-        for (size_t k = begin; k < end; ++k) {
-            out[k] = -stream.next_double();
-            for (size_t j = 1; j < columns; ++j) stream.next64();
-        }
+        std::vector<double> drawn((end - begin) * columns);
+        stream.fill(drawn.data(), drawn.size());
+        for (size_t k = begin; k < end; ++k) out[k] = -drawn[(k - begin) * columns];
     });
 }
 
 size_t write_records(const RecordInputs& in, const RecordOutputs& out, Placement placement, int threads) {
     const size_t n = in.n;
-    const RecordPlan plan(out);
+    const RecordPlan plan(in, out);
     if (placement == Placement::Organized) {
         parallel_for(n, threads, kChunk, [&](size_t begin, size_t end) {
             const RecordInputs local_in = in;

@@ -9,6 +9,7 @@
 // Jumping ahead is Brown's "Random Number Generation with Arbitrary Strides" (1994), O(log n).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 namespace sensorsim {
@@ -29,6 +30,24 @@ struct Pcg64 {  // 32 bytes
 
     /// A double in [0, 1): what Generator.random() returns for the same state.
     double next_double() { return static_cast<double>(next64() >> 11) * (1.0 / 9007199254740992.0); }
+
+    /// out[i] = next_double() for i < count, and the state after them: the same numbers, drawn
+    /// as four interleaved runs from jumped copies of the state, because each step depends on
+    /// the last (a 128-bit multiply) and one run at a time leaves the multiplier idle.
+    void fill(double* out, size_t count) {
+        constexpr size_t kRuns = 4;
+        const size_t part = count / kRuns;
+        Pcg64 runs[kRuns];
+        for (size_t r = 0; r < kRuns; ++r) {
+            runs[r] = *this;
+            runs[r].advance(static_cast<uint64_t>(r * part));
+        }
+        for (size_t i = 0; i < part; ++i)
+            for (size_t r = 0; r < kRuns; ++r) out[r * part + i] = runs[r].next_double();
+        Pcg64 tail = runs[kRuns - 1];
+        for (size_t i = kRuns * part; i < count; ++i) out[i] = tail.next_double();
+        *this = tail;
+    }
 
     /// The state after `delta` more outputs (as if next64 had been called delta times).
     void advance(uint64_t delta) {
