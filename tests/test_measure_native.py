@@ -122,12 +122,14 @@ def test_native_returns_clouds_and_images_equal_the_reference(street_scene, sens
     row_hits = scene.cast_rays(beams.origins, beams.directions, 0.0, beams.range_max_m)
     shuffled = np.random.default_rng(1).permutation(beams.ray_count)[: beams.ray_count // 2]
     repeated = np.concatenate([shuffled[:50], shuffled[:50]])  # a ray given twice: the later one stays
-    for image_index, image_hits in [(None, row_hits), (index, hits), (shuffled, _cast(scene, beams, shuffled)[0]),
-                                    (repeated, _cast(scene, beams, repeated)[0])]:
+    for image_index, image_hits, fields in [
+        (None, row_hits, IMAGE_FIELDS), (None, row_hits, None), (index, hits, IMAGE_FIELDS), (index, hits, None),
+        (shuffled, _cast(scene, beams, shuffled)[0], IMAGE_FIELDS), (repeated, _cast(scene, beams, repeated)[0], None),
+    ]:
         a, b = _generators(7)
-        ref = measure_image(beams, image_hits, rng=a, index=image_index, fields=IMAGE_FIELDS,
+        ref = measure_image(beams, image_hits, rng=a, index=image_index, fields=fields,
                             reflectivity={1: 0.6}, engine="numpy")
-        nat = measure_image(beams, image_hits, rng=b, index=image_index, fields=IMAGE_FIELDS,
+        nat = measure_image(beams, image_hits, rng=b, index=image_index, fields=fields,
                             reflectivity={1: 0.6}, engine="native", threads=2)
         assert nat.values.tobytes() == ref.values.tobytes()
         assert sorted(nat.channels) == sorted(ref.channels)

@@ -58,8 +58,10 @@ def _halves(value: int) -> tuple[int, int]:
 
 def measure_returns(model: Any, t: np.ndarray, index: np.ndarray, axial: np.ndarray | None,
                     uniform: np.ndarray | None, log_term: np.ndarray | None, threads: int, *,
-                    columns: int = 0, stream: tuple[int, int] = (0, 1)):
-    """Effects 1-3 of n rays: ``(valid (n,) bool, range (n,) float64, depth (n,) float64 or None)``.
+                    columns: int = 0, stream: tuple[int, int] = (0, 1), image: bool = False):
+    """Effects 1-3 of n rays: ``(valid (n,) bool, range (n,) float64, depth (n,) float64 or None,
+    pixels (n,) float32 or None)``; pixels (with ``image``) are an image's values: the depth
+    (camera) or range (LiDAR) where valid, NaN elsewhere.
 
     t : (n,) float32 as cast. index : (n,) int64 BeamSet rays. axial : (R,) float64 (cameras) or None.
     uniform : (n, columns) float64 draws, or None: ``columns`` per ray drawn from ``stream``, a
@@ -70,9 +72,10 @@ def measure_returns(model: Any, t: np.ndarray, index: np.ndarray, axial: np.ndar
     valid = np.empty(n, dtype=np.uint8)
     range_m = np.empty(n, dtype=np.float64)
     depth = np.empty(n, dtype=np.float64) if model.depth_camera else None
+    pixels = np.empty(n, dtype=np.float32) if image else None
     _core().measure_returns(model, t, index, axial, uniform, log_term, int(columns), *_halves(stream[0]),
-                            *_halves(stream[1]), valid, range_m, depth, int(threads))
-    return valid.view(np.bool_), range_m, depth
+                            *_halves(stream[1]), valid, range_m, depth, pixels, int(threads))
+    return valid.view(np.bool_), range_m, depth, pixels
 
 
 def negated_first_draws(stream: tuple[int, int], count: int, columns: int, threads: int) -> np.ndarray:

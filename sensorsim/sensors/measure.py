@@ -213,6 +213,7 @@ class Returns:
     valid: np.ndarray  # (n,) bool: the ray gives a return
     range_m: np.ndarray  # (n,) float64, reported range (meaningful where valid; inf or NaN elsewhere)
     depth_m: np.ndarray | None  # (n,) float64 z-depth, depth cameras only (same rule)
+    pixels: np.ndarray | None = None  # (n,) float32 an image's values (depth or range, NaN without a return), when made
 
     @property
     def count(self) -> int:
@@ -333,14 +334,14 @@ def measure_returns(
 
 
 def _returns(beams: BeamSet, hits: Any, config: Any, index: np.ndarray, ideal: bool, rng: Any, engine: str = "numpy",
-             threads: int = 1) -> Returns:
+             threads: int = 1, image: bool = False) -> Returns:
     count = index.shape[0]
     if engine == "native":
         t = _hit_array(hits, "t_hit", count)
         noisy, dropout = _random_effects(config, ideal, rng)
-        valid, range_m, depth = measure_native.returns(
-            config, ideal, t, index, beams.axial_factor, rng, noisy, dropout, threads)
-        return Returns(index=index, valid=valid, range_m=range_m, depth_m=depth)
+        valid, range_m, depth, pixels = measure_native.returns(
+            config, ideal, t, index, beams.axial_factor, rng, noisy, dropout, threads, image)
+        return Returns(index=index, valid=valid, range_m=range_m, depth_m=depth, pixels=pixels)
     t = _hit_array(hits, "t_hit", count).astype(np.float64)  # a copy; inf on a miss
     normal, dropout_u = _draws(config, ideal, rng, count)
     depth = None
@@ -627,7 +628,7 @@ def measure_image(
     index = _ray_index(beams, index)
     engine = _engine(engine, hits)
     threads = measure_native.thread_count(threads)
-    returns = _returns(beams, hits, config, index, bool(ideal), rng, engine, threads)
+    returns = _returns(beams, hits, config, index, bool(ideal), rng, engine, threads, image=True)
     if engine == "native":
         image, channels = _native_image(beams, hits, config, returns, channels_wanted, reflectivity, in_order, threads)
     else:
@@ -673,8 +674,11 @@ def _native_image(beams, hits, config, returns, channels_wanted, reflectivity, i
     arrays = _flat_hits(hits, dict.fromkeys(names), count)
     source = returns.depth_m if isinstance(config, DepthCameraConfig) else returns.range_m
     per_ray = {name: np.empty(count, dtype=_channel_fill(name)[0]) for name in channels_wanted}
-    values = np.empty(count, dtype=np.float32)
-    measure_native.image_pixels(values, per_ray, beams, returns, arrays, table_spec, source=source, threads=threads)
+    values = returns.pixels
+    if channels_wanted or values is None:  # the returns kernel made the values alone
+        values = np.empty(count, dtype=np.float32)
+        measure_native.image_pixels(values, per_ray, beams, returns, arrays, table_spec, source=source,
+                                    threads=threads)
     if "incidence_deg" in channels_wanted:
         rows = np.arange(count)
         incidence = _Surface(beams, hits, index, rows, count).incidence_deg()

@@ -48,8 +48,8 @@ def fits(hits: Any) -> bool:
 
 
 def returns(config: Any, ideal: bool, t: np.ndarray, index: np.ndarray, axial: np.ndarray | None,
-            rng: np.random.Generator | None, noisy: bool, dropout: bool, threads: int):
-    """``(valid, range_m, depth_m)`` of the rays (see ``measure_kernel.measure_returns``), drawing
+            rng: np.random.Generator | None, noisy: bool, dropout: bool, threads: int, image: bool = False):
+    """``(valid, range_m, depth_m, pixels)`` of the rays (see ``measure_kernel.measure_returns``), drawing
     ``2 * noisy + dropout`` uniforms per ray from ``rng`` as the reference does.
 
     t : (n,) float32 as cast. A PCG64 generator (``default_rng``'s) is drawn from in the kernel,
@@ -76,7 +76,7 @@ def returns(config: Any, ideal: bool, t: np.ndarray, index: np.ndarray, axial: n
     result = measure_kernel.measure_returns(
         model, np.ascontiguousarray(t, dtype=np.float32), _intp(index),
         None if axial is None else np.ascontiguousarray(axial), uniform, log_term, threads,
-        columns=columns, stream=stream or (0, 1))
+        columns=columns, stream=stream or (0, 1), image=image)
     if stream is not None:
         _move_on(rng, count * columns)
     return result

@@ -76,16 +76,18 @@ static void measure_returns(const sensorsim::ReturnModel& model, Flat<const floa
                             std::optional<Flat<const double>> axial, std::optional<Uniform> uniform,
                             std::optional<Flat<const double>> log_term, size_t columns, uint64_t state_hi,
                             uint64_t state_lo, uint64_t inc_hi, uint64_t inc_lo, Flat<uint8_t> valid,
-                            Flat<double> range, std::optional<Flat<double>> depth, int threads) {
+                            Flat<double> range, std::optional<Flat<double>> depth, std::optional<Flat<float>> value,
+                            int threads) {
     sensorsim::Draws draws;
     draws.uniform = cptr(uniform);
     draws.log_term = cptr(log_term);
     draws.columns = uniform ? uniform->shape(1) : columns;
     draws.stream = pcg64(state_hi, state_lo, inc_hi, inc_lo);
     double* depth_out = depth ? depth->data() : nullptr;
+    float* value_out = value ? value->data() : nullptr;
     nb::gil_scoped_release release;
     sensorsim::measure_returns(model, t.shape(0), t.data(), index.data(), cptr(axial), draws, valid.data(),
-                               range.data(), depth_out, threads);
+                               range.data(), depth_out, value_out, threads);
 }
 
 static void negated_first_draws(uint64_t state_hi, uint64_t state_lo, uint64_t inc_hi, uint64_t inc_lo,
@@ -182,12 +184,12 @@ NB_MODULE(_core, m) {
         .def_rw("depth_min_m", &sensorsim::ReturnModel::depth_min_m)
         .def_rw("depth_max_m", &sensorsim::ReturnModel::depth_max_m)
         .def_rw("dropout_probability", &sensorsim::ReturnModel::dropout_probability);
-    // measure.h: effects 1-3 of n rays into valid (n), range (n) and depth (n).
+    // measure.h: effects 1-3 of n rays into valid (n), range (n), depth (n) and an image's values (n).
     // Without uniform, the draws come from the PCG64 state given (columns per ray).
     m.def("measure_returns", &measure_returns, nb::arg("model"), nb::arg("t"), nb::arg("index"),
           nb::arg("axial").none(), nb::arg("uniform").none(), nb::arg("log_term").none(), nb::arg("columns"),
           nb::arg("state_hi"), nb::arg("state_lo"), nb::arg("inc_hi"), nb::arg("inc_lo"), nb::arg("valid"),
-          nb::arg("range"), nb::arg("depth").none(), nb::arg("threads"));
+          nb::arg("range"), nb::arg("depth").none(), nb::arg("value").none(), nb::arg("threads"));
     // measure.h: out[k] = -(ray k's first draw) from a PCG64 state, columns draws per ray.
     m.def("negated_first_draws", &negated_first_draws, nb::arg("state_hi"), nb::arg("state_lo"),
           nb::arg("inc_hi"), nb::arg("inc_lo"), nb::arg("columns"), nb::arg("out"), nb::arg("threads"));

@@ -214,7 +214,7 @@ __attribute__((always_inline)) inline void write_record(const RecordInputs in, c
 
 void measure_returns(const ReturnModel& model, size_t n, const float* t_in, const int64_t* index_in,
                      const double* axial_in, const Draws& draws, uint8_t* valid_out, double* range_out,
-                     double* depth_out, int threads) {
+                     double* depth_out, float* value_out, int threads) {
     parallel_for(n, threads, kChunk, [&](size_t begin, size_t end) {
         // Local copies: the byte stores to valid could alias anything the lambda refers to, so the
         // compiler would load every captured value again after each one.
@@ -227,6 +227,7 @@ void measure_returns(const ReturnModel& model, size_t n, const float* t_in, cons
         uint8_t* const valid = valid_out;
         double* const range = range_out;
         double* const depth = depth_out;
+        float* const value = value_out;
         std::vector<double> drawn;  // this chunk's uniforms, when they are drawn here
         if (!draws.uniform && columns) {
             Pcg64 stream = draws.stream;
@@ -255,6 +256,7 @@ void measure_returns(const ReturnModel& model, size_t n, const float* t_in, cons
                 }
             }
             bool ok;
+            double reported;  // what an image shows
             if (m.depth_camera) {
                 const double a = axial[index[k]];
                 double z = hit * a;
@@ -265,6 +267,7 @@ void measure_returns(const ReturnModel& model, size_t n, const float* t_in, cons
                 ok = z >= m.depth_min_m && z <= m.depth_max_m;
                 depth[k] = z;
                 range[k] = z / a;
+                reported = z;
             } else {
                 if (!rounded) {
                     r = hit;
@@ -273,9 +276,11 @@ void measure_returns(const ReturnModel& model, size_t n, const float* t_in, cons
                 }
                 ok = r >= m.range_min_m && r <= m.range_max_m;
                 range[k] = r;
+                reported = r;
             }
             if (m.dropout) ok = ok && u[columns - 1] >= m.dropout_probability;
             valid[k] = ok ? 1 : 0;
+            if (value) value[k] = static_cast<float>(ok ? reported : kNaN);
         }
     });
 }

@@ -51,11 +51,13 @@ static_assert(sizeof(Draws) == 64, "three words, padding, a 32-byte stream");
 /// ray (the argument of the reference's log1p). Deterministic at any thread count.
 void negated_first_draws(const Pcg64& stream, size_t n, size_t columns, double* out, int threads);
 
-/// Effects 1-3 for n rays: range (n) and, for a camera, depth (n) in double, valid (n) 0 or 1.
-/// t (n) float32 distances as cast (inf on a miss); axial (R) the camera's axial factors, read
-/// at index[k] (null for a LiDAR). Deterministic at any thread count.
+/// Effects 1-3 for n rays: range (n) and, for a camera, depth (n) in double, valid (n) 0 or 1,
+/// and, when value is not null, an image's pixels (n) float32: the depth (camera) or range
+/// (LiDAR) where valid, NaN elsewhere. t (n) float32 distances as cast (inf on a miss); axial
+/// (R) the camera's axial factors, read at index[k] (null for a LiDAR). Deterministic at any
+/// thread count.
 void measure_returns(const ReturnModel& model, size_t n, const float* t, const int64_t* index, const double* axial,
-                     const Draws& draws, uint8_t* valid, double* range, double* depth, int threads);
+                     const Draws& draws, uint8_t* valid, double* range, double* depth, float* value, int threads);
 
 /// The fields a record can have, in the order of RecordOutputs::fields.
 enum RecordField : int {
