@@ -1,1 +1,6 @@
-"""Geometry: meshes in, ray hits out. Only :mod:`sensorsim.geometry.scene` touches the native core."""
+"""Geometry: meshes in, ray hits out, and the native kernels the sensor layer needs around a cast.
+
+Only this package touches the native core, through :func:`sensorsim.geometry.scene._core`:
+:mod:`~sensorsim.geometry.scene` (the Scene and its casts), :mod:`~sensorsim.geometry.measure_kernel`
+(the measurement model's kernel) and :mod:`~sensorsim.geometry.ray_rows` (bulk row copies of rays).
+"""

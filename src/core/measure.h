@@ -68,11 +68,12 @@ enum RecordField : int {
 /// Where each field of a record is written: record p's field f at fields[f] + p * strides[f]
 /// bytes (null: not asked for). Types: x, y, z float32 (float64 with xyz64), intensity, time,
 /// range, normals, value float32; ring uint16; ids int32; return numbers uint8.
-struct RecordOutputs {
+struct RecordOutputs {  // 248 bytes
     uint8_t* fields[kRecordFields] = {};
     size_t strides[kRecordFields] = {};
     bool xyz64 = false;
 };
+static_assert(sizeof(RecordOutputs) == 2 * 8 * kRecordFields + 8, "15 pointers, 15 strides, a flag and padding");
 
 /// How records are placed: only the valid rays, packed in k order (a cloud), or one per ray at
 /// k (an organized cloud, an image's pixels).
@@ -83,7 +84,7 @@ enum class Placement : int { Compact = 0, Organized = 1 };
 enum class RowSource : int { ByRecord = 0, ByIndex = 1, One = 2 };
 
 /// Everything the second half of a measurement reads, for n rays in k order.
-struct RecordInputs {
+struct RecordInputs {  // 248 bytes: pointers and constants, copied once per chunk
     size_t n = 0;
     const int64_t* index = nullptr;  // (n) BeamSet ray of each k
     const uint8_t* valid = nullptr;  // (n) from measure_returns
@@ -109,6 +110,7 @@ struct RecordInputs {
     size_t reflectivity_count = 0;
     double reference_range_m = 10.0;
 };
+static_assert(sizeof(RecordInputs) == 248, "15 pointers and sizes, 2 sources, 3 flags padded to a word, 14 doubles");
 
 /// Writes the records of the n rays as placement says and returns how many were written
 /// (Compact: the valid rays; else n). Rays without a return in an organized cloud or an image
