@@ -252,6 +252,20 @@ def test_exr_depth_image_read_by_openexr(tmp_path):
     assert np.allclose(header["orientation_xyzw"], meta.orientation, rtol=0, atol=1e-7)
 
 
+def test_exr_compressed_on_threads_is_the_same_file():
+    from sensorsim.io.exr import exr_bytes
+
+    ranges = np.random.default_rng(2).uniform(1.0, 100.0, (720, 1280)).astype(np.float32)
+    ranges[:200] = np.nan
+    image = RangeImage(ranges, ImageMeta("range", sensor="any"))
+    one = exr_bytes(image, threads=1)
+    assert exr_bytes(image, threads=2) == one == exr_bytes(image, threads=3)
+    for bad in (0, -1, 1.5, True):
+        with pytest.raises(InvalidInputError) as error:
+            exr_bytes(image, threads=bad)
+        assert error.value.field == "threads"
+
+
 def test_exr_range_image_has_no_intrinsics(tmp_path):
     ranges = np.random.default_rng(1).uniform(1.0, 100.0, (16, 1800)).astype(np.float32)
     ranges[::3, ::7] = np.nan

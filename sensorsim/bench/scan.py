@@ -72,7 +72,7 @@ def _one_run(scene, sensor, pose, args, threads: int, path: Path) -> tuple[dict,
     product = "image" if args.format == "exr" else "cloud"
     result = scan(scene, config, pose, seed=0, ideal=args.ideal, threads=threads, products=(product,))
     measured = time.perf_counter()
-    count = write_result(path, result, key="--format")
+    count = write_result(path, result, key="--format", threads=threads)
     done = time.perf_counter()
     seconds = dict(result.seconds)
     seconds["rays"] += loaded - started

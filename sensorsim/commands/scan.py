@@ -35,7 +35,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                              "incidence_deg, return_number, number_of_returns (images also intensity)")
     parser.add_argument("--reflectivity", type=non_negative_float, default=None, metavar="R",
                         help="reflectivity of every surface for the intensity model (default 0.5)")
-    parser.add_argument("--threads", type=positive_int, default=None, help="cast threads (default: all cores)")
+    parser.add_argument("--threads", type=positive_int, default=None, help="threads of every native stage: rays, cast, measurement, EXR compression (default: all cores)")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -62,7 +62,7 @@ def run(args: argparse.Namespace) -> int:
         threads=args.threads, reflectivity=args.reflectivity, products=(product,),
     )
     written = time.perf_counter()
-    count = write_result(args.out, result, key="--out")
+    count = write_result(args.out, result, key="--out", threads=args.threads)
     done = time.perf_counter()
     what = "points" if product == "cloud" else "valid pixels"
     stages = ", ".join(f"{name} {seconds * 1e3:.1f} ms" for name, seconds in result.seconds.items())

@@ -77,11 +77,13 @@ def write_image(
     channels: Mapping[str, np.ndarray] | None = None,
     meta: ImageMeta | None = None,
     format: str | None = None,
+    threads: int | None = None,
 ) -> None:
     """Writes a range or depth image as OpenEXR.
 
     image : a ``RangeImage`` / ``DepthImage`` (then ``channels`` and ``meta`` come from it), or
         an (H, W) array of metres with ``meta`` given and optional ``channels``.
+    threads : threads that compress it (None: OpenEXR's pool as it is).
     """
     name = format_of(path_or_file, format, IMAGE_FORMATS)
     if not isinstance(image, SensorImage):
@@ -91,7 +93,7 @@ def write_image(
     elif channels is not None or meta is not None:
         raise InvalidInputError("channels", "give channels and meta in the image object or beside an array, not both")
     module, function = IMAGE_FORMATS[name]
-    getattr(importlib.import_module(module), function)(path_or_file, image)
+    getattr(importlib.import_module(module), function)(path_or_file, image, threads)
 
 
 __all__ = [

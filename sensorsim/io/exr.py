@@ -13,6 +13,8 @@ Header attributes (EXR types in brackets): ``kind`` and ``units`` ("m") [string]
 
 An EXR file is written whole: its line-offset table comes before the pixels, and the OpenEXR
 library fills it in by seeking back. ``exr_bytes`` gives the file as bytes for a response.
+``threads`` (the scan's thread count) sets OpenEXR's global pool, which compresses blocks of
+scanlines side by side; None leaves the pool as it is.
 """
 
 from __future__ import annotations
@@ -55,8 +57,18 @@ def exr_header(image: SensorImage) -> dict[str, Any]:
     return header
 
 
-def exr_bytes(image: SensorImage) -> bytes:
-    """The EXR file of ``image``, whole."""
+def _compression_threads(threads: Any) -> None:
+    if threads is None:
+        return
+    if isinstance(threads, bool) or not isinstance(threads, (int, np.integer)) or threads < 1:
+        raise InvalidInputError("threads", f"must be a positive integer, got {threads!r}")
+    # One thread compresses in the caller (no pool); more are pool workers while the caller waits.
+    OpenEXR.set_global_thread_count(0 if threads == 1 else int(threads))
+
+
+def exr_bytes(image: SensorImage, threads: int | None = None) -> bytes:
+    """The EXR file of ``image``, whole, compressed on ``threads`` threads (None: as the pool is)."""
+    _compression_threads(threads)
     height, width = image.shape
     if height == 0 or width == 0:
         raise InvalidInputError("image", f"an EXR image needs at least one pixel, got shape {image.shape}")
@@ -68,8 +80,8 @@ def exr_bytes(image: SensorImage) -> bytes:
     return buffer.getvalue()
 
 
-def write_exr(path_or_file: Any, image: SensorImage) -> None:
-    """Writes ``image`` as an OpenEXR file."""
-    data = exr_bytes(image)
+def write_exr(path_or_file: Any, image: SensorImage, threads: int | None = None) -> None:
+    """Writes ``image`` as an OpenEXR file (``threads`` as :func:`exr_bytes`)."""
+    data = exr_bytes(image, threads)
     with output(path_or_file) as f:
         f.write(data)

@@ -29,9 +29,10 @@ def product_of(path: str | os.PathLike, key: str = "out") -> str:
     raise InvalidInputError(key, f"{os.fspath(path)!r} has {shown}; the format follows the extension: {', '.join(EXTENSIONS)}")
 
 
-def write_result(path: str | os.PathLike, result: Any, key: str = "out") -> int:
+def write_result(path: str | os.PathLike, result: Any, key: str = "out", threads: int | None = None) -> int:
     """Writes ``result`` (a :class:`~sensorsim.sensors.scan.ScanResult`) to ``path``, making missing
-    parent folders; returns the number of points (cloud) or valid pixels (image) written."""
+    parent folders; returns the number of points (cloud) or valid pixels (image) written.
+    threads : the scan's thread count, for the writers that compress on threads (EXR)."""
     product = product_of(path, key)
     target = Path(path)
     try:
@@ -39,7 +40,7 @@ def write_result(path: str | os.PathLike, result: Any, key: str = "out") -> int:
         if product == "cloud":
             write_cloud(target, result.cloud, result.meta)
             return int(result.cloud.shape[0])
-        write_image(target, result.image)
+        write_image(target, result.image, threads=threads)
     except OSError as error:
         raise InvalidInputError(key, f"cannot write {os.fspath(path)!r}: {error.strerror or error}") from None
     import numpy as np

@@ -110,7 +110,7 @@ def run_job(
             reflectivity=job.reflectivity,
             products=(product_of(frame.path, "output"),),
         )
-        count = write_result(frame.path, result, key="output")
+        count = write_result(frame.path, result, key="output", threads=job.threads)
         written.append((Path(frame.path), count))
         if on_frame is not None:
             on_frame(frame, count)

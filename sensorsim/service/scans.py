@@ -487,4 +487,4 @@ def depth_exr(
         beams, hits, fields=fields, ideal=ideal, rng=_generator(ideal, seed, 0), scan_start_s=sweep.start_s,
         threads=limits.threads,
     )
-    return exr_bytes(image)
+    return exr_bytes(image, limits.threads)
