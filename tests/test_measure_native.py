@@ -173,6 +173,27 @@ def test_blocks_measured_natively_equal_the_whole_reference(street_scene):
     assert np.concatenate(parts).tobytes() == reference.tobytes()
 
 
+@pytest.mark.parametrize("motion", ["still", "moving"])
+def test_a_firing_order_block_read_in_order_equals_one_gathered(street_scene, motion):
+    # firing_blocks hands out slices of the kept firing order: the kernel then reads the fired
+    # body-frame copies in order; a copy of the same index makes it gather from the BeamSet
+    from sensorsim.sensors.fired_rays import fired_slice
+
+    mesh, scene = street_scene
+    beams = make_beams("velodyne_vlp16", _motion(motion, mesh.sensor_origin))
+    for block in firing_blocks(beams, 300 * beams.shape[0]):
+        assert fired_slice(beams, block.index) is not None and fired_slice(beams, block.index.copy()) is None
+        assert np.array_equal(block.directions, beams.directions[block.index])
+        hits = scene.cast_rays(block.origins, block.directions, 0.0, beams.range_max_m)
+        for frame in ("sensor", "world"):
+            common = dict(frame=frame, fields=["range", "normal"], rays=(block.origins, block.directions))
+            in_order, _ = measure(beams, hits, index=block.index, rng=np.random.default_rng(1), **common)
+            gathered, _ = measure(beams, hits, index=block.index.copy(), rng=np.random.default_rng(1), **common)
+            reference, _ = measure(beams, hits, index=block.index, rng=np.random.default_rng(1), engine="numpy",
+                                   **common)
+            assert in_order.tobytes() == gathered.tobytes() == reference.tobytes()
+
+
 def test_engine_choice():
     vertices = np.array([[5.0, -50, -50], [5.0, 50, -50], [5.0, 50, 50], [5.0, -50, 50]])
     faces = np.array([[0, 1, 2], [0, 2, 3]])

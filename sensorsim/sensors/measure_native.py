@@ -22,6 +22,7 @@ import numpy as np
 from sensorsim.geometry import measure_kernel
 from sensorsim.sensors.beams import BeamSet
 from sensorsim.sensors.config import DepthCameraConfig
+from sensorsim.sensors.fired_rays import fired_slice
 
 #: The hits' dtypes the kernel reads (what ``Scene.cast_rays`` gives).
 HIT_DTYPES = {"t_hit": np.float32, "primitive_normals": np.float32, "primitive_ids": np.int32, "geometry_ids": np.int32}
@@ -123,11 +124,21 @@ def _inputs(beams: BeamSet, returns: Any, hits: dict[str, np.ndarray | None], re
     default, table = reflectivity
     pose = beams.pose
     sensor = frame == "sensor"
+    index = _intp(returns.index)
+    # A block of a spinning head's firing order reads its body-frame rows in order, not a row apart.
+    fired = fired_slice(beams, index)
+    if fired is not None:
+        rows, start = fired[0], fired[1]
+        stop = start + index.shape[0]
+        body = dict(directions_sensor=rows.directions[start:stop], ring=rows.ring[start:stop],
+                    time_s=rows.time_s[start:stop], body_by_record=True)
+    else:
+        body = dict(directions_sensor=np.ascontiguousarray(beams.directions_sensor), ring=beams.ring,
+                    time_s=np.ascontiguousarray(beams.time_s), body_by_record=False)
     return dict(
-        index=_intp(returns.index), valid=returns.valid.view(np.uint8), range=returns.range_m, value=value,
+        index=index, valid=returns.valid.view(np.uint8), range=returns.range_m, value=value,
         normal=hits.get("primitive_normals"), primitive=hits.get("primitive_ids"), geometry=hits.get("geometry_ids"),
-        directions_sensor=np.ascontiguousarray(beams.directions_sensor), ring=beams.ring,
-        time_s=np.ascontiguousarray(beams.time_s), still_sensor=sensor and beams.still,
+        **body, still_sensor=sensor and beams.still,
         to_sensor=sensor and not beams.still, rotate_normals=sensor,
         position=np.ascontiguousarray(pose.position, dtype=np.float64),
         rotation=np.ascontiguousarray(pose.rotation_matrix, dtype=np.float64),

@@ -33,6 +33,7 @@ from sensorsim.io.cloud import FRAMES, CloudMeta
 from sensorsim.io.image import DepthImage, RangeImage
 from sensorsim.sensors.beams import BeamSet
 from sensorsim.sensors.config import DepthCameraConfig, SpinningLidarConfig, load_sensor
+from sensorsim.sensors.fired_rays import fired_rays, spinning_order
 from sensorsim.sensors.measure import (
     IMAGE_CHANNELS,
     cast_outputs,
@@ -76,12 +77,12 @@ class ScanBlock:
 
 
 def firing_order(beams: BeamSet) -> np.ndarray:
-    """(R,) intp: the BeamSet's ray indices in the order a cloud lists them (see the module docstring)."""
+    """(R,) intp: the BeamSet's ray indices in the order a cloud lists them (see the module
+    docstring). A spinning head's is the read-only one kept with its config's fired rays."""
     rows, columns = beams.shape
     if isinstance(beams.config, SpinningLidarConfig) and rows > 1:
-        # Row 0 is the top ring (BeamSet layout), so walking the rows bottom-up gives ring 0 first.
-        row_of = np.arange(rows - 1, -1, -1, dtype=np.intp)
-        return (np.arange(columns, dtype=np.intp)[:, None] + row_of[None, :] * columns).reshape(-1)
+        fired = fired_rays(beams)
+        return fired.order if fired is not None else spinning_order(rows, columns)
     return np.arange(beams.ray_count, dtype=np.intp)
 
 
@@ -182,6 +183,9 @@ def firing_blocks(beams: BeamSet, rays_per_block: int, threads: int | None = Non
         if rays_per_block % rows:
             raise ValueError(f"a block of a spinning head is whole columns: {rays_per_block} rays is not a multiple of {rows}")
         step = rays_per_block // rows
+        # A still head's world directions are its body-frame ones turned by the pose (make_beams),
+        # row by row: turning the fired body-frame rows gives the same rows in firing order.
+        fired = fired_rays(beams) if beams.still else None
         for c0 in range(0, columns, step):
             c1 = min(columns, c0 + step)
             index = order[c0 * rows : c1 * rows]
@@ -189,8 +193,12 @@ def firing_blocks(beams: BeamSet, rays_per_block: int, threads: int | None = Non
                 origins = ray_rows.repeat_row(beams.pose.position, index.shape[0], threads)
             else:
                 origins = ray_rows.take_rows(beams.origins, index, threads)
-            yield FiringBlock(c0 * rows, c1 * rows, index, origins, ray_rows.take_rows(beams.directions, index, threads),
-                              run)
+            if fired is not None:
+                directions = ray_rows.rotate_rows(fired.directions[c0 * rows : c1 * rows],
+                                                  beams.pose.rotation_matrix.T, threads)
+            else:
+                directions = ray_rows.take_rows(beams.directions, index, threads)
+            yield FiringBlock(c0 * rows, c1 * rows, index, origins, directions, run)
         return
     for start in range(0, beams.ray_count, rays_per_block):
         stop = min(beams.ray_count, start + rays_per_block)

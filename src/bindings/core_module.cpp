@@ -104,7 +104,7 @@ static size_t write_records(Flat<const int64_t> index, Flat<const uint8_t> valid
                             std::optional<Rows3<const double>> directions, int direction_source,
                             std::optional<Rows3<const double>> directions_sensor,
                             std::optional<Flat<const uint16_t>> ring, std::optional<Flat<const double>> time_s,
-                            bool still_sensor, bool to_sensor, bool rotate_normals, Point3 position, Matrix3 rotation,
+                            bool body_by_record, bool still_sensor, bool to_sensor, bool rotate_normals, Point3 position, Matrix3 rotation,
                             double default_reflectivity, std::optional<Flat<const double>> reflectivity,
                             double reference_range_m, std::vector<std::optional<Flat<uint8_t>>> fields,
                             std::vector<size_t> strides, bool xyz64, int placement, int threads) {
@@ -124,6 +124,7 @@ static size_t write_records(Flat<const int64_t> index, Flat<const uint8_t> valid
     in.directions_sensor = cptr(directions_sensor);
     in.ring = cptr(ring);
     in.time_s = cptr(time_s);
+    in.body_by_record = body_by_record;
     in.still_sensor = still_sensor;
     in.to_sensor = to_sensor;
     in.rotate_normals = rotate_normals;
@@ -198,7 +199,7 @@ NB_MODULE(_core, m) {
           nb::arg("value").none(), nb::arg("normal").none(), nb::arg("primitive").none(), nb::arg("geometry").none(),
           nb::arg("origins").none(), nb::arg("origin_source"), nb::arg("directions").none(),
           nb::arg("direction_source"), nb::arg("directions_sensor").none(), nb::arg("ring").none(),
-          nb::arg("time_s").none(), nb::arg("still_sensor"), nb::arg("to_sensor"), nb::arg("rotate_normals"),
+          nb::arg("time_s").none(), nb::arg("body_by_record"), nb::arg("still_sensor"), nb::arg("to_sensor"), nb::arg("rotate_normals"),
           nb::arg("position"), nb::arg("rotation"), nb::arg("default_reflectivity"), nb::arg("reflectivity").none(),
           nb::arg("reference_range_m"), nb::arg("fields"), nb::arg("strides"), nb::arg("xyz64"),
           nb::arg("placement"), nb::arg("threads"));

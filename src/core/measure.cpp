@@ -112,10 +112,10 @@ struct RecordPlan {
         xyz = out.fields[kX] || out.fields[kY] || out.fields[kZ];
         normals = out.fields[kNormalX] || out.fields[kNormalY] || out.fields[kNormalZ];
         surface = normals || out.fields[kIntensity];
-        sensor_rows = xyz && in.still_sensor;
+        sensor_rows = xyz && in.still_sensor && !in.body_by_record;
         direction_rows = (xyz || surface) && in.directions && in.direction_source == RowSource::ByIndex;
-        ring = out.fields[kRing] != nullptr;
-        time = out.fields[kTime] != nullptr;
+        ring = out.fields[kRing] != nullptr && !in.body_by_record;
+        time = out.fields[kTime] != nullptr && !in.body_by_record;
     }
 };
 
@@ -137,6 +137,7 @@ __attribute__((always_inline)) inline void write_record(const RecordInputs in, c
                                                         bool organized) {
     prefetch_rows(in, plan, k + kPrefetchAhead);
     const int64_t index = in.index[k];
+    const size_t body = in.body_by_record ? k : static_cast<size_t>(index);  // row of the body-frame arrays
     const bool kept = in.valid[k] != 0;
     const bool missing = organized && !kept;
     const double distance = missing ? kNaN : in.range[k];
@@ -149,7 +150,7 @@ __attribute__((always_inline)) inline void write_record(const RecordInputs in, c
     if (want_xyz) {
         double p[3];
         if (in.still_sensor) {
-            const double* s = in.directions_sensor + 3 * static_cast<size_t>(index);
+            const double* s = in.directions_sensor + 3 * body;
             for (int i = 0; i < 3; ++i) p[i] = s[i] * distance;
         } else {
             const double* o = row(in.origins, in.origin_source, k, index);
@@ -187,8 +188,8 @@ __attribute__((always_inline)) inline void write_record(const RecordInputs in, c
         }
         put<float>(out, kIntensity, position, value);
     }
-    if (out.fields[kRing]) put<uint16_t>(out, kRing, position, in.ring[index]);
-    if (out.fields[kTime]) put<float>(out, kTime, position, static_cast<float>(in.time_s[index]));
+    if (out.fields[kRing]) put<uint16_t>(out, kRing, position, in.ring[body]);
+    if (out.fields[kTime]) put<float>(out, kTime, position, static_cast<float>(in.time_s[body]));
     if (out.fields[kRange]) put<float>(out, kRange, position, static_cast<float>(distance));
     if (out.fields[kPrimitiveId]) put<int32_t>(out, kPrimitiveId, position, missing ? -1 : in.primitive[k]);
     if (out.fields[kGeometryId]) put<int32_t>(out, kGeometryId, position, missing ? -1 : in.geometry[k]);

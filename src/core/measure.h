@@ -100,6 +100,7 @@ struct RecordInputs {  // 248 bytes: pointers and constants, copied once per chu
     const double* directions_sensor = nullptr;  // (R, 3) read at index[k], for still_sensor
     const uint16_t* ring = nullptr;             // (R) read at index[k]
     const double* time_s = nullptr;             // (R) read at index[k]
+    bool body_by_record = false; // those three are given in k order instead: read at k
     bool still_sensor = false;   // points are range * directions_sensor (a still sensor's frame)
     bool to_sensor = false;      // world points are turned into the sensor frame at scan start
     bool rotate_normals = false; // normals are turned into that frame too
@@ -110,7 +111,7 @@ struct RecordInputs {  // 248 bytes: pointers and constants, copied once per chu
     size_t reflectivity_count = 0;
     double reference_range_m = 10.0;
 };
-static_assert(sizeof(RecordInputs) == 248, "15 pointers and sizes, 2 sources, 3 flags padded to a word, 14 doubles");
+static_assert(sizeof(RecordInputs) == 248, "15 pointers and sizes, 2 sources, 4 flags padded to a word, 14 doubles");
 
 /// Writes the records of the n rays as placement says and returns how many were written
 /// (Compact: the valid rays; else n). Rays without a return in an organized cloud or an image
