@@ -35,6 +35,9 @@ def _config(base: str, **changes):
 
 SENSORS = {
     "os1_128": lambda: load_sensor("ouster_os1_128"),
+    # a resolution so fine beside the noise that the bounded cosine leaves a few ranges in a
+    # hundred to libm's cos: both paths, side by side
+    "os1_64_fine_resolution": lambda: _config("ouster_os1_64", range_noise_sigma_m=5.0, range_resolution_m=1e-9),
     # dropout, a near gate that the street's ground and cars cross, no quantisation
     "vlp16_gated": lambda: _config("velodyne_vlp16", dropout_probability=0.25, range_min_m=6.0, range_max_m=40.0,
                                    range_resolution_m=0.0),

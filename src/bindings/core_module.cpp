@@ -146,7 +146,7 @@ static size_t write_records(Flat<const int64_t> index, Flat<const uint8_t> valid
 }
 
 static void bounded_cosine(Flat<const double> angles, Flat<double> out) {
-    for (size_t i = 0; i < angles.shape(0); ++i) out.data()[i] = sensorsim::bounded_cosine(angles.data()[i]);
+    sensorsim::bounded_cosines(angles.data(), angles.shape(0), out.data());
 }
 
 static void rotate_rows(Rows3<const double> rows, Matrix3 m, Rows3<double> out, int threads) {

@@ -16,6 +16,11 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace sensorsim {
 
@@ -45,6 +50,43 @@ inline double bounded_cosine(double a) {
         case 2: return -c;
         default: return s;
     }
+}
+
+#if defined(__SSE2__)
+/// bounded_cosine in both lanes: the same operations lane by lane, so the same values
+/// (the quadrant's rounding by adding 1.5 * 2^52 is nearbyint's for these |a * 2/pi| < 2^51).
+inline __m128d bounded_cosine_pd(__m128d a) {
+    const __m128d shift = _mm_set1_pd(0x1.8p52);
+    const __m128d k = _mm_sub_pd(_mm_add_pd(_mm_mul_pd(a, _mm_set1_pd(0.63661977236758134308)), shift), shift);
+    const __m128d r = _mm_sub_pd(_mm_sub_pd(a, _mm_mul_pd(k, _mm_set1_pd(1.57079632673412561417))),
+                                 _mm_mul_pd(k, _mm_set1_pd(6.07710050650619224932e-11)));
+    const __m128d r2 = _mm_mul_pd(r, r);
+    static constexpr double kCos[9] = {1.0 / 20922789888000.0, -1.0 / 87178291200.0, 1.0 / 479001600, -1.0 / 3628800,
+                                       1.0 / 40320, -1.0 / 720, 1.0 / 24, -1.0 / 2, 1.0};
+    static constexpr double kSin[9] = {1.0 / 355687428096000.0, -1.0 / 1307674368000.0, 1.0 / 6227020800.0,
+                                       -1.0 / 39916800, 1.0 / 362880, -1.0 / 5040, 1.0 / 120, -1.0 / 6, 1.0};
+    __m128d c = _mm_set1_pd(kCos[0]), s = _mm_set1_pd(kSin[0]);
+    for (int i = 1; i < 9; ++i) {  // Horner, innermost term first, as the scalar nesting
+        c = _mm_add_pd(_mm_set1_pd(kCos[i]), _mm_mul_pd(r2, c));
+        s = _mm_add_pd(_mm_set1_pd(kSin[i]), _mm_mul_pd(r2, s));
+    }
+    s = _mm_mul_pd(r, s);
+    const __m128d one = _mm_cmpeq_pd(k, _mm_set1_pd(1.0)), two = _mm_cmpeq_pd(k, _mm_set1_pd(2.0));
+    const __m128d three = _mm_cmpeq_pd(k, _mm_set1_pd(3.0));
+    const __m128d odd = _mm_or_pd(one, three), negative = _mm_or_pd(one, two);
+    const __m128d value = _mm_or_pd(_mm_and_pd(odd, s), _mm_andnot_pd(odd, c));
+    return _mm_xor_pd(value, _mm_and_pd(negative, _mm_set1_pd(-0.0)));
+}
+#endif
+
+/// out[i] = bounded_cosine(a[i]) for i < n, two at a time where SSE2 is there (the values the
+/// measurement uses, and the ones its test checks).
+inline void bounded_cosines(const double* a, size_t n, double* out) {
+    size_t i = 0;
+#if defined(__SSE2__)
+    for (; i + 2 <= n; i += 2) _mm_storeu_pd(out + i, bounded_cosine_pd(_mm_loadu_pd(a + i)));
+#endif
+    for (; i < n; ++i) out[i] = bounded_cosine(a[i]);
 }
 
 }  // namespace sensorsim

@@ -14,6 +14,10 @@
 #include "bounded_cosine.h"
 #include "parallel_for.h"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace sensorsim {
 namespace {
 
@@ -66,8 +70,9 @@ inline double round_half_even(double x) {
 // the sum by that times sigma plus u |r| twice, the quotient by that over step plus u |q| twice.
 // Doubling the whole covers the second-order terms. False (nothing decided) when too close, or
 // for NaN, which the caller then measures with libm's cos.
+constexpr double kU = 1.1102230246251565e-16;  // 2^-53
+
 inline bool quantised_range(const ReturnModel& m, double hit, double radius, double angle, double& out) {
-    constexpr double kU = 1.1102230246251565e-16;  // 2^-53
     const double r = hit + m.sigma_m * (radius * bounded_cosine(angle));
     const double q = r / m.step_m;
     const double slack =
@@ -78,6 +83,53 @@ inline bool quantised_range(const ReturnModel& m, double hit, double radius, dou
     if (!(0.5 - std::fabs(q - nearest) > slack)) return false;
     out = nearest * m.step_m;
     return true;
+}
+
+#if defined(__SSE2__)
+// quantised_range for two rays in the lanes of an SSE2 register: the same operations lane by
+// lane (bounded_cosine_pd is bounded_cosine's), written out because the compiler does not
+// vectorise the scalar loop (std::sqrt keeps a branch for errno, the quadrant is a select).
+// Bit 0 and 1 of the result say which lanes are decided.
+inline int quantised_range_pd(const ReturnModel& m, __m128d hit, __m128d radius, __m128d angle, double* out) {
+    const __m128d sign = _mm_set1_pd(-0.0);
+    const __m128d sigma = _mm_set1_pd(m.sigma_m), step = _mm_set1_pd(m.step_m), u4 = _mm_set1_pd(4.0 * kU);
+    const __m128d r = _mm_add_pd(hit, _mm_mul_pd(sigma, _mm_mul_pd(radius, bounded_cosine_pd(angle))));
+    const __m128d q = _mm_div_pd(r, step);
+    const __m128d spread = _mm_mul_pd(_mm_mul_pd(sigma, radius), _mm_set1_pd(kBoundedCosineError + 4.0 * kU));
+    const __m128d slack = _mm_mul_pd(
+        _mm_set1_pd(2.0), _mm_add_pd(_mm_div_pd(_mm_add_pd(spread, _mm_mul_pd(u4, _mm_andnot_pd(sign, r))), step),
+                                     _mm_mul_pd(u4, _mm_andnot_pd(sign, q))));
+    const __m128d shift = _mm_set1_pd(0x1.8p52);
+    const __m128d nearest = _mm_sub_pd(_mm_add_pd(q, shift), shift);  // round_half_even
+    const __m128d margin = _mm_sub_pd(_mm_set1_pd(0.5), _mm_andnot_pd(sign, _mm_sub_pd(q, nearest)));
+    const __m128d decided = _mm_and_pd(_mm_cmplt_pd(_mm_andnot_pd(sign, q), _mm_set1_pd(kRoundLimit)),
+                                       _mm_cmpgt_pd(margin, slack));
+    _mm_storeu_pd(out, _mm_mul_pd(nearest, step));
+    return _mm_movemask_pd(decided);
+}
+#endif
+
+// Decides the quantised ranges of a chunk of `count` rays ahead of the per-ray loop, two at a
+// time where SSE2 is there: flag[i] = 1 with out[i] the range, or 0 (libm's cos decides it).
+// uniform is the chunk's draws, `columns` per ray, the angle's second.
+void decide_quantised(const ReturnModel& m, size_t count, const float* t, const double* log_term,
+                      const double* uniform, size_t columns, double* out, uint8_t* flag) {
+    size_t i = 0;
+#if defined(__SSE2__)
+    const __m128d two_pi = _mm_set1_pd(kTwoPi), minus_two = _mm_set1_pd(-2.0);
+    for (; i + 2 <= count; i += 2) {
+        const __m128d hit = _mm_cvtps_pd(_mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(t + i))));
+        const __m128d radius = _mm_sqrt_pd(_mm_mul_pd(minus_two, _mm_loadu_pd(log_term + i)));
+        const __m128d angle = _mm_mul_pd(_mm_set_pd(uniform[(i + 1) * columns + 1], uniform[i * columns + 1]), two_pi);
+        const int decided = quantised_range_pd(m, hit, radius, angle, out + i);
+        flag[i] = static_cast<uint8_t>(decided & 1);
+        flag[i + 1] = static_cast<uint8_t>((decided >> 1) & 1);
+    }
+#endif
+    for (; i < count; ++i) {
+        const double hit = static_cast<double>(t[i]);
+        flag[i] = quantised_range(m, hit, std::sqrt(-2.0 * log_term[i]), uniform[i * columns + 1] * kTwoPi, out[i]);
+    }
 }
 
 template <typename T>
@@ -237,19 +289,27 @@ void measure_returns(const ReturnModel& model, size_t n, const float* t_in, cons
             stream.fill(drawn.data(), drawn.size());
         }
         const double* const uniform = draws.uniform ? draws.uniform + begin * columns : drawn.data();
+        // A noisy, quantised LiDAR's ranges are mostly decided ahead, for the whole chunk.
+        const bool quantised = m.noise && m.quantise && !m.depth_camera;
+        std::vector<double> decided_range;
+        std::vector<uint8_t> decided;
+        if (quantised) {
+            decided_range.resize(end - begin);
+            decided.resize(end - begin);
+            decide_quantised(m, end - begin, t + begin, log_term + begin, uniform, columns, decided_range.data(),
+                             decided.data());
+        }
         for (size_t k = begin; k < end; ++k) {
             const double* u = uniform + (k - begin) * columns;
             const double hit = static_cast<double>(t[k]);
             double normal = 0.0;
-            bool rounded = false;  // the LiDAR range below is already final
-            double r = 0.0;
-            if (m.noise) {
+            const bool rounded = quantised && decided[k - begin];  // the LiDAR range is already final
+            double r = rounded ? decided_range[k - begin] : 0.0;
+            if (m.noise && !rounded) {
                 // Box-Muller, as _draws: sqrt(-2 log1p(-u0)) * cos(u1 * 2 pi).
                 const double angle = u[1] * kTwoPi;
                 if (hit != kInf) {
-                    const double radius = std::sqrt(-2.0 * log_term[k]);
-                    if (!m.depth_camera && m.quantise) rounded = quantised_range(m, hit, radius, angle, r);
-                    if (!rounded) normal = radius * std::cos(angle);
+                    normal = std::sqrt(-2.0 * log_term[k]) * std::cos(angle);
                 } else {
                     // A miss only needs the draw's sign and whether it is zero (inf plus or times it
                     // is inf, -inf or NaN), and the cosine is most of a ray's cost here.
