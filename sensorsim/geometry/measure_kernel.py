@@ -57,32 +57,29 @@ def _halves(value: int) -> tuple[int, int]:
 
 
 def measure_returns(model: Any, t: np.ndarray, index: np.ndarray, axial: np.ndarray | None,
-                    uniform: np.ndarray | None, log_term: np.ndarray | None, threads: int, *,
-                    columns: int = 0, stream: tuple[int, int] = (0, 1), image: bool = False):
+                    uniform: np.ndarray | None, log_term: np.ndarray | None, threads: int, *, image: bool = False):
     """Effects 1-3 of n rays: ``(valid (n,) bool, range (n,) float64, depth (n,) float64 or None,
     pixels (n,) float32 or None)``; pixels (with ``image``) are an image's values: the depth
     (camera) or range (LiDAR) where valid, NaN elsewhere.
 
     t : (n,) float32 as cast. index : (n,) int64 BeamSet rays. axial : (R,) float64 (cameras) or None.
-    uniform : (n, columns) float64 draws, or None: ``columns`` per ray drawn from ``stream``, a
-    PCG64 ``(state, inc)`` as ``bit_generator.state["state"]`` holds it. log_term : (n,) float64
-    ``log1p(-first draw)`` or None.
+    uniform : (n, columns) float64 draws or None. log_term : (n,) float64 ``log1p(-uniform[:, 0])`` or None.
     """
     n = t.shape[0]
     valid = np.empty(n, dtype=np.uint8)
     range_m = np.empty(n, dtype=np.float64)
     depth = np.empty(n, dtype=np.float64) if model.depth_camera else None
     pixels = np.empty(n, dtype=np.float32) if image else None
-    _core().measure_returns(model, t, index, axial, uniform, log_term, int(columns), *_halves(stream[0]),
-                            *_halves(stream[1]), valid, range_m, depth, pixels, int(threads))
+    _core().measure_returns(model, t, index, axial, uniform, log_term, valid, range_m, depth, pixels, int(threads))
     return valid.view(np.bool_), range_m, depth, pixels
 
 
-def negated_first_draws(stream: tuple[int, int], count: int, columns: int, threads: int) -> np.ndarray:
-    """(count,) float64: minus the first of each ray's ``columns`` draws from the PCG64 ``stream``
-    ``(state, inc)``, as ``-Generator.random((count, columns))[:, 0]`` is."""
-    out = np.empty(int(count), dtype=np.float64)
-    _core().negated_first_draws(*_halves(stream[0]), *_halves(stream[1]), int(columns), out, int(threads))
+def draw_uniforms(stream: tuple[int, int], shape: tuple[int, ...], threads: int) -> np.ndarray:
+    """float64 array of ``shape``: what ``Generator.random(shape)`` gives for a PCG64 generator in
+    the state ``stream`` = ``(state, inc)`` of ``bit_generator.state["state"]``, drawn on ``threads``
+    threads (the generator itself is not moved on)."""
+    out = np.empty(shape, dtype=np.float64)
+    _core().draw_uniforms(*_halves(stream[0]), *_halves(stream[1]), out.reshape(-1), int(threads))
     return out
 
 

@@ -3,10 +3,12 @@
 The same inputs give the same bits as that module's NumPy code (the reference, which
 tests/test_measure_native.py compares this to). What stays in NumPy here, and why:
 
-- the draws: ``Generator.random`` as the reference draws them, so the generator passed in ends
-  in the same state, and ``log1p`` of the Box-Muller transform, because NumPy's vectorised
-  ``log1p`` rounds differently from libm's in a last bit (its ``cos`` is libm's, so the kernel
-  takes the rest of the transform);
+- ``log1p`` of the Box-Muller transform, because NumPy's vectorised ``log1p`` rounds differently
+  from libm's in a last bit (its ``cos`` is libm's, so the kernel takes the rest of the transform);
+- the draws of a generator other than PCG64 (``Generator.random``). A PCG64 generator's, NumPy's
+  default, are drawn natively on the threads (src/core/pcg64.h: its very stream, each chunk
+  jumped ahead to its first draw), and the generator is then moved on past them, so it ends in
+  the state the reference leaves it in;
 - the incidence angle, whose ``arctan2`` NumPy vectorises the same way (only when it is asked for).
 
 The callers in :mod:`~sensorsim.sensors.measure` have checked the arguments; these functions
@@ -53,17 +55,17 @@ def returns(config: Any, ideal: bool, t: np.ndarray, index: np.ndarray, axial: n
     """``(valid, range_m, depth_m, pixels)`` of the rays (see ``measure_kernel.measure_returns``), drawing
     ``2 * noisy + dropout`` uniforms per ray from ``rng`` as the reference does.
 
-    t : (n,) float32 as cast. A PCG64 generator (``default_rng``'s) is drawn from in the kernel,
-    on the threads, and then moved on past those draws; any other is asked for its draws."""
+    t : (n,) float32 as cast. A PCG64 generator's (``default_rng``'s) uniforms are drawn natively,
+    on the threads, and the generator is then moved on past them; any other is asked for them."""
     count = t.shape[0]
     columns = 2 * noisy + dropout
     stream = _pcg64_stream(rng) if columns else None
-    uniform = rng.random((count, columns)) if columns and stream is None else None
-    log_term = None
-    if noisy:  # NumPy's log1p, on the same contiguous negated draws the reference takes it of
-        first = -uniform[:, 0] if uniform is not None else measure_kernel.negated_first_draws(
-            stream, count, columns, threads)
-        log_term = np.log1p(first)
+    uniform = None
+    if columns:
+        uniform = rng.random((count, columns)) if stream is None else measure_kernel.draw_uniforms(
+            stream, (count, columns), threads)
+    # NumPy's log1p, on the same contiguous negated draws the reference takes it of
+    log_term = np.log1p(-uniform[:, 0]) if noisy else None
     if isinstance(config, DepthCameraConfig):
         model = measure_kernel.return_model(
             depth_camera=True, noise=noisy, dropout=dropout, c0_m=config.axial_noise_c0_m, c1=config.axial_noise_c1,
@@ -76,8 +78,7 @@ def returns(config: Any, ideal: bool, t: np.ndarray, index: np.ndarray, axial: n
             range_max_m=config.range_max_m, dropout_probability=config.dropout_probability)
     result = measure_kernel.measure_returns(
         model, np.ascontiguousarray(t, dtype=np.float32), _intp(index),
-        None if axial is None else np.ascontiguousarray(axial), uniform, log_term, threads,
-        columns=columns, stream=stream or (0, 1), image=image)
+        None if axial is None else np.ascontiguousarray(axial), uniform, log_term, threads, image=image)
     if stream is not None:
         _move_on(rng, count * columns)
     return result

@@ -74,15 +74,12 @@ static sensorsim::Pcg64 pcg64(uint64_t state_hi, uint64_t state_lo, uint64_t inc
 
 static void measure_returns(const sensorsim::ReturnModel& model, Flat<const float> t, Flat<const int64_t> index,
                             std::optional<Flat<const double>> axial, std::optional<Uniform> uniform,
-                            std::optional<Flat<const double>> log_term, size_t columns, uint64_t state_hi,
-                            uint64_t state_lo, uint64_t inc_hi, uint64_t inc_lo, Flat<uint8_t> valid,
-                            Flat<double> range, std::optional<Flat<double>> depth, std::optional<Flat<float>> value,
-                            int threads) {
+                            std::optional<Flat<const double>> log_term, Flat<uint8_t> valid, Flat<double> range,
+                            std::optional<Flat<double>> depth, std::optional<Flat<float>> value, int threads) {
     sensorsim::Draws draws;
     draws.uniform = cptr(uniform);
     draws.log_term = cptr(log_term);
-    draws.columns = uniform ? uniform->shape(1) : columns;
-    draws.stream = pcg64(state_hi, state_lo, inc_hi, inc_lo);
+    draws.columns = uniform ? uniform->shape(1) : 0;
     double* depth_out = depth ? depth->data() : nullptr;
     float* value_out = value ? value->data() : nullptr;
     nb::gil_scoped_release release;
@@ -90,11 +87,11 @@ static void measure_returns(const sensorsim::ReturnModel& model, Flat<const floa
                                range.data(), depth_out, value_out, threads);
 }
 
-static void negated_first_draws(uint64_t state_hi, uint64_t state_lo, uint64_t inc_hi, uint64_t inc_lo,
-                                size_t columns, Flat<double> out, int threads) {
+static void draw_uniforms(uint64_t state_hi, uint64_t state_lo, uint64_t inc_hi, uint64_t inc_lo, Flat<double> out,
+                          int threads) {
     const sensorsim::Pcg64 stream = pcg64(state_hi, state_lo, inc_hi, inc_lo);
     nb::gil_scoped_release release;
-    sensorsim::negated_first_draws(stream, out.shape(0), columns, out.data(), threads);
+    sensorsim::draw_uniforms(stream, out.shape(0), out.data(), threads);
 }
 
 static size_t write_records(Flat<const int64_t> index, Flat<const uint8_t> valid, Flat<const double> range,
@@ -186,14 +183,12 @@ NB_MODULE(_core, m) {
         .def_rw("depth_max_m", &sensorsim::ReturnModel::depth_max_m)
         .def_rw("dropout_probability", &sensorsim::ReturnModel::dropout_probability);
     // measure.h: effects 1-3 of n rays into valid (n), range (n), depth (n) and an image's values (n).
-    // Without uniform, the draws come from the PCG64 state given (columns per ray).
     m.def("measure_returns", &measure_returns, nb::arg("model"), nb::arg("t"), nb::arg("index"),
-          nb::arg("axial").none(), nb::arg("uniform").none(), nb::arg("log_term").none(), nb::arg("columns"),
-          nb::arg("state_hi"), nb::arg("state_lo"), nb::arg("inc_hi"), nb::arg("inc_lo"), nb::arg("valid"),
+          nb::arg("axial").none(), nb::arg("uniform").none(), nb::arg("log_term").none(), nb::arg("valid"),
           nb::arg("range"), nb::arg("depth").none(), nb::arg("value").none(), nb::arg("threads"));
-    // measure.h: out[k] = -(ray k's first draw) from a PCG64 state, columns draws per ray.
-    m.def("negated_first_draws", &negated_first_draws, nb::arg("state_hi"), nb::arg("state_lo"),
-          nb::arg("inc_hi"), nb::arg("inc_lo"), nb::arg("columns"), nb::arg("out"), nb::arg("threads"));
+    // measure.h: out = what Generator.random(len(out)) gives for the PCG64 state (state, inc).
+    m.def("draw_uniforms", &draw_uniforms, nb::arg("state_hi"), nb::arg("state_lo"), nb::arg("inc_hi"),
+          nb::arg("inc_lo"), nb::arg("out"), nb::arg("threads"));
     // measure.h: the records of n rays into the field arrays; returns how many were written.
     m.def("write_records", &write_records, nb::arg("index"), nb::arg("valid"), nb::arg("range"),
           nb::arg("value").none(), nb::arg("normal").none(), nb::arg("primitive").none(), nb::arg("geometry").none(),

@@ -281,14 +281,7 @@ void measure_returns(const ReturnModel& model, size_t n, const float* t_in, cons
         double* const range = range_out;
         double* const depth = depth_out;
         float* const value = value_out;
-        std::vector<double> drawn;  // this chunk's uniforms, when they are drawn here
-        if (!draws.uniform && columns) {
-            Pcg64 stream = draws.stream;
-            stream.advance(static_cast<uint64_t>(begin * columns));
-            drawn.resize((end - begin) * columns);
-            stream.fill(drawn.data(), drawn.size());
-        }
-        const double* const uniform = draws.uniform ? draws.uniform + begin * columns : drawn.data();
+        const double* const uniform = draws.uniform ? draws.uniform + begin * columns : nullptr;
         // A noisy, quantised LiDAR's ranges are mostly decided ahead, for the whole chunk.
         const bool quantised = m.noise && m.quantise && !m.depth_camera;
         std::vector<double> decided_range;
@@ -346,13 +339,11 @@ void measure_returns(const ReturnModel& model, size_t n, const float* t_in, cons
     });
 }
 
-void negated_first_draws(const Pcg64& start, size_t n, size_t columns, double* out, int threads) {
-    parallel_for(n, threads, kChunk, [&](size_t begin, size_t end) {
+void draw_uniforms(const Pcg64& start, size_t count, double* out, int threads) {
+    parallel_for(count, threads, 2 * kChunk, [&](size_t begin, size_t end) {
         Pcg64 stream = start;
-        stream.advance(static_cast<uint64_t>(begin * columns));
-        std::vector<double> drawn((end - begin) * columns);
-        stream.fill(drawn.data(), drawn.size());
-        for (size_t k = begin; k < end; ++k) out[k] = -drawn[(k - begin) * columns];
+        stream.advance(static_cast<uint64_t>(begin));
+        stream.fill(out + begin, end - begin);
     });
 }
 

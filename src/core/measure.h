@@ -36,20 +36,18 @@ struct ReturnModel {  // 88 bytes
 static_assert(sizeof(ReturnModel) == 88, "ReturnModel is 4 flags, padding and 10 doubles");
 
 /// The random numbers of n rays, as the reference draws them: uniform (n, columns) from
-/// Generator.random, columns = 2 * noise + dropout; log_term (n) = log1p(-uniform[:, 0]).
-/// The uniforms are either given or drawn here from `stream` (ray k's column j is output
-/// k * columns + j after its state), which is what Generator.random((n, columns)) gives.
-struct Draws {  // 64 bytes
-    const double* uniform = nullptr;   // (n, columns), or null: drawn from stream
+/// Generator.random (or draw_uniforms), columns = 2 * noise + dropout; log_term (n) =
+/// log1p(-uniform[:, 0]).
+struct Draws {  // 24 bytes
+    const double* uniform = nullptr;   // (n, columns), or null when columns == 0
     const double* log_term = nullptr;  // (n) or null without noise
     size_t columns = 0;
-    Pcg64 stream{};
 };
-static_assert(sizeof(Draws) == 64, "three words, padding, a 32-byte stream");
+static_assert(sizeof(Draws) == 24, "three words");
 
-/// out[k] = -(ray k's first uniform) for n rays drawn from `stream` with `columns` draws per
-/// ray (the argument of the reference's log1p). Deterministic at any thread count.
-void negated_first_draws(const Pcg64& stream, size_t n, size_t columns, double* out, int threads);
+/// out[i] = the i-th double `stream` gives for i < count, what Generator.random(count) returns
+/// for that PCG64 state; each chunk jumps ahead to its first draw. Deterministic at any thread count.
+void draw_uniforms(const Pcg64& stream, size_t count, double* out, int threads);
 
 /// Effects 1-3 for n rays: range (n) and, for a camera, depth (n) in double, valid (n) 0 or 1,
 /// and, when value is not null, an image's pixels (n) float32: the depth (camera) or range
