@@ -167,7 +167,7 @@ def test_a_worker_process_builds_casts_and_reports_a_bad_call(tmp_path, street):
         worker.call("drop")
 
 
-def test_an_engine_that_cannot_load_is_reported_by_its_worker(monkeypatch):
+def test_an_engine_that_cannot_load_is_reported_by_its_worker():
     worker = EngineProcess("no-such-engine", multiprocessing.get_context("spawn"))
     assert not worker.usable
     assert "no-such-engine" in worker.status or "KeyError" in worker.status
