@@ -28,7 +28,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from sensorsim.commands.arguments import positive_int
+from sensorsim.commands.arguments import positive_int, positive_int_list
 
 SENSOR = "ouster_os1_128"
 FORMATS = ("pcd", "ply", "las", "npy", "npz", "exr")
@@ -39,19 +39,8 @@ STAGES = (("rays", "ray generation"), ("cast", "casting"), ("measure", "measurem
 TARGET_RATIO = 1.5
 
 
-def thread_counts(text: str) -> tuple[int, ...]:
-    """``"1,2"`` -> (1, 2): the thread counts to measure, each a positive integer."""
-    counts = []
-    for part in text.split(","):
-        try:
-            counts.append(positive_int(part.strip()))
-        except argparse.ArgumentTypeError:
-            raise argparse.ArgumentTypeError(f"must be positive integers separated by commas, got {text!r}") from None
-    return tuple(dict.fromkeys(counts))
-
-
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--threads", type=thread_counts, default=(1, 2),
+    parser.add_argument("--threads", type=positive_int_list, default=(1, 2),
                         help="threads of every native stage; a list such as 1,2 measures each (default 1,2)")
     parser.add_argument("--repeat", type=positive_int, default=5, help="timed runs, best kept (default 5)")
     parser.add_argument("--sensor", default=SENSOR, help=f"preset or YAML (default {SENSOR})")

@@ -33,7 +33,7 @@ import numpy as np
 
 from sensorsim.bench import rays as rays_module
 from sensorsim.bench.engines import EMBREEX_CHUNK
-from sensorsim.commands.arguments import positive_int
+from sensorsim.commands.arguments import positive_int, positive_int_list
 
 SCENE_TRIANGLES = {"street": 300_000, "terrain": 2_000_000}
 QUICK_SCENE_TRIANGLES = {"street": 20_000, "terrain": 100_000}
@@ -55,14 +55,9 @@ def _name_list(choices: tuple[str, ...]):
     return parse
 
 
-def _thread_counts(text: str) -> list[int]:
-    counts = [positive_int(part) for part in text.split(",")]
-    return list(dict.fromkeys(counts))
-
-
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
-        "--threads", type=_thread_counts, default=[2],
+        "--threads", type=positive_int_list, default=(2,),
         help="threads for every engine; several, comma-separated (1,2), run the whole table at each "
         "(default 2)",
     )
@@ -200,7 +195,7 @@ def _spread(samples: list[float]) -> dict:
 
 def run(args: argparse.Namespace) -> int:
     """The whole table at each thread count asked for, one after the other."""
-    counts = args.threads if isinstance(args.threads, list) else [args.threads]
+    counts = list(args.threads) if isinstance(args.threads, (list, tuple)) else [args.threads]
     documents = []
     for threads in counts:
         one = argparse.Namespace(**{**vars(args), "threads": threads, "json": None})

@@ -32,6 +32,17 @@ def positive_int(text: str) -> int:
     return value
 
 
+def positive_int_list(text: str) -> tuple[int, ...]:
+    """``"1,2"`` -> (1, 2): comma-separated positive integers, each once, in the order given."""
+    counts = []
+    for part in text.split(","):
+        try:
+            counts.append(positive_int(part.strip()))
+        except argparse.ArgumentTypeError:
+            raise argparse.ArgumentTypeError(f"must be positive integers separated by commas, got {text!r}") from None
+    return tuple(dict.fromkeys(counts))
+
+
 def seed(text: str) -> int:
     try:
         value = int(text)

@@ -12,7 +12,7 @@ from typing import Any, Mapping
 
 import numpy as np
 
-from sensorsim.geometry.scene import _core, _threads
+from sensorsim.geometry.scene import _core
 
 #: The record fields the kernel writes, in its order (measure.h, RecordField), with their dtypes.
 RECORD_FIELDS = {
@@ -27,21 +27,6 @@ PLACEMENTS = {"compact": 0, "organized": 1}
 
 #: Where a ray's origin or direction row comes from (measure.h, RowSource).
 ROW_SOURCES = {"record": 0, "index": 1, "one": 2}
-
-
-def available() -> bool:
-    """True when the native core is built (the kernel can be used)."""
-    try:
-        _core()
-    except ImportError:
-        return False
-    return True
-
-
-def thread_count(threads: Any) -> int:
-    """The worker threads for ``threads`` (None: every core this process may use), checked as
-    ``Scene.cast_rays`` checks it, so a measurement runs on the threads its cast ran on."""
-    return _threads(threads)
 
 
 def return_model(**values: Any) -> Any:

@@ -85,6 +85,21 @@ def default_threads() -> int:
         return max(1, os.cpu_count() or 1)
 
 
+def core_available() -> bool:
+    """True when the native core is built (``_core()`` would not raise)."""
+    try:
+        _core()
+    except ImportError:
+        return False
+    return True
+
+
+def thread_count(threads: Any) -> int:
+    """The worker threads for ``threads`` (None: every core this process may use), checked as
+    ``Scene.cast_rays`` checks it: the one rule for every native call's ``threads``."""
+    return _threads(threads)
+
+
 def _threads(threads: Any) -> int:
     if threads is None:
         return default_threads()

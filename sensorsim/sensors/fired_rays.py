@@ -21,6 +21,7 @@ import numpy as np
 
 from sensorsim.sensors.beams import BeamSet
 from sensorsim.sensors.config import SpinningLidarConfig
+from sensorsim.sensors.sensor_models import sensor_frame_rays
 
 #: the fired copies kept, in bytes all told (a 128 x 2048 head's are about 10 MB)
 FIRED_RAYS_CACHE_BYTES = 64 * 2**20
@@ -59,8 +60,6 @@ def spinning_order(rows: int, columns: int) -> np.ndarray:
 def fired_rays(beams: BeamSet) -> FiredRays | None:
     """The fired copies for ``beams``, or None where they do not apply: not a spinning head of
     several rows, or a BeamSet whose body-frame arrays are not its config's kept ones."""
-    from sensorsim.sensors.sensor_models import sensor_frame_rays
-
     config = beams.config
     rows, columns = beams.shape
     if not isinstance(config, SpinningLidarConfig) or rows < 2:

@@ -79,12 +79,13 @@ from typing import Any
 import numpy as np
 
 from sensorsim.errors import InvalidInputError
+from sensorsim.geometry.ray_rows import rotate_rows_numpy as rotate_rows
+from sensorsim.geometry.scene import core_available, thread_count
 from sensorsim.io.cloud import FRAMES, OPTIONAL_FIELDS, REQUIRED_FIELDS, CloudMeta, cloud_dtype
 from sensorsim.io.image import DepthImage, ImageMeta, Intrinsics, RangeImage
 from sensorsim.sensors import measure_native
 from sensorsim.sensors.beams import BeamSet
 from sensorsim.sensors.config import DepthCameraConfig, PatternLidarConfig, SpinningLidarConfig
-from sensorsim.sensors.pose import rotate_rows
 
 #: Reflectivity of a geometry that no mapping names (a mid-grey Lambertian surface).
 DEFAULT_REFLECTIVITY = 0.5
@@ -264,7 +265,7 @@ def _engine(engine: Any, hits: Any) -> str:
         raise InvalidInputError("engine", f"must be one of {', '.join(ENGINES)}, got {engine!r}")
     if engine == "numpy":
         return engine
-    fits = measure_native.available() and measure_native.fits(hits)
+    fits = core_available() and measure_native.fits(hits)
     if engine == "native" and not fits:
         raise InvalidInputError(
             "engine", "the native kernel needs the built core and float32 hits as Scene.cast_rays gives them"
@@ -330,7 +331,7 @@ def measure_returns(
     config = _config_of(beams, config)
     index = _ray_index(beams, index)
     engine = _engine(engine, hits)
-    return _returns(beams, hits, config, index, bool(ideal), rng, engine, measure_native.thread_count(threads))
+    return _returns(beams, hits, config, index, bool(ideal), rng, engine, thread_count(threads))
 
 
 def _returns(beams: BeamSet, hits: Any, config: Any, index: np.ndarray, ideal: bool, rng: Any, engine: str = "numpy",
@@ -478,7 +479,7 @@ def measure(
     optional = optional_fields(fields)
     index = _ray_index(beams, index)
     engine = _engine(engine, hits)
-    threads = measure_native.thread_count(threads)
+    threads = thread_count(threads)
     if returns is None:
         returns = _returns(beams, hits, config, index, bool(ideal), rng, engine, threads)
     elif returns.index is not index and not np.array_equal(returns.index, index):
@@ -523,8 +524,9 @@ def _native_cloud(beams, hits, returns, optional, frame, organized, reflectivity
     arrays = _flat_hits(hits, dict.fromkeys(names), count)
     dtype = cloud_dtype(optional, xyz=np.float64 if frame == "world" else np.float32)
     cloud = np.empty(count if organized else returns.count, dtype=dtype)
-    measure_native.cloud_records(cloud, beams, returns, arrays, reflectivity_table(reflectivity), frame=frame,
-                                 organized=organized, rays=rays, threads=threads)
+    measure_native.cloud_records(cloud, beams, returns, arrays, reflectivity_table(reflectivity),
+                                 reference_range_m=INTENSITY_REFERENCE_RANGE_M, frame=frame, organized=organized,
+                                 rays=rays, threads=threads)
     if "incidence_deg" in optional:
         rows = np.arange(count) if organized else np.flatnonzero(returns.valid)
         given = None if rays is None else np.take(rays[1], rows, axis=0)
@@ -627,7 +629,7 @@ def measure_image(
     in_order = index is None  # every ray in BeamSet order: the kernel can write the image in place
     index = _ray_index(beams, index)
     engine = _engine(engine, hits)
-    threads = measure_native.thread_count(threads)
+    threads = thread_count(threads)
     returns = _returns(beams, hits, config, index, bool(ideal), rng, engine, threads, image=True)
     if engine == "native":
         image, channels = _native_image(beams, hits, config, returns, channels_wanted, reflectivity, in_order, threads)
@@ -677,18 +679,26 @@ def _native_image(beams, hits, config, returns, channels_wanted, reflectivity, i
     values = returns.pixels
     if channels_wanted or values is None:  # the returns kernel made the values alone
         values = np.empty(count, dtype=np.float32)
-        measure_native.image_pixels(values, per_ray, beams, returns, arrays, table_spec, source=source,
-                                    threads=threads)
+        measure_native.image_pixels(values, per_ray, beams, returns, arrays, table_spec,
+                                    reference_range_m=INTENSITY_REFERENCE_RANGE_M, source=source, threads=threads)
     if "incidence_deg" in channels_wanted:
         rows = np.arange(count)
         incidence = _Surface(beams, hits, index, rows, count).incidence_deg()
         per_ray["incidence_deg"][:] = np.where(returns.valid, incidence, np.nan)
     if in_order:
         return values, {name: per_ray[name].reshape(beams.shape) for name in channels_wanted}
+    return _placed(beams, index, values, per_ray, channels_wanted)
+
+
+def _placed(beams: BeamSet, index: np.ndarray, values: np.ndarray, per_ray: Mapping[str, np.ndarray],
+            names: Sequence[str]) -> tuple[np.ndarray, dict[str, np.ndarray]]:
+    """The image (R,) float32 and its channels (``beams.shape`` each) with ray ``index[k]``'s
+    values from entry k, and no return (NaN, 0 or -1 as ``_channel_fill`` says) for rays not in
+    ``index``; a repeated index ends with its last entry."""
     image = np.full(beams.ray_count, np.nan, dtype=np.float32)
     image[index] = values
     channels = {}
-    for name in channels_wanted:
+    for name in names:
         dtype, missing = _channel_fill(name)
         full = np.full(beams.ray_count, missing, dtype=dtype)
         full[index] = per_ray[name]
@@ -703,12 +713,7 @@ def _numpy_image(beams, hits, config, returns, channels_wanted, reflectivity):
     rows = np.arange(count)
     kept = returns.valid
     surface = _Surface(beams, hits, index, rows, count)
-    shape = beams.shape
-
     values = returns.depth_m if isinstance(config, DepthCameraConfig) else returns.range_m
-    image = np.full(beams.ray_count, np.nan, dtype=np.float32)
-    image[index] = np.where(kept, values, np.nan)
-
     per_ray: dict[str, np.ndarray] = {}
     if "intensity" in channels_wanted:
         with np.errstate(invalid="ignore"):
@@ -716,10 +721,4 @@ def _numpy_image(beams, hits, config, returns, channels_wanted, reflectivity):
         per_ray["intensity"] = np.where(kept, intensity, 0.0)
     distance = np.where(kept, returns.range_m, np.nan)
     _fill_optional(per_ray, channels_wanted, kept, True, distance, surface, hits, rows, count, beams.pose.rotation_matrix)
-    channels = {}
-    for name in channels_wanted:
-        dtype, missing = _channel_fill(name)
-        full = np.full(beams.ray_count, missing, dtype=dtype)
-        full[index] = per_ray[name]
-        channels[name] = full.reshape(shape)
-    return image, channels
+    return _placed(beams, index, np.where(kept, values, np.nan), per_ray, channels_wanted)

@@ -30,16 +30,6 @@ from sensorsim.sensors.fired_rays import fired_slice
 HIT_DTYPES = {"t_hit": np.float32, "primitive_normals": np.float32, "primitive_ids": np.int32, "geometry_ids": np.int32}
 
 
-def available() -> bool:
-    """True when the native core is built."""
-    return measure_kernel.available()
-
-
-def thread_count(threads: Any) -> int:
-    """The kernel's threads for ``threads`` (None: every core), checked as the cast checks them."""
-    return measure_kernel.thread_count(threads)
-
-
 def fits(hits: Any) -> bool:
     """True when every output ``hits`` holds has the dtype the kernel reads (the float64
     ``ReferenceScene``'s do not; the NumPy path measures those)."""
@@ -121,7 +111,7 @@ def _rays(beams: BeamSet, rays: tuple[np.ndarray, np.ndarray] | None) -> dict[st
 
 
 def _inputs(beams: BeamSet, returns: Any, hits: dict[str, np.ndarray | None], reflectivity: tuple, *,
-            frame: str, rays: tuple | None, value: np.ndarray | None = None) -> dict[str, Any]:
+            reference_range_m: float, frame: str, rays: tuple | None, value: np.ndarray | None = None) -> dict[str, Any]:
     default, table = reflectivity
     pose = beams.pose
     sensor = frame == "sensor"
@@ -143,18 +133,13 @@ def _inputs(beams: BeamSet, returns: Any, hits: dict[str, np.ndarray | None], re
         to_sensor=sensor and not beams.still, rotate_normals=sensor,
         position=np.ascontiguousarray(pose.position, dtype=np.float64),
         rotation=np.ascontiguousarray(pose.rotation_matrix, dtype=np.float64),
-        default_reflectivity=float(default), reflectivity=table, reference_range_m=_reference_range(),
+        default_reflectivity=float(default), reflectivity=table, reference_range_m=float(reference_range_m),
         **_rays(beams, rays))
 
 
-def _reference_range() -> float:
-    from sensorsim.sensors.measure import INTENSITY_REFERENCE_RANGE_M
-
-    return float(INTENSITY_REFERENCE_RANGE_M)
-
-
 def cloud_records(cloud: np.ndarray, beams: BeamSet, returns: Any, hits: dict[str, np.ndarray | None],
-                  reflectivity: tuple, *, frame: str, organized: bool, rays: tuple | None, threads: int) -> None:
+                  reflectivity: tuple, *, reference_range_m: float, frame: str, organized: bool, rays: tuple | None,
+                  threads: int) -> None:
     """Fills every field of ``cloud`` (its records allocated: one per valid ray, or per ray when
     ``organized``) except ``incidence_deg``. hits : the cast outputs the fields need, flat and
     C-contiguous in the kernel's dtypes."""
@@ -166,11 +151,12 @@ def cloud_records(cloud: np.ndarray, beams: BeamSet, returns: Any, hits: dict[st
     measure_kernel.write_records(
         outputs, records=cloud.shape[0], placement="organized" if organized else "compact",
         xyz64=cloud.dtype["x"] == np.float64, threads=threads,
-        **_inputs(beams, returns, hits, reflectivity, frame=frame, rays=rays))
+        **_inputs(beams, returns, hits, reflectivity, reference_range_m=reference_range_m, frame=frame, rays=rays))
 
 
 def image_pixels(values: np.ndarray, channels: dict[str, np.ndarray], beams: BeamSet, returns: Any,
-                 hits: dict[str, np.ndarray | None], reflectivity: tuple, *, source: np.ndarray, threads: int) -> None:
+                 hits: dict[str, np.ndarray | None], reflectivity: tuple, *, reference_range_m: float,
+                 source: np.ndarray, threads: int) -> None:
     """Fills ``values`` and ``channels`` (each (n,) float32 or int32, one entry per ray of
     ``returns.index`` in its order) except ``incidence_deg``: ``values`` is ``source`` (depth or
     range) where a ray gives a return, NaN elsewhere; channels as ``measure_image`` has them."""
@@ -180,4 +166,5 @@ def image_pixels(values: np.ndarray, channels: dict[str, np.ndarray], beams: Bea
             outputs[name] = (channel.view(np.uint8), channel.dtype.itemsize)
     measure_kernel.write_records(
         outputs, records=returns.index.shape[0], placement="organized", xyz64=False, threads=threads,
-        **_inputs(beams, returns, hits, reflectivity, frame="sensor", rays=None, value=source))
+        **_inputs(beams, returns, hits, reflectivity, reference_range_m=reference_range_m, frame="sensor", rays=None,
+                  value=source))

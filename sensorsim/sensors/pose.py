@@ -292,17 +292,3 @@ class Trajectory:
 
     def __repr__(self) -> str:
         return f"Trajectory({self._times.shape[0]} poses, {float(self.start_s)!r}..{float(self.end_s)!r} s)"
-
-
-def rotate_rows(vectors: np.ndarray, matrix: np.ndarray) -> np.ndarray:
-    """``vectors @ matrix`` for (n, 3) rows and a (3, 3) matrix, as three column sums.
-
-    Not BLAS: a threaded BLAS takes 10-90 ms for this skinny product on a loaded machine
-    (its threads compete with the ray caster's), where the column sums take about 2 ms.
-    """
-    out = np.empty((vectors.shape[0], 3), dtype=np.float64)
-    for j in range(3):
-        np.multiply(vectors[:, 0], matrix[0, j], out=out[:, j])
-        out[:, j] += vectors[:, 1] * matrix[1, j]
-        out[:, j] += vectors[:, 2] * matrix[2, j]
-    return out

@@ -79,11 +79,10 @@ class ScanBlock:
 def firing_order(beams: BeamSet) -> np.ndarray:
     """(R,) intp: the BeamSet's ray indices in the order a cloud lists them (see the module
     docstring). A spinning head's is the read-only one kept with its config's fired rays."""
-    rows, columns = beams.shape
-    if isinstance(beams.config, SpinningLidarConfig) and rows > 1:
-        fired = fired_rays(beams)
-        return fired.order if fired is not None else spinning_order(rows, columns)
-    return np.arange(beams.ray_count, dtype=np.intp)
+    if fires_in_beamset_order(beams):
+        return np.arange(beams.ray_count, dtype=np.intp)
+    fired = fired_rays(beams)
+    return fired.order if fired is not None else spinning_order(*beams.shape)
 
 
 def make_rng(seed: Any) -> np.random.Generator:
@@ -159,7 +158,7 @@ def firing_run(beams: BeamSet) -> int:
     """How many neighbours come together in the firing order: a spinning head's column (its
     rows), else a row of the pattern or image. Blocks of whole runs trace fastest."""
     rows, columns = beams.shape
-    return rows if isinstance(beams.config, SpinningLidarConfig) and rows > 1 else columns
+    return columns if fires_in_beamset_order(beams) else rows
 
 
 def fires_in_beamset_order(beams: BeamSet) -> bool:
