@@ -20,7 +20,8 @@ import secrets
 import urllib.error
 import urllib.parse
 import urllib.request
-from typing import Any, Iterator, Sequence
+from collections.abc import Iterator, Sequence
+from typing import Any
 
 import numpy as np
 

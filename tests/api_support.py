@@ -13,8 +13,8 @@ import time
 import urllib.error
 import urllib.request
 import warnings
+from collections.abc import Iterator
 from pathlib import Path
-from typing import Iterator
 
 import numpy as np
 
@@ -114,7 +114,7 @@ class ServerProcess:
         self.process: subprocess.Popen | None = None
         self.log = self.data_dir.parent / f"server-{self.port}.log"
 
-    def start(self, timeout: float = 30.0) -> "ServerProcess":
+    def start(self, timeout: float = 30.0) -> ServerProcess:
         package_root = str(Path(sensorsim.__file__).resolve().parent.parent)
         env = {k: v for k, v in os.environ.items() if not k.startswith("SENSORSIM_")}
         env["PYTHONPATH"] = package_root + os.pathsep + env.get("PYTHONPATH", "")

@@ -17,7 +17,6 @@ from api_support import ServerProcess, direct_open, room_obj, running_server
 from sensorsim.client import ApiError, Client
 
 
-
 def requests_answered(url: str) -> dict:
     """{(method, route, status): count} of sensorsim_requests_total."""
     from prometheus_client.parser import text_string_to_metric_families

@@ -26,8 +26,8 @@ from fractions import Fraction
 import numpy as np
 import pytest
 import trimesh
-
 from conftest import DATA
+
 from sensorsim import Scene
 from sensorsim.bench import numerics_cases as cases
 from sensorsim.bench.exact import decide, exact_pairs, filtered_pairs
@@ -705,7 +705,7 @@ class _Mxcsr:
     def __init__(self):
         self.libm = ctypes.CDLL(ctypes.util.find_library("m"))
 
-    def get(self) -> "_Mxcsr.Env":
+    def get(self) -> _Mxcsr.Env:
         env = self.Env()
         if self.libm.fegetenv(ctypes.byref(env)) != 0:
             raise OSError("fegetenv failed")

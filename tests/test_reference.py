@@ -8,7 +8,6 @@ import re
 import numpy as np
 import pytest
 import trimesh
-
 from conftest import (
     crossing_targets,
     interior_points,
@@ -18,6 +17,7 @@ from conftest import (
     unit_square,
     vertex_and_edge_targets,
 )
+
 from sensorsim.geometry.reference import ReferenceScene
 
 FIELDS = ("t_hit", "primitive_ids", "geometry_ids", "primitive_uvs", "primitive_normals")

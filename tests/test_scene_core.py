@@ -10,7 +10,6 @@ import re
 
 import numpy as np
 import pytest
-
 from conftest import (
     crossing_targets,
     hit_agreement,
@@ -22,6 +21,7 @@ from conftest import (
     unit_rows,
     unit_square,
 )
+
 from sensorsim import Scene
 from sensorsim.geometry.reference import ReferenceScene
 
@@ -129,7 +129,7 @@ def test_delft_as_several_geometries_reports_geometry_and_local_ids(delft_case):
     expected_local = ref.primitive_ids - np.asarray(cuts)[np.clip(expected_geometry, 0, None)]
     same = both & (native.geometry_ids == expected_geometry) & (native.primitive_ids == expected_local)
     assert same.sum() >= 0.999 * both.sum(), f"ids differ on {both.sum() - same.sum()} of {both.sum()} rays"
-    assert np.all((native.primitive_ids[native.hit] >= 0))
+    assert np.all(native.primitive_ids[native.hit] >= 0)
     assert np.all(native.primitive_ids[native.hit] < np.diff(cuts)[native.geometry_ids[native.hit]])
 
 
@@ -535,9 +535,9 @@ def test_packets_of_coherent_rays_give_the_same_bits_as_single_rays(simd, column
     # the whole ray, an interval that clips both ends (hits before 4 m and after 25 m dropped),
     # and origins a few millimetres apart (a moving sensor: the packets' origins differ)
     jitter = np.random.default_rng(1).uniform(-0.005, 0.005, o.shape)
-    for t_min, t_max, o in ((0.0, np.inf, o), (4.0, 25.0, o), (0.0, np.inf, o + jitter)):
-        together = scene.cast_rays(o, d, t_min, t_max)
-        alone = scene.cast_rays(o[order], d[order], t_min, t_max)
+    for t_min, t_max, origins in ((0.0, np.inf, o), (4.0, 25.0, o), (0.0, np.inf, o + jitter)):
+        together = scene.cast_rays(origins, d, t_min, t_max)
+        alone = scene.cast_rays(origins[order], d[order], t_min, t_max)
         assert np.isfinite(together.t_hit).mean() > 0.3  # the case exercises hits
         for name in ("t_hit", "primitive_ids", "geometry_ids", "primitive_uvs", "primitive_normals"):
             a, b = getattr(together, name), getattr(alone, name)[inverse]
@@ -545,8 +545,8 @@ def test_packets_of_coherent_rays_give_the_same_bits_as_single_rays(simd, column
         hit = together.t_hit[np.isfinite(together.t_hit)]
         assert hit.min() >= t_min and hit.max() <= t_max
         if t_min > 0.0:
-            occluded = scene.test_occlusions(o, d, t_min, t_max)
-            np.testing.assert_array_equal(occluded, scene.test_occlusions(o[order], d[order], t_min, t_max)[inverse])
+            occluded = scene.test_occlusions(origins, d, t_min, t_max)
+            np.testing.assert_array_equal(occluded, scene.test_occlusions(origins[order], d[order], t_min, t_max)[inverse])
             np.testing.assert_array_equal(occluded, np.isfinite(together.t_hit))
 
 

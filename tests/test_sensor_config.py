@@ -14,6 +14,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
+from pydantic import ValidationError
 
 import sensorsim.sensors.config as config_module
 from sensorsim.errors import InvalidInputError
@@ -172,7 +173,7 @@ def test_yaml_12_floats_and_azimuth_resolution(tmp_path):
 
 def test_a_config_is_frozen():
     config = load_sensor("velodyne_vlp16")
-    with pytest.raises(Exception):
+    with pytest.raises(ValidationError):
         config.rotation_hz = 20.0
 
 

@@ -53,7 +53,7 @@ MESHES = {
 CLOSED = ["icosphere", "box", "torus", "far_sphere"]
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def mesh_of(name: str) -> trimesh.Trimesh:
     mesh = MESHES[name]()
     if name in CLOSED:
@@ -61,7 +61,7 @@ def mesh_of(name: str) -> trimesh.Trimesh:
     return mesh
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def rays_of(name: str, count: int = 400, seed: int = 5) -> tuple[np.ndarray, np.ndarray]:
     return make_rays(mesh_of(name), count, seed)
 
@@ -82,7 +82,7 @@ def make_rays(mesh, count: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
     return origins, directions
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def expected_of(name: str):
     """trimesh's own answers on the mesh and rays."""
     mesh = mesh_of(name)

@@ -7,8 +7,8 @@ reach them, the settings and the metrics through ``app.state``.
 
 from __future__ import annotations
 
+from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
-from typing import AsyncIterator
 
 import anyio
 from fastapi import Depends, FastAPI

@@ -28,7 +28,8 @@ Exception classes are matched most specific first (``MalformedRequestError`` is 
 from __future__ import annotations
 
 import logging
-from typing import Any, Sequence
+from collections.abc import Sequence
+from typing import Any
 
 from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError

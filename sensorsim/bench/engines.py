@@ -23,8 +23,8 @@ import importlib.metadata
 import json
 import os
 import subprocess
-import tempfile
 import sys
+import tempfile
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 

@@ -40,10 +40,11 @@ import sys
 import tempfile
 import threading
 import time
+from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 import sensorsim
 from sensorsim.service import framing
@@ -149,7 +150,7 @@ class Server:
         assert self.process is not None
         return self.process.pid
 
-    def start(self) -> "Server":
+    def start(self) -> Server:
         self.port = _free_port()
         package_root = str(Path(sensorsim.__file__).resolve().parent.parent)
         env = {k: v for k, v in os.environ.items() if not k.startswith("SENSORSIM_")}
@@ -343,7 +344,7 @@ class PeakMemory:
         self._thread: threading.Thread | None = None
         self._reset = False
 
-    def __enter__(self) -> "PeakMemory":
+    def __enter__(self) -> PeakMemory:
         self.before = _status_kib(self.pid, "VmRSS") * 1024
         try:
             with open(f"/proc/{self.pid}/clear_refs", "w", encoding="ascii") as handle:

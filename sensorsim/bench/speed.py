@@ -32,7 +32,6 @@ from typing import Any
 import numpy as np
 
 from sensorsim.bench import rays as rays_module
-from sensorsim.bench.engines import EMBREEX_CHUNK
 from sensorsim.commands.arguments import positive_int, positive_int_list
 
 SCENE_TRIANGLES = {"street": 300_000, "terrain": 2_000_000}

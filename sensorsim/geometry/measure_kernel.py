@@ -8,7 +8,8 @@ NumPy code is the reference: the same inputs give the same bits.
 
 from __future__ import annotations
 
-from typing import Any, Mapping
+from collections.abc import Mapping
+from typing import Any
 
 import numpy as np
 

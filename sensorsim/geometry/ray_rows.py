@@ -12,7 +12,8 @@ from typing import Any
 
 import numpy as np
 
-from sensorsim.geometry.scene import _core, core_available as available, thread_count
+from sensorsim.geometry.scene import _core, thread_count
+from sensorsim.geometry.scene import core_available as available
 
 
 def rotate_rows_numpy(vectors: np.ndarray, matrix: np.ndarray) -> np.ndarray:

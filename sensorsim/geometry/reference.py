@@ -28,7 +28,8 @@ pair the watertight test would accept: results are the same as testing every pai
 
 from __future__ import annotations
 
-from typing import Any, Iterable, Sequence
+from collections.abc import Iterable, Sequence
+from typing import Any
 
 import numpy as np
 
@@ -113,7 +114,7 @@ class ReferenceScene:
     @classmethod
     def from_meshes(
         cls, meshes: Iterable[Any], *, threads: int | None = None, cull: bool = True
-    ) -> "ReferenceScene":
+    ) -> ReferenceScene:
         """One geometry per mesh, ids in the order given; primitive ids are local to each mesh.
 
         meshes : iterable of ``(vertices, faces)`` pairs or objects with ``vertices`` and ``faces``.

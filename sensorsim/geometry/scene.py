@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import os
 import time
-from typing import Any, Iterable, Sequence
+from collections.abc import Iterable, Sequence
+from typing import Any
 
 import numpy as np
 
@@ -126,7 +127,7 @@ class Scene:
     @classmethod
     def from_meshes(
         cls, meshes: Iterable[Any], *, threads: int | None = None, kernel: str = "auto", simd: str = "auto"
-    ) -> "Scene":
+    ) -> Scene:
         """One geometry per mesh, ids in the order given.
 
         meshes : iterable of ``(vertices, faces)`` pairs or objects with ``vertices`` and
@@ -154,7 +155,7 @@ class Scene:
     @classmethod
     def from_file(
         cls, path: Any, *, threads: int | None = None, kernel: str = "auto", simd: str = "auto"
-    ) -> "Scene":
+    ) -> Scene:
         """Load any mesh or scene file trimesh reads; each mesh in it becomes one geometry id."""
         from sensorsim.geometry.loading import load_meshes
 

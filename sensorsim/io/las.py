@@ -32,7 +32,8 @@ from __future__ import annotations
 import datetime
 import json
 import tempfile
-from typing import Any, BinaryIO, Iterable, Iterator
+from collections.abc import Iterable, Iterator
+from typing import Any, BinaryIO
 
 import laspy
 import numpy as np
@@ -161,7 +162,7 @@ class LasStreamWriter:
             self.closed = True
             self._writer.close()
 
-    def __enter__(self) -> "LasStreamWriter":
+    def __enter__(self) -> LasStreamWriter:
         return self
 
     def __exit__(self, kind, value, traceback) -> None:

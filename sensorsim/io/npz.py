@@ -20,7 +20,8 @@ from __future__ import annotations
 import io
 import json
 import zipfile
-from typing import Any, BinaryIO, Iterable, Iterator
+from collections.abc import Iterable, Iterator
+from typing import Any, BinaryIO
 
 import numpy as np
 
@@ -124,7 +125,7 @@ class NpzStreamWriter:
             self._points.close()
             self._zip.close()
 
-    def __enter__(self) -> "NpzStreamWriter":
+    def __enter__(self) -> NpzStreamWriter:
         return self
 
     def __exit__(self, kind, value, traceback) -> None:

@@ -14,7 +14,8 @@ included, is in a ``# sensorsim {json}`` comment line, which PCL and pypcd4 skip
 from __future__ import annotations
 
 import json
-from typing import Any, BinaryIO, Iterable, Iterator
+from collections.abc import Iterable, Iterator
+from typing import Any, BinaryIO
 
 import numpy as np
 

@@ -9,7 +9,8 @@ header is written here (so it can go out before the points); the ``CloudMeta`` i
 from __future__ import annotations
 
 import json
-from typing import Any, BinaryIO, Iterable, Iterator
+from collections.abc import Iterable, Iterator
+from typing import Any, BinaryIO
 
 import numpy as np
 

@@ -50,15 +50,14 @@ def grid_box(lo, hi, cell: float) -> tuple[np.ndarray, np.ndarray]:
         b, c = (a + 1) % 3, (a + 2) % 3
         jb, kc = np.meshgrid(np.arange(n[b]), np.arange(n[c]), indexing="ij")
         for side in (0, int(n[a])):
-
-            def corner(db: int, dc: int) -> np.ndarray:
-                index = [None, None, None]
-                index[a] = np.full_like(jb, side)
+            index: list[np.ndarray] = [jb, jb, jb]
+            index[a] = np.full_like(jb, side)
+            corners = []
+            for db, dc in ((0, 0), (1, 0), (1, 1), (0, 1)):
                 index[b] = jb + db
                 index[c] = kc + dc
-                return ids[index[0], index[1], index[2]].ravel()
-
-            face = np.stack([corner(0, 0), corner(1, 0), corner(1, 1), corner(0, 1)], axis=1)
+                corners.append(ids[index[0], index[1], index[2]].ravel())
+            face = np.stack(corners, axis=1)
             quads.append(face if side else face[:, ::-1])
     return vertices, quads_to_triangles(np.concatenate(quads))
 

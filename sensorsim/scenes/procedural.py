@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass, field
-from typing import Iterator
 
 import numpy as np
 
@@ -54,7 +54,7 @@ class MeshAssembly:
         """Append one part; ``faces`` index into its own ``vertices``."""
         self._parts.append((kind, np.asarray(vertices, dtype=np.float64), np.asarray(faces, dtype=np.int64)))
 
-    def extend(self, other: "MeshAssembly") -> None:
+    def extend(self, other: MeshAssembly) -> None:
         """Append every part of ``other``, in its order."""
         self._parts.extend(other._parts)
 
