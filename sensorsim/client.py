@@ -84,9 +84,13 @@ class Client:
         boundary = secrets.token_hex(16)
         safe_name = name.replace('"', "").replace("\r", "").replace("\n", "")
         body = (
-            f'--{boundary}\r\nContent-Disposition: form-data; name="file"; filename="{safe_name}"\r\n'
-            f"Content-Type: application/octet-stream\r\n\r\n"
-        ).encode() + data + f"\r\n--{boundary}--\r\n".encode()
+            (
+                f'--{boundary}\r\nContent-Disposition: form-data; name="file"; filename="{safe_name}"\r\n'
+                f"Content-Type: application/octet-stream\r\n\r\n"
+            ).encode()
+            + data
+            + f"\r\n--{boundary}--\r\n".encode()
+        )
         return self._json("POST", "/v1/scenes", body, f"multipart/form-data; boundary={boundary}")
 
     def scenes(self) -> list[dict]:
@@ -107,17 +111,36 @@ class Client:
 
     # ----------------------------------------------------------------------------- scans
 
-    def scan_bytes(self, scene_id: str, sensor: str | dict, *, position: Sequence[float] | None = None,
-                   orientation: Sequence[float] = (0.0, 0.0, 0.0, 1.0), trajectory: Sequence[dict] | None = None,
-                   format: str = "frames", **options: Any) -> bytes:
+    def scan_bytes(
+        self,
+        scene_id: str,
+        sensor: str | dict,
+        *,
+        position: Sequence[float] | None = None,
+        orientation: Sequence[float] = (0.0, 0.0, 0.0, 1.0),
+        trajectory: Sequence[dict] | None = None,
+        format: str = "frames",
+        **options: Any,
+    ) -> bytes:
         """The scan's response body as bytes (a PCD/PLY/LAS/NPY/NPZ file, or the frames stream)."""
-        with self._open("POST", f"/v1/scenes/{scene_id}/scan",
-                        self._scan_body(sensor, position, orientation, trajectory, format, options), "application/json") as r:
+        with self._open(
+            "POST",
+            f"/v1/scenes/{scene_id}/scan",
+            self._scan_body(sensor, position, orientation, trajectory, format, options),
+            "application/json",
+        ) as r:
             return r.read()
 
-    def iter_frames(self, scene_id: str, sensor: str | dict, *, position: Sequence[float] | None = None,
-                    orientation: Sequence[float] = (0.0, 0.0, 0.0, 1.0), trajectory: Sequence[dict] | None = None,
-                    **options: Any) -> Iterator[tuple[bytes, bytes]]:
+    def iter_frames(
+        self,
+        scene_id: str,
+        sensor: str | dict,
+        *,
+        position: Sequence[float] | None = None,
+        orientation: Sequence[float] = (0.0, 0.0, 0.0, 1.0),
+        trajectory: Sequence[dict] | None = None,
+        **options: Any,
+    ) -> Iterator[tuple[bytes, bytes]]:
         """(kind, payload) of each frame as it arrives (see :mod:`sensorsim.service.framing`)."""
         body = self._scan_body(sensor, position, orientation, trajectory, "frames", options)
         with self._open("POST", f"/v1/scenes/{scene_id}/scan", body, "application/json") as response:
@@ -150,20 +173,36 @@ class Client:
         """The points of a scan as one NumPy structured array (all sweeps)."""
         return self.scan_frames(scene_id, sensor, **kwargs).cloud
 
-    def depth_bytes(self, scene_id: str, sensor: str | dict, *, position: Sequence[float],
-                    orientation: Sequence[float] = (0.0, 0.0, 0.0, 1.0), **options: Any) -> bytes:
+    def depth_bytes(
+        self,
+        scene_id: str,
+        sensor: str | dict,
+        *,
+        position: Sequence[float],
+        orientation: Sequence[float] = (0.0, 0.0, 0.0, 1.0),
+        **options: Any,
+    ) -> bytes:
         """The OpenEXR file of a depth (or range) image; ``options`` are the request's other
         fields (``ideal``, ``seed``, ``fields``)."""
-        body = json.dumps({
-            "sensor": sensor,
-            "pose": {"position": [float(v) for v in position], "orientation": [float(v) for v in orientation]},
-            **options,
-        }).encode()
+        body = json.dumps(
+            {
+                "sensor": sensor,
+                "pose": {"position": [float(v) for v in position], "orientation": [float(v) for v in orientation]},
+                **options,
+            }
+        ).encode()
         with self._open("POST", f"/v1/scenes/{scene_id}/depth", body, "application/json") as response:
             return response.read()
 
-    def depth(self, scene_id: str, sensor: str | dict, *, position: Sequence[float],
-              orientation: Sequence[float] = (0.0, 0.0, 0.0, 1.0), **options: Any) -> np.ndarray:
+    def depth(
+        self,
+        scene_id: str,
+        sensor: str | dict,
+        *,
+        position: Sequence[float],
+        orientation: Sequence[float] = (0.0, 0.0, 0.0, 1.0),
+        **options: Any,
+    ) -> np.ndarray:
         """The (H, W) float32 ``Z`` channel of the image, metres, NaN where invalid (needs OpenEXR);
         ``options`` as for :meth:`depth_bytes`."""
         import OpenEXR
@@ -203,4 +242,6 @@ class Client:
                 problem = json.loads(raw)
             except ValueError:
                 problem = {"error": "http_error", "detail": raw.decode("utf-8", errors="replace")[:500]}
-            raise ApiError(error.code, problem.get("error", "http_error"), problem.get("detail", ""), problem.get("field")) from None
+            raise ApiError(
+                error.code, problem.get("error", "http_error"), problem.get("detail", ""), problem.get("field")
+            ) from None

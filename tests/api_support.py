@@ -38,9 +38,7 @@ def room_obj(size: float = 10.0) -> bytes:
 def wall_obj(x: float = 3.0, half: float = 50.0) -> bytes:
     """An OBJ of one big square wall in the plane x = ``x`` (two triangles)."""
     h = half
-    return (
-        f"v {x} {-h} {-h}\nv {x} {h} {-h}\nv {x} {h} {h}\nv {x} {-h} {h}\nf 1 2 3\nf 1 3 4\n"
-    ).encode()
+    return (f"v {x} {-h} {-h}\nv {x} {h} {-h}\nv {x} {h} {h}\nv {x} {-h} {h}\nf 1 2 3\nf 1 3 4\n").encode()
 
 
 def make_client(app):
@@ -121,9 +119,21 @@ class ServerProcess:
         env.update(self.env)
         self._log_file = open(self.log, "ab")
         self.process = subprocess.Popen(
-            [sys.executable, "-m", "sensorsim.cli", "serve", "--host", "127.0.0.1", "--port", str(self.port),
-             "--data-dir", str(self.data_dir)],
-            env=env, stdout=self._log_file, stderr=subprocess.STDOUT,
+            [
+                sys.executable,
+                "-m",
+                "sensorsim.cli",
+                "serve",
+                "--host",
+                "127.0.0.1",
+                "--port",
+                str(self.port),
+                "--data-dir",
+                str(self.data_dir),
+            ],
+            env=env,
+            stdout=self._log_file,
+            stderr=subprocess.STDOUT,
             # not the checkout: `python -m` puts the working folder first on sys.path, and the
             # checkout's sensorsim/ has no native module when the package is installed
             cwd=self.data_dir.parent,
@@ -172,8 +182,14 @@ def running_server(data_dir: Path, **kwargs) -> Iterator[ServerProcess]:
         server.stop()
 
 
-def direct_open(url: str, data: bytes | None = None, *, method: str | None = None, headers: dict | None = None,
-                timeout: float = 30.0):
+def direct_open(
+    url: str,
+    data: bytes | None = None,
+    *,
+    method: str | None = None,
+    headers: dict | None = None,
+    timeout: float = 30.0,
+):
     """urlopen without any proxy from the environment (the server is on loopback)."""
     request = urllib.request.Request(url, data=data, method=method, headers=headers or {})
     opener = urllib.request.build_opener(urllib.request.ProxyHandler({}))

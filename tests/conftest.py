@@ -129,7 +129,9 @@ def rays_around(
     box_lo, box_hi = (np.asarray(x, dtype=np.float64) for x in origin_box)
     origins = box_lo + (box_hi - box_lo) * rng.random((n, 3))
     aimed = n // 2
-    targets = points_on_triangles(vertices, faces, aimed, rng) + rng.normal(scale=0.02 * np.linalg.norm(size), size=(aimed, 3))
+    targets = points_on_triangles(vertices, faces, aimed, rng) + rng.normal(
+        scale=0.02 * np.linalg.norm(size), size=(aimed, 3)
+    )
     directions = np.concatenate([targets - origins[:aimed], rng.normal(size=(n - aimed, 3))])
     return origins, unit_rows(directions)
 

@@ -21,8 +21,12 @@ def locked(tmp_path):
 
 
 def test_key_required_on_v1(locked):
-    for method, path in [("get", "/v1/scenes"), ("get", "/v1/sensors"), ("get", f"/v1/scenes/{'0' * 64}"),
-                         ("delete", f"/v1/scenes/{'0' * 64}")]:
+    for method, path in [
+        ("get", "/v1/scenes"),
+        ("get", "/v1/sensors"),
+        ("get", f"/v1/scenes/{'0' * 64}"),
+        ("delete", f"/v1/scenes/{'0' * 64}"),
+    ]:
         body = assert_error(getattr(locked, method)(path), 401, error="unauthorized", field="X-API-Key")
         assert "s3cret" not in body["detail"]
     assert_error(upload(locked, room_obj()), 401)

@@ -38,7 +38,9 @@ def test_every_block_of_a_streamed_trajectory_is_computed_on_one_compute_thread(
         trajectory = [{"position": [0.1 * k, 0.0, 0.0], "time_s": 0.1 * k} for k in range(6)]
         for _ in range(3):
             threads.clear()
-            response = client.post(f"/v1/scenes/{room}/scan", json={"sensor": "velodyne_vlp16", "trajectory": trajectory})
+            response = client.post(
+                f"/v1/scenes/{room}/scan", json={"sensor": "velodyne_vlp16", "trajectory": trajectory}
+            )
             assert response.status_code == 200, response.text[:300]
             assert len(threads) > 6  # a header, blocks of every sweep, an end frame
             assert len(set(threads)) == 1, sorted(set(threads))
@@ -92,6 +94,7 @@ def test_one_off_jobs_avoid_a_lane_with_work_queued():
     pool = ComputePool(2)
     release = threading.Event()
     try:
+
         async def scenario() -> str:
             busy = asyncio.ensure_future(pool.run(release.wait, 5))  # a long job on one lane
             await asyncio.sleep(0.05)

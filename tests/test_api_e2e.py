@@ -137,13 +137,20 @@ def test_a_client_that_leaves_before_the_answer_is_no_server_error(tmp_path):
         time.sleep(0.3)
         sock.close()
         # a whole-file scan (cast before its first byte: about a second for 4.2 M rays) left at once
-        camera = {"type": "depth_camera", "width_px": 2048, "height_px": 2048, "hfov_deg": 90.0,
-                  "depth_min_m": 0.1, "depth_max_m": 100.0}
+        camera = {
+            "type": "depth_camera",
+            "width_px": 2048,
+            "height_px": 2048,
+            "hfov_deg": 90.0,
+            "depth_min_m": 0.1,
+            "depth_max_m": 100.0,
+        }
         body = json.dumps({"sensor": camera, "pose": {"position": [0, 0, 0]}, "format": "pcd"}).encode()
         sock = socket.create_connection(("127.0.0.1", server.port), timeout=10)
         sock.sendall(
             f"POST /v1/scenes/{scene['id']}/scan HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
-            f"Content-Length: {len(body)}\r\n\r\n".encode() + body
+            f"Content-Length: {len(body)}\r\n\r\n".encode()
+            + body
         )
         time.sleep(0.05)
         sock.close()
@@ -166,12 +173,16 @@ def test_client_that_hangs_up_stops_the_scan(tmp_path):
         client = Client(server.url)
         scene = client.upload(room_obj(), file_name="room.obj")
         sweeps = 1000  # 28.8 M rays if it ran to the end
-        trajectory = [{"position": [0.0, 0.0, 0.0], "time_s": 0.0}, {"position": [0.0, 0.0, 0.0], "time_s": 0.1 * sweeps}]
+        trajectory = [
+            {"position": [0.0, 0.0, 0.0], "time_s": 0.0},
+            {"position": [0.0, 0.0, 0.0], "time_s": 0.1 * sweeps},
+        ]
         body = json.dumps({"sensor": "velodyne_vlp16", "trajectory": trajectory}).encode()
         sock = socket.create_connection(("127.0.0.1", server.port), timeout=10)
         sock.sendall(
             f"POST /v1/scenes/{scene['id']}/scan HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
-            f"Content-Length: {len(body)}\r\n\r\n".encode() + body
+            f"Content-Length: {len(body)}\r\n\r\n".encode()
+            + body
         )
         first = sock.recv(65536)
         assert first.startswith(b"HTTP/1.1 200")

@@ -54,8 +54,16 @@ RAW_BODIES = [
     (b"[1, 2, 3]", 422, None),
     (b'{"sensor": "velodyne_vlp16", "pose": {"position": [NaN, 0, 0]}}', 422, "pose.position[0]"),
     (b'{"sensor": "velodyne_vlp16", "pose": {"position": [1e999, 0, 0]}}', 422, "pose.position[0]"),
-    (b'{"sensor": "velodyne_vlp16", "pose": {"position": [0, 0, 0], "orientation": [0, 0, 0, 0]}}', 422, "pose.orientation"),
-    (b'{"sensor": "velodyne_vlp16", "pose": {"position": [0, 0, 0], "orientation": [0, Infinity, 0, 1]}}', 422, "pose.orientation[1]"),
+    (
+        b'{"sensor": "velodyne_vlp16", "pose": {"position": [0, 0, 0], "orientation": [0, 0, 0, 0]}}',
+        422,
+        "pose.orientation",
+    ),
+    (
+        b'{"sensor": "velodyne_vlp16", "pose": {"position": [0, 0, 0], "orientation": [0, Infinity, 0, 1]}}',
+        422,
+        "pose.orientation[1]",
+    ),
     (b'{"sensor": "velodyne_vlp16", "pose": {"position": [0, 0]}}', 422, "pose.position[2]"),
     (b'{"sensor": "velodyne_vlp16", "pose": {"position": ["a", 0, 0]}}', 422, "pose.position[0]"),
     (b'{"sensor": "velodyne_vlp16"}', 422, None),
@@ -93,8 +101,14 @@ def test_body_that_is_not_json_at_all(served):
         # an inline sensor asking for 4e10 rays: refused by the config's own bound, before any allocation
         (
             {
-                "sensor": {"type": "depth_camera", "width_px": 60000, "height_px": 60000, "hfov_deg": 90.0,
-                           "depth_min_m": 0.1, "depth_max_m": 10.0},
+                "sensor": {
+                    "type": "depth_camera",
+                    "width_px": 60000,
+                    "height_px": 60000,
+                    "hfov_deg": 90.0,
+                    "depth_min_m": 0.1,
+                    "depth_max_m": 10.0,
+                },
                 "pose": POSE,
             },
             422,
@@ -103,8 +117,14 @@ def test_body_that_is_not_json_at_all(served):
         # within what a config may be, beyond this server's rays-per-request limit
         (
             {
-                "sensor": {"type": "depth_camera", "width_px": 1000, "height_px": 1000, "hfov_deg": 90.0,
-                           "depth_min_m": 0.1, "depth_max_m": 10.0},
+                "sensor": {
+                    "type": "depth_camera",
+                    "width_px": 1000,
+                    "height_px": 1000,
+                    "hfov_deg": 90.0,
+                    "depth_min_m": 0.1,
+                    "depth_max_m": 10.0,
+                },
                 "pose": POSE,
             },
             413,
@@ -112,14 +132,18 @@ def test_body_that_is_not_json_at_all(served):
         ),
         ({"sensor": "ouster_os1_128", "pose": POSE}, 413, "sensor"),
         (
-            {"sensor": "velodyne_vlp16", "trajectory": [{"position": [0, 0, 0], "time_s": 0.0},
-                                                        {"position": [1, 0, 0], "time_s": 0.05}]},
+            {
+                "sensor": "velodyne_vlp16",
+                "trajectory": [{"position": [0, 0, 0], "time_s": 0.0}, {"position": [1, 0, 0], "time_s": 0.05}],
+            },
             422,
             "trajectory",
         ),
         (
-            {"sensor": "velodyne_vlp16", "trajectory": [{"position": [0, 0, 0], "time_s": 0.0},
-                                                        {"position": [1, 0, 0], "time_s": 0.0}]},
+            {
+                "sensor": "velodyne_vlp16",
+                "trajectory": [{"position": [0, 0, 0], "time_s": 0.0}, {"position": [1, 0, 0], "time_s": 0.0}],
+            },
             422,
             "trajectory",
         ),
@@ -133,8 +157,10 @@ def test_body_that_is_not_json_at_all(served):
         ({"sensor": "velodyne_vlp16", "trajectory": []}, 422, "trajectory"),
         # each time finite, the span not
         (
-            {"sensor": "velodyne_vlp16", "trajectory": [{"position": [0, 0, 0], "time_s": -1e308},
-                                                        {"position": [1, 0, 0], "time_s": 1e308}]},
+            {
+                "sensor": "velodyne_vlp16",
+                "trajectory": [{"position": [0, 0, 0], "time_s": -1e308}, {"position": [1, 0, 0], "time_s": 1e308}],
+            },
             422,
             "trajectory",
         ),
@@ -163,7 +189,9 @@ def test_a_trajectory_of_years_is_refused_before_its_sweeps_are_made(served, mon
 
     monkeypatch.setattr(scans, "Sweep", counted)
     trajectory = [{"position": [0, 0, 0], "time_s": 0.0}, {"position": [1, 0, 0], "time_s": 1e9}]
-    response = client.post(f"/v1/scenes/{scene_id}/{route}", json={"sensor": "velodyne_vlp16", "trajectory": trajectory})
+    response = client.post(
+        f"/v1/scenes/{scene_id}/{route}", json={"sensor": "velodyne_vlp16", "trajectory": trajectory}
+    )
     assert_error(response, status, field="trajectory")
     assert not made
     assert client.get("/healthz").status_code == 200
@@ -210,12 +238,14 @@ def test_request_bodies_past_the_limit_are_refused(tmp_path):
             assert "2000 bytes" in body["detail"]
         raw = json.dumps(big).encode()
         chunked = client.post(  # without one: refused once the body passes the limit
-            f"/v1/scenes/{scene_id}/scan", content=iter([raw[i : i + 500] for i in range(0, len(raw), 500)]),
+            f"/v1/scenes/{scene_id}/scan",
+            content=iter([raw[i : i + 500] for i in range(0, len(raw), 500)]),
             headers={"content-type": "application/json"},
         )
         assert_error(chunked, 413, field="body")
         small_chunked = client.post(
-            f"/v1/scenes/{scene_id}/scan", content=iter([json.dumps(small).encode()]),
+            f"/v1/scenes/{scene_id}/scan",
+            content=iter([json.dumps(small).encode()]),
             headers={"content-type": "application/json"},
         )
         assert small_chunked.status_code == 200

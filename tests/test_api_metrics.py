@@ -35,7 +35,9 @@ def test_requests_rays_and_cache_are_counted(tmp_path):
         first = upload(client, room_obj()).json()["id"]
         second = upload(client, room_obj(5.0)).json()["id"]
         client.get("/v1/scenes/" + "0" * 64)
-        response = client.post(f"/v1/scenes/{first}/scan", json={"sensor": "velodyne_vlp16", "pose": {"position": [0, 0, 0]}})
+        response = client.post(
+            f"/v1/scenes/{first}/scan", json={"sensor": "velodyne_vlp16", "pose": {"position": [0, 0, 0]}}
+        )
         assert response.status_code == 200
         after = samples(client)
         route = "/v1/scenes/{scene_id}"

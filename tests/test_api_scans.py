@@ -62,7 +62,9 @@ def test_world_frame_and_pose(served):
     # turned 90 degrees about z and raised 1 m: sensor-frame and world-frame points differ by the pose
     q = [0.0, 0.0, np.sin(np.pi / 4), np.cos(np.pi / 4)]
     pose = {"position": [1.0, 2.0, 1.0], "orientation": q}
-    _, _, (sensor_cloud,), _, _ = decode_frames(scan(client, room, sensor="velodyne_vlp16", pose=pose, ideal=True).content)
+    _, _, (sensor_cloud,), _, _ = decode_frames(
+        scan(client, room, sensor="velodyne_vlp16", pose=pose, ideal=True).content
+    )
     _, _, (world_cloud,), _, _ = decode_frames(
         scan(client, room, sensor="velodyne_vlp16", pose=pose, frame="world", ideal=True).content
     )
@@ -91,7 +93,9 @@ def test_a_quaternion_of_any_finite_scale_is_normalised(served):
 def test_trajectory_streams_one_sweep_after_another(served):
     client, room, _ = served
     trajectory = [{"position": [0.1 * i, 0.0, 0.0], "time_s": 0.1 * i} for i in range(6)]
-    header, sweeps, clouds, end, _ = decode_frames(scan(client, room, sensor="velodyne_vlp16", trajectory=trajectory).content)
+    header, sweeps, clouds, end, _ = decode_frames(
+        scan(client, room, sensor="velodyne_vlp16", trajectory=trajectory).content
+    )
     assert header["sweeps"] == 5 == len(sweeps) == len(clouds) == end["sweeps"]
     assert [s["sweep"] for s in sweeps] == list(range(5))
     np.testing.assert_allclose([s["scan_start_s"] for s in sweeps], [0.0, 0.1, 0.2, 0.3, 0.4], atol=1e-9)
@@ -149,9 +153,18 @@ def test_organized_header_leaves_before_any_ray_is_cast_and_plain_after_every_bl
 
     def chunks(organized):
         plan = scans.ScanPlan(
-            scene=Counting(), config=config, sensor_name="ouster_os1_128", sweeps=[scans.Sweep(0, 0.0, Pose())],
-            dtype=scans.cloud_dtype_for(None, "sensor"), fields=None, format="pcd", frame="sensor",
-            organized=organized, ideal=False, seed=3, rays_per_sweep=config.ray_count,
+            scene=Counting(),
+            config=config,
+            sensor_name="ouster_os1_128",
+            sweeps=[scans.Sweep(0, 0.0, Pose())],
+            dtype=scans.cloud_dtype_for(None, "sensor"),
+            fields=None,
+            format="pcd",
+            frame="sensor",
+            organized=organized,
+            ideal=False,
+            seed=3,
+            rays_per_sweep=config.ray_count,
             limits=scans.Limits(10**9, 60.0, 1),
         )
         return scans.scan_chunks(plan)
@@ -259,14 +272,21 @@ def test_time_limit_ends_the_stream_with_an_error_frame(tmp_path):
         assert json.loads(json.dumps(problem))  # plain JSON
 
 
-@pytest.mark.parametrize("fmt, organized", [("pcd", False), ("pcd", True), ("ply", False), ("npy", False), ("las", False)])
+@pytest.mark.parametrize(
+    "fmt, organized", [("pcd", False), ("pcd", True), ("ply", False), ("npy", False), ("las", False)]
+)
 def test_time_limit_of_a_whole_file_format_is_a_json_error(tmp_path, fmt, organized):
     # these formats check the time limit (and most cast the sweep) before their first byte: the status can still say so
     with make_client(create_app(Settings(data_dir=tmp_path, request_timeout_s=1e-6))) as client:
         room = upload(client, room_obj()).json()["id"]
         response = client.post(
             f"/v1/scenes/{room}/scan",
-            json={"sensor": "velodyne_vlp16", "pose": {"position": [0.0, 0.0, 0.0]}, "format": fmt, "organized": organized},
+            json={
+                "sensor": "velodyne_vlp16",
+                "pose": {"position": [0.0, 0.0, 0.0]},
+                "format": fmt,
+                "organized": organized,
+            },
         )
         assert_error(response, 504, field="request", error="timeout")
         assert client.get("/healthz").status_code == 200
@@ -294,6 +314,7 @@ def test_noise_is_seeded_and_ideal_turns_it_off(served):
 def test_unknown_depth_channel(served):
     client, room, _ = served
     response = client.post(
-        f"/v1/scenes/{room}/depth", json={"sensor": "velodyne_vlp16", "pose": {"position": [0, 0, 0]}, "fields": ["colour"]}
+        f"/v1/scenes/{room}/depth",
+        json={"sensor": "velodyne_vlp16", "pose": {"position": [0, 0, 0]}, "fields": ["colour"]},
     )
     assert response.status_code == 422 and response.json()["field"] == "fields[0]"

@@ -146,13 +146,25 @@ def test_triangle_limit(client):
     "content, content_type, status, field",
     [
         (b'{"file": "x"}', "application/json", 415, "Content-Type"),
-        (b"--x\r\nContent-Disposition: form-data; name=\"other\"\r\n\r\nhello\r\n--x--\r\n", "multipart/form-data; boundary=x", 422, "file"),
-        (b"--x\r\nContent-Disposition: form-data; name=\"file\"; filename=\"a.obj\"\r\n\r\nv 0 0 0", "multipart/form-data; boundary=x", 400, "body"),
+        (
+            b'--x\r\nContent-Disposition: form-data; name="other"\r\n\r\nhello\r\n--x--\r\n',
+            "multipart/form-data; boundary=x",
+            422,
+            "file",
+        ),
+        (
+            b'--x\r\nContent-Disposition: form-data; name="file"; filename="a.obj"\r\n\r\nv 0 0 0',
+            "multipart/form-data; boundary=x",
+            400,
+            "body",
+        ),
         (b"whatever", "multipart/form-data", 400, "Content-Type"),
     ],
 )
 def test_bad_upload_bodies(client, tmp_path, content, content_type, status, field):
-    assert_error(client.post("/v1/scenes", content=content, headers={"content-type": content_type}), status, field=field)
+    assert_error(
+        client.post("/v1/scenes", content=content, headers={"content-type": content_type}), status, field=field
+    )
     assert os.listdir(tmp_path / "data" / "scenes") == []
 
 

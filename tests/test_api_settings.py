@@ -13,10 +13,21 @@ from sensorsim.cli import main
 
 def test_every_setting_reads_its_variable(tmp_path, monkeypatch):
     values = {
-        "HOST": "0.0.0.0", "PORT": "9123", "WORKERS": "3", "DATA_DIR": str(tmp_path / "scenes"),
-        "API_KEY": "k3y", "MAX_UPLOAD_BYTES": "1000", "MAX_REQUEST_BYTES": "2000", "MAX_TRIANGLES": "30",
-        "MAX_RAYS_PER_REQUEST": "4000", "REQUEST_TIMEOUT_S": "5.5", "SCENE_CACHE_SIZE": "2", "THREADS": "1",
-        "COMPUTE_THREADS": "3", "LOG_LEVEL": "WARNING", "LOG_JSON": "false",
+        "HOST": "0.0.0.0",
+        "PORT": "9123",
+        "WORKERS": "3",
+        "DATA_DIR": str(tmp_path / "scenes"),
+        "API_KEY": "k3y",
+        "MAX_UPLOAD_BYTES": "1000",
+        "MAX_REQUEST_BYTES": "2000",
+        "MAX_TRIANGLES": "30",
+        "MAX_RAYS_PER_REQUEST": "4000",
+        "REQUEST_TIMEOUT_S": "5.5",
+        "SCENE_CACHE_SIZE": "2",
+        "THREADS": "1",
+        "COMPUTE_THREADS": "3",
+        "LOG_LEVEL": "WARNING",
+        "LOG_JSON": "false",
     }
     for name, value in values.items():
         monkeypatch.setenv(f"SENSORSIM_{name}", value)

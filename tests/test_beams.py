@@ -62,7 +62,9 @@ def test_vlp16_time_spans_one_rotation_at_10_hz_and_grows_along_each_ring():
     per_ring = _by_row(beams, beams.time_s)
     assert np.all(np.diff(per_ring, axis=1) > 0.0)
     # each laser fires 2.304 us after the previous one (VLP-16 user manual): laser 15 (+15 deg, row 0) last
-    np.testing.assert_allclose(per_ring[:, 0], 2.304e-6 * np.array([15, 13, 11, 9, 7, 5, 3, 1, 14, 12, 10, 8, 6, 4, 2, 0]))
+    np.testing.assert_allclose(
+        per_ring[:, 0], 2.304e-6 * np.array([15, 13, 11, 9, 7, 5, 3, 1, 14, 12, 10, 8, 6, 4, 2, 0])
+    )
 
 
 def test_identity_pose_spins_about_plus_z():
@@ -71,7 +73,9 @@ def test_identity_pose_spins_about_plus_z():
     # every ray of a ring lies on the cone of its elevation around +z ...
     np.testing.assert_allclose(beams.directions[:, 2], np.sin(elevation), atol=1e-12)
     # ... and each ring goes once round it
-    azimuth = np.unwrap(np.arctan2(_by_row(beams, beams.directions)[..., 1], _by_row(beams, beams.directions)[..., 0]), axis=1)
+    azimuth = np.unwrap(
+        np.arctan2(_by_row(beams, beams.directions)[..., 1], _by_row(beams, beams.directions)[..., 0]), axis=1
+    )
     turned = np.abs(azimuth[:, -1] - azimuth[:, 0])
     np.testing.assert_allclose(turned, 2 * np.pi * (1 - 1 / 1800), atol=1e-3)
 
@@ -88,7 +92,9 @@ def test_late_firing_channels_point_further_round():
     # A channel firing 50 us into a column of a 10 Hz head has turned 360 * 10 * 50e-6 = 0.18 deg further.
     config = _single_channel(columns=100, channels=[{"elevation_deg": 0.0, "firing_offset_us": 50.0}])
     beams = make_beams(config, Pose())
-    np.testing.assert_allclose(np.degrees(np.arctan2(beams.directions[0, 1], beams.directions[0, 0])), -0.18, atol=1e-12)
+    np.testing.assert_allclose(
+        np.degrees(np.arctan2(beams.directions[0, 1], beams.directions[0, 0])), -0.18, atol=1e-12
+    )
 
 
 def test_azimuth_offsets_are_counter_clockwise_and_start_azimuth_turns_the_scan():
@@ -96,7 +102,9 @@ def test_azimuth_offsets_are_counter_clockwise_and_start_azimuth_turns_the_scan(
     beams = make_beams(config, Pose())
     expected = np.radians(90.0)  # 60 + 30: pointing left (+y)
     e = np.radians(10.0)
-    np.testing.assert_allclose(beams.directions[0], [np.cos(e) * np.cos(expected), np.cos(e) * np.sin(expected), np.sin(e)], atol=1e-15)
+    np.testing.assert_allclose(
+        beams.directions[0], [np.cos(e) * np.cos(expected), np.cos(e) * np.sin(expected), np.sin(e)], atol=1e-15
+    )
 
 
 def test_a_rolled_sensor_spins_about_its_own_z_axis():
@@ -200,7 +208,9 @@ def test_depth_camera_axial_factor_is_the_cosine_to_the_optical_axis():
     beams = make_beams(_camera(fx_px=50.0, fy_px=40.0, cx_px=30.0, cy_px=20.0), Pose())
     v, u = np.divmod(np.arange(beams.ray_count), beams.shape[1])
     camera = np.stack([np.ones(beams.ray_count), -(u - 30.0) / 50.0, -(v - 20.0) / 40.0], axis=1)
-    np.testing.assert_allclose(beams.directions_sensor, camera / np.linalg.norm(camera, axis=1, keepdims=True), atol=1e-15)
+    np.testing.assert_allclose(
+        beams.directions_sensor, camera / np.linalg.norm(camera, axis=1, keepdims=True), atol=1e-15
+    )
     np.testing.assert_allclose(beams.axial_factor, 1.0 / np.linalg.norm(camera, axis=1), atol=1e-15)
     assert beams.range_max_m == pytest.approx(20.0 / beams.axial_factor.min())
 

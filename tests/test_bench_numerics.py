@@ -14,8 +14,17 @@ from sensorsim.cli import main
 from sensorsim.geometry.scene import KERNELS
 
 FIELDS = (
-    "kernel", "scene", "offset_m", "rays", "leaks", "false_hits", "wrong_primitive_rate",
-    "range_err_median_m", "range_err_p99_m", "range_err_max_m", "mrays_s",
+    "kernel",
+    "scene",
+    "offset_m",
+    "rays",
+    "leaks",
+    "false_hits",
+    "wrong_primitive_rate",
+    "range_err_median_m",
+    "range_err_p99_m",
+    "range_err_max_m",
+    "mrays_s",
 )
 
 

@@ -25,8 +25,13 @@ def test_quick_run_passes_every_check(capsys):
     printed = capsys.readouterr().out
     assert "FAIL" not in printed, printed
     assert code == 0, printed
-    for heading in ("1. One ouster_os1_128 sweep", "2. Server memory", "3. 12 scan requests at once",
-                    "4. Load", "5. SIGKILL in the middle of an upload"):
+    for heading in (
+        "1. One ouster_os1_128 sweep",
+        "2. Server memory",
+        "3. 12 scan requests at once",
+        "4. Load",
+        "5. SIGKILL in the middle of an upload",
+    ):
         assert heading in printed, printed
     for clients in service.LOAD_CLIENTS:
         assert f"{clients} client(s):" in printed

@@ -55,7 +55,9 @@ def test_quick_run_prints_both_tables_and_writes_json(quick_run, capsys):
             # figure is the median of its best order.
             expected = {"lidar": {"row-major", "tiles"}, "camera": {"row-major", "tiles"}, "random": {"as drawn"}}
             orders = set(entry["orders"])
-            assert orders == expected[row["workload"]] | ({"grid"} if name == "sensorsim" and row["workload"] != "random" else set())
+            assert orders == expected[row["workload"]] | (
+                {"grid"} if name == "sensorsim" and row["workload"] != "random" else set()
+            )
             assert entry["mrays_s"] == max(o["mrays_s"] for o in entry["orders"].values())
             assert entry["orders"][entry["order"]]["mrays_s"] == entry["mrays_s"]  # the order named is the best
             assert all(len(o["times_s"]) == 1 for o in entry["orders"].values())
@@ -81,13 +83,23 @@ def test_a_missing_anchor_is_reported_not_raised(monkeypatch, tmp_path, capsys):
     # package first on it makes the worker's import of embreex fail as a missing one does.
     fake = tmp_path / "embreex"
     fake.mkdir()
-    (fake / "__init__.py").write_text(
-        "raise ModuleNotFoundError(\"No module named 'embreex'\", name='embreex')\n"
-    )
+    (fake / "__init__.py").write_text("raise ModuleNotFoundError(\"No module named 'embreex'\", name='embreex')\n")
     monkeypatch.syspath_prepend(str(tmp_path))
     code = main(
-        ["bench", "speed", "--quick", "--repeat", "1", "--no-rss", "--scenes", "street",
-         "--workloads", "random", "--anchors", "open3d,embreex"]
+        [
+            "bench",
+            "speed",
+            "--quick",
+            "--repeat",
+            "1",
+            "--no-rss",
+            "--scenes",
+            "street",
+            "--workloads",
+            "random",
+            "--anchors",
+            "open3d,embreex",
+        ]
     )
     printed = capsys.readouterr().out
     assert code == 0
@@ -106,8 +118,24 @@ def test_several_thread_counts_run_the_table_at_each(tmp_path, capsys):
         pytest.skip("needs sensorsim._core")
     out = tmp_path / "speed.json"
     code = main(
-        ["bench", "speed", "--quick", "--repeat", "1", "--no-rss", "--scenes", "street", "--workloads", "random",
-         "--anchors", "open3d", "--threads", "1,2", "--json", str(out)]
+        [
+            "bench",
+            "speed",
+            "--quick",
+            "--repeat",
+            "1",
+            "--no-rss",
+            "--scenes",
+            "street",
+            "--workloads",
+            "random",
+            "--anchors",
+            "open3d",
+            "--threads",
+            "1,2",
+            "--json",
+            str(out),
+        ]
     )
     printed = capsys.readouterr().out
     assert code == 0

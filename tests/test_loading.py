@@ -435,10 +435,7 @@ def test_scene_from_file_gives_geometry_ids_and_names(tmp_path):
     pytest.importorskip("sensorsim._core", reason="the native core is not built")
     from sensorsim import Scene
 
-    text = (
-        "o near\nv 0 0 1\nv 1 0 1\nv 0 1 1\nf 1 2 3\n"
-        "o far\nv 0 0 2\nv 1 0 2\nv 0 1 2\nv -1 0 2\nf 4 5 6\nf 4 6 7\n"
-    )
+    text = "o near\nv 0 0 1\nv 1 0 1\nv 0 1 1\nf 1 2 3\no far\nv 0 0 2\nv 1 0 2\nv 0 1 2\nv -1 0 2\nf 4 5 6\nf 4 6 7\n"
     path = tmp_path / "two.obj"
     path.write_text(text)
     scene = Scene.from_file(path)

@@ -259,7 +259,9 @@ def test_random_effects_need_a_generator_unless_ideal():
 def test_blocks_put_together_equal_the_whole_scan_noise_included(delft_scenes, delft_pose):
     scene = delft_scenes[0]
     whole = scan(scene, "velodyne_vlp16", delft_pose, seed=9, fields=["range", "normal"]).cloud
-    blocks = list(scan_blocks(scene, "velodyne_vlp16", delft_pose, seed=9, fields=["range", "normal"], columns_per_block=97))
+    blocks = list(
+        scan_blocks(scene, "velodyne_vlp16", delft_pose, seed=9, fields=["range", "normal"], columns_per_block=97)
+    )
     assert len(blocks) == -(-1800 // 97)
     assert blocks[0].stop - blocks[0].start == 97 * 16
     assert np.concatenate([b.cloud for b in blocks]).tobytes() == whole.tobytes()
@@ -319,12 +321,28 @@ def test_optional_fields_normals_and_incidence():
     yaw = np.radians(20.0)
     pose = Pose([0.3, -0.2, 0.1], [0.0, 0.0, np.sin(yaw / 2), np.cos(yaw / 2)])
     cloud = scan(
-        scene, single_ring(), pose, ideal=True,
+        scene,
+        single_ring(),
+        pose,
+        ideal=True,
         fields=["normal", "incidence_deg", "primitive_id", "geometry_id", "return_number", "number_of_returns"],
     ).cloud
-    assert cloud.dtype.names == ("x", "y", "z", "intensity", "ring", "time", "primitive_id", "geometry_id",
-                                 "return_number", "number_of_returns", "normal_x", "normal_y", "normal_z",
-                                 "incidence_deg")
+    assert cloud.dtype.names == (
+        "x",
+        "y",
+        "z",
+        "intensity",
+        "ring",
+        "time",
+        "primitive_id",
+        "geometry_id",
+        "return_number",
+        "number_of_returns",
+        "normal_x",
+        "normal_y",
+        "normal_z",
+        "incidence_deg",
+    )
     normal = np.column_stack([cloud[k].astype(np.float64) for k in ("normal_x", "normal_y", "normal_z")])
     # The wall's normal faces the sensor (world -x), seen from a body turned 20 degrees left.
     expected = np.array([-np.cos(yaw), np.sin(yaw), 0.0])
@@ -375,7 +393,9 @@ def test_moving_sensor_points_land_where_the_firing_time_pose_puts_them():
     t = cloud["time"].astype(np.float64)
     elevation = np.radians(np.sort([c.elevation_deg for c in config.channels])[cloud["ring"]])
     azimuth = np.radians(config.start_azimuth_deg - 360.0 * config.rotation_hz * t)
-    direction = np.column_stack([np.cos(elevation) * np.cos(azimuth), np.cos(elevation) * np.sin(azimuth), np.sin(elevation)])
+    direction = np.column_stack(
+        [np.cos(elevation) * np.cos(azimuth), np.cos(elevation) * np.sin(azimuth), np.sin(elevation)]
+    )
     origin = np.column_stack([speed * t, np.zeros_like(t), np.zeros_like(t)])
     expected = origin + direction * ((5.0 - origin[:, 1]) / direction[:, 1])[:, None]
     world = np.column_stack([cloud[k] for k in ("x", "y", "z")])
@@ -438,8 +458,9 @@ def test_firing_order_goes_column_by_column_ring_zero_first():
 
 def test_image_and_cloud_report_the_same_returns_with_noise():
     result = scan(closed_box(), "velodyne_vlp16", Pose(), seed=8, products=("cloud", "image"), fields=["range"])
-    image = measure_image(result.beams, closed_box().cast_rays(result.beams.origins, result.beams.directions),
-                          ideal=True)
+    image = measure_image(
+        result.beams, closed_box().cast_rays(result.beams.origins, result.beams.directions), ideal=True
+    )
     assert np.all(np.isfinite(image.values))
     noisy = result.image.values[np.isfinite(result.image.values)]
     assert np.array_equal(np.sort(noisy), np.sort(result.cloud["range"]))
@@ -482,8 +503,14 @@ def test_measure_with_the_rays_as_cast_equals_measure_gathering_them(delft_scene
     beams = make_beams("velodyne_vlp16", delft_pose)
     for block in firing_blocks(beams, 97 * 16):
         hits = cast_runs(scene, block.origins, block.directions, block.run, beams.range_max_m, None, 1)
-        given, _ = measure(beams, hits, ideal=True, index=block.index, fields=["range", "normal"],
-                           rays=(block.origins, block.directions))
+        given, _ = measure(
+            beams,
+            hits,
+            ideal=True,
+            index=block.index,
+            fields=["range", "normal"],
+            rays=(block.origins, block.directions),
+        )
         gathered, _ = measure(beams, hits, ideal=True, index=block.index, fields=["range", "normal"])
         assert given.tobytes() == gathered.tobytes()
     with pytest.raises(InvalidInputError) as error:

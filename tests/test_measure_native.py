@@ -21,8 +21,7 @@ from sensorsim.sensors import Pose, Trajectory, load_sensor, make_beams
 from sensorsim.sensors.measure import measure, measure_image, measure_returns
 from sensorsim.sensors.scan import firing_blocks, firing_order
 
-CLOUD_FIELDS = ["range", "primitive_id", "geometry_id", "return_number", "number_of_returns", "normal",
-                "incidence_deg"]
+CLOUD_FIELDS = ["range", "primitive_id", "geometry_id", "return_number", "number_of_returns", "normal", "incidence_deg"]
 IMAGE_FIELDS = ["intensity", "range", "primitive_id", "geometry_id", "normal", "incidence_deg"]
 
 
@@ -39,13 +38,20 @@ SENSORS = {
     # hundred to libm's cos: both paths, side by side
     "os1_64_fine_resolution": lambda: _config("ouster_os1_64", range_noise_sigma_m=5.0, range_resolution_m=1e-9),
     # dropout, a near gate that the street's ground and cars cross, no quantisation
-    "vlp16_gated": lambda: _config("velodyne_vlp16", dropout_probability=0.25, range_min_m=6.0, range_max_m=40.0,
-                                   range_resolution_m=0.0),
+    "vlp16_gated": lambda: _config(
+        "velodyne_vlp16", dropout_probability=0.25, range_min_m=6.0, range_max_m=40.0, range_resolution_m=0.0
+    ),
     "livox": lambda: load_sensor("livox_mid40"),
     "d435": lambda: load_sensor("realsense_d435"),
     # every noise term of a camera, dropout and a depth gate inside the cast's reach
-    "camera_all_effects": lambda: _config("azure_kinect_nfov", axial_noise_c1=0.01, axial_noise_c2_per_m=0.004,
-                                          dropout_probability=0.1, depth_min_m=2.0, depth_max_m=9.0),
+    "camera_all_effects": lambda: _config(
+        "azure_kinect_nfov",
+        axial_noise_c1=0.01,
+        axial_noise_c2_per_m=0.004,
+        dropout_probability=0.1,
+        depth_min_m=2.0,
+        depth_max_m=9.0,
+    ),
 }
 
 
@@ -108,13 +114,16 @@ def test_native_returns_clouds_and_images_equal_the_reference(street_scene, sens
 
     reflectivities = [None, {0: 0.2, 1: 0.9, "default": 0.4}, [0.3, 3.0]]
     for frame, organized, reflectivity, given, threads in [
-        ("sensor", False, None, True, 1), ("sensor", True, reflectivities[1], False, 2),
-        ("world", False, reflectivities[2], True, 2), ("world", True, reflectivities[1], True, 1),
+        ("sensor", False, None, True, 1),
+        ("sensor", True, reflectivities[1], False, 2),
+        ("world", False, reflectivities[2], True, 2),
+        ("world", True, reflectivities[1], True, 1),
     ]:
         a, b = _generators(5)
         rays = (origins, directions) if given else None
-        common = dict(index=index, frame=frame, organized=organized, reflectivity=reflectivity, fields=CLOUD_FIELDS,
-                      rays=rays)
+        common = dict(
+            index=index, frame=frame, organized=organized, reflectivity=reflectivity, fields=CLOUD_FIELDS, rays=rays
+        )
         ref_cloud, _ = measure(beams, hits, rng=a, engine="numpy", **common)
         nat_cloud, _ = measure(beams, hits, rng=b, engine="native", threads=threads, **common)
         assert nat_cloud.dtype == ref_cloud.dtype
@@ -126,14 +135,27 @@ def test_native_returns_clouds_and_images_equal_the_reference(street_scene, sens
     shuffled = np.random.default_rng(1).permutation(beams.ray_count)[: beams.ray_count // 2]
     repeated = np.concatenate([shuffled[:50], shuffled[:50]])  # a ray given twice: the later one stays
     for image_index, image_hits, fields in [
-        (None, row_hits, IMAGE_FIELDS), (None, row_hits, None), (index, hits, IMAGE_FIELDS), (index, hits, None),
-        (shuffled, _cast(scene, beams, shuffled)[0], IMAGE_FIELDS), (repeated, _cast(scene, beams, repeated)[0], None),
+        (None, row_hits, IMAGE_FIELDS),
+        (None, row_hits, None),
+        (index, hits, IMAGE_FIELDS),
+        (index, hits, None),
+        (shuffled, _cast(scene, beams, shuffled)[0], IMAGE_FIELDS),
+        (repeated, _cast(scene, beams, repeated)[0], None),
     ]:
         a, b = _generators(7)
-        ref = measure_image(beams, image_hits, rng=a, index=image_index, fields=fields,
-                            reflectivity={1: 0.6}, engine="numpy")
-        nat = measure_image(beams, image_hits, rng=b, index=image_index, fields=fields,
-                            reflectivity={1: 0.6}, engine="native", threads=2)
+        ref = measure_image(
+            beams, image_hits, rng=a, index=image_index, fields=fields, reflectivity={1: 0.6}, engine="numpy"
+        )
+        nat = measure_image(
+            beams,
+            image_hits,
+            rng=b,
+            index=image_index,
+            fields=fields,
+            reflectivity={1: 0.6},
+            engine="native",
+            threads=2,
+        )
         assert nat.values.tobytes() == ref.values.tobytes()
         assert sorted(nat.channels) == sorted(ref.channels)
         for name in ref.channels:
@@ -148,8 +170,9 @@ def test_any_bit_generator_and_any_thread_count_give_the_reference(street_scene)
     beams = make_beams("velodyne_vlp16", _motion("still", mesh.sensor_origin))
     index = firing_order(beams)
     hits, _, _ = _cast(scene, beams, index)
-    ref, _ = measure(beams, hits, index=index, rng=np.random.Generator(np.random.Philox(4)), engine="numpy",
-                     fields=["range"])
+    ref, _ = measure(
+        beams, hits, index=index, rng=np.random.Generator(np.random.Philox(4)), engine="numpy", fields=["range"]
+    )
     for threads in (1, 2, 3, 7):
         rng = np.random.Generator(np.random.Philox(4))  # not PCG64: its draws come from NumPy
         nat, _ = measure(beams, hits, index=index, rng=rng, engine="native", threads=threads, fields=["range"])
@@ -164,14 +187,27 @@ def test_blocks_measured_natively_equal_the_whole_reference(street_scene):
     config = SENSORS["vlp16_gated"]()
     beams = make_beams(config, _motion("moving", mesh.sensor_origin))
     whole_hits, _, _ = _cast(scene, beams, firing_order(beams))
-    reference, _ = measure(beams, whole_hits, index=firing_order(beams), rng=np.random.default_rng(2), engine="numpy",
-                           fields=["range", "normal"])
+    reference, _ = measure(
+        beams,
+        whole_hits,
+        index=firing_order(beams),
+        rng=np.random.default_rng(2),
+        engine="numpy",
+        fields=["range", "normal"],
+    )
     rng = np.random.default_rng(2)
     parts = []
     for block in firing_blocks(beams, 77 * beams.shape[0]):
         hits = scene.cast_rays(block.origins, block.directions, 0.0, beams.range_max_m)
-        cloud, _ = measure(beams, hits, index=block.index, rng=rng, engine="native", fields=["range", "normal"],
-                           rays=(block.origins, block.directions))
+        cloud, _ = measure(
+            beams,
+            hits,
+            index=block.index,
+            rng=rng,
+            engine="native",
+            fields=["range", "normal"],
+            rays=(block.origins, block.directions),
+        )
         parts.append(cloud)
     assert np.concatenate(parts).tobytes() == reference.tobytes()
 
@@ -192,8 +228,9 @@ def test_a_firing_order_block_read_in_order_equals_one_gathered(street_scene, mo
             common = dict(frame=frame, fields=["range", "normal"], rays=(block.origins, block.directions))
             in_order, _ = measure(beams, hits, index=block.index, rng=np.random.default_rng(1), **common)
             gathered, _ = measure(beams, hits, index=block.index.copy(), rng=np.random.default_rng(1), **common)
-            reference, _ = measure(beams, hits, index=block.index, rng=np.random.default_rng(1), engine="numpy",
-                                   **common)
+            reference, _ = measure(
+                beams, hits, index=block.index, rng=np.random.default_rng(1), engine="numpy", **common
+            )
             assert in_order.tobytes() == gathered.tobytes() == reference.tobytes()
 
 
@@ -222,11 +259,15 @@ def test_the_bounded_cosine_keeps_its_bound_against_libm():
 
     core = _core()
     quarter = np.pi / 2 * np.arange(5)
-    angles = np.concatenate([
-        np.random.default_rng(0).random(2_000_000) * (2 * np.pi),
-        np.linspace(0.0, 2 * np.pi, 100_001),
-        quarter, np.nextafter(quarter, 0.0), np.nextafter(quarter, 7.0),
-    ])
+    angles = np.concatenate(
+        [
+            np.random.default_rng(0).random(2_000_000) * (2 * np.pi),
+            np.linspace(0.0, 2 * np.pi, 100_001),
+            quarter,
+            np.nextafter(quarter, 0.0),
+            np.nextafter(quarter, 7.0),
+        ]
+    )
     angles = angles[(angles >= 0.0) & (angles <= 2 * np.pi)]
     out = np.empty_like(angles)
     core.bounded_cosine(angles, out)

@@ -328,7 +328,13 @@ def test_signed_zero_components_give_bit_identical_results(box):
     vertices, faces = box
     scene = Scene(vertices, faces)
     half = np.abs(vertices).max(axis=0)
-    starts = [np.zeros(3), np.array([0, half[1], 0]), np.array([half[0], half[1], 0]), half.copy(), np.array([0, 0, -3.0])]
+    starts = [
+        np.zeros(3),
+        np.array([0, half[1], 0]),
+        np.array([half[0], half[1], 0]),
+        half.copy(),
+        np.array([0, 0, -3.0]),
+    ]
     for axis, sign in itertools.product(range(3), (1.0, -1.0)):
         for start in starts:
             o = start.copy()
@@ -360,7 +366,9 @@ def test_origins_exactly_on_bounding_box_planes():
         faces.append(np.asarray(cube.faces) + 8 * count)
     vertices, faces = np.concatenate(vertices), np.concatenate(faces)
     g = np.arange(-1.0, 5.01, 0.25)
-    directions = np.array([[0, 1, 0], [0, 0, 1], [0, -1, 0], [0, 1, 1], [1, 0, 0], [-1, 0, 0], [0, 0.5, -1]], dtype=float)
+    directions = np.array(
+        [[0, 1, 0], [0, 0, 1], [0, -1, 0], [0, 1, 1], [1, 0, 0], [-1, 0, 0], [0, 0.5, -1]], dtype=float
+    )
     o, d = [], []
     for plane in (-0.5, 0.5, 1.5, 2.5, 3.5, 4.5):
         for y, z in itertools.product(g, g):
@@ -389,9 +397,21 @@ def test_zero_area_triangles_are_left_out_and_never_hit():
     # next to a unit square. Expected: all three left out and counted in stats, never hit,
     # even by rays along or through them; the square is hit as by the reference.
     vertices = np.array(
-        [[0, 0, 1], [1, 1, 1], [2, 2, 1], [3, 3, 1], [4, 3, 1],
-         [60.0, 60.0, 1.0], [60.0 + 1e-7, 60.0, 1.0], [60.0, 60.0 + 1e-7, 1.0],
-         [0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [-60, -60, 0]],
+        [
+            [0, 0, 1],
+            [1, 1, 1],
+            [2, 2, 1],
+            [3, 3, 1],
+            [4, 3, 1],
+            [60.0, 60.0, 1.0],
+            [60.0 + 1e-7, 60.0, 1.0],
+            [60.0, 60.0 + 1e-7, 1.0],
+            [0, 0, 0],
+            [1, 0, 0],
+            [1, 1, 0],
+            [0, 1, 0],
+            [-60, -60, 0],
+        ],
         dtype=np.float64,
     )
     faces = np.array([[0, 1, 2], [3, 4, 3], [5, 6, 7], [8, 9, 10], [8, 10, 11]])
@@ -590,7 +610,8 @@ def test_t_max_equal_to_a_reported_t_hit_is_accepted_for_any_direction_length():
     directions = rng.normal(size=(400, 3)) * np.exp(rng.uniform(-4.6, 4.6, (400, 1)))
     first = scene.cast_rays(origins, directions)
     lost = [
-        i for i in range(400)
+        i
+        for i in range(400)
         if not scene.cast_rays(origins[i : i + 1], directions[i : i + 1], t_max=float(first.t_hit[i])).hit[0]
     ]
     assert not lost, (
@@ -623,7 +644,9 @@ def test_nan_and_infinite_rays_and_vertices():
     good_d[50:100] *= 1e30
     nan, inf = np.nan, np.inf
     bad_o = np.array([[nan, 0, 0], [0, inf, 0], [0, 0, -inf], [0, 0, 0], [0, 0, 0], [0, 0, 0], [0, 0, 0]])
-    bad_d = np.array([[1, 0, 0], [1, 0, 0], [1, 0, 0], [nan, 0, 1], [0, inf, 0], [-inf, inf, 0], [0, 0, 0]], dtype=float)
+    bad_d = np.array(
+        [[1, 0, 0], [1, 0, 0], [1, 0, 0], [nan, 0, 1], [0, inf, 0], [-inf, inf, 0], [0, 0, 0]], dtype=float
+    )
     origins = np.concatenate([good_o[:100], bad_o, good_o[100:]])
     directions = np.concatenate([good_d[:100], bad_d, good_d[100:]])
     hits = dirty.cast_rays(origins, directions)
@@ -645,8 +668,6 @@ def test_a_hit_beyond_float32s_range_in_units_of_d_is_not_reported_at_infinity()
     hits = Scene(mesh.vertices, mesh.faces).cast_rays(np.zeros((3, 3)), np.eye(3) * 1e-200)
     consistent = np.isfinite(hits.t_hit) == (hits.primitive_ids >= 0)
     assert consistent.all(), f"t_hit {hits.t_hit}, primitive_ids {hits.primitive_ids}"
-
-
 
 
 @pytest.mark.parametrize(
@@ -809,10 +830,9 @@ def test_default_kernel_has_no_leaks_and_no_false_hits_on_the_report_scenes(repo
     # (on the closed scenes that is every ray), and no ray the truth misses is hit.
     for row in _rows(report_runs, name):
         assert row["leaks"] == 0 and row["false_hits"] == 0, (
-            f"{name} at {row['offset_m']:g} m: {row['leaks']} leaks, {row['false_hits']} false hits of {row['rays']} rays"
+            f"{name} at {row['offset_m']:g} m: {row['leaks']} leaks, "
+            f"{row['false_hits']} false hits of {row['rays']} rays"
         )
-
-
 
 
 @pytest.mark.parametrize(

@@ -203,12 +203,22 @@ def test_non_finite_and_zero_length_rays_miss_without_disturbing_others():
 def test_zero_area_and_non_finite_triangles_are_left_out_and_never_hit():
     vertices = np.array(
         [
-            [0, 0, 1], [1, 1, 1], [2, 2, 1],        # 0-2: collinear, cross product exactly 0
-            [3, 3, 1], [4, 3, 1],                   # 3-4: with 3 again, a repeated vertex
-            [np.nan, 0, 1], [5, 5, 1], [6, 5, 1],   # 5-7: a NaN vertex
-            [0, 0, np.inf],                         # 8: an infinite vertex
-            [0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0],  # 9-12: the unit square
-            [0, 0, 5], [1, 0, 5], [0, 1e-150, 5],   # 13-15: tiny, but its cross product is not 0
+            [0, 0, 1],
+            [1, 1, 1],
+            [2, 2, 1],  # 0-2: collinear, cross product exactly 0
+            [3, 3, 1],
+            [4, 3, 1],  # 3-4: with 3 again, a repeated vertex
+            [np.nan, 0, 1],
+            [5, 5, 1],
+            [6, 5, 1],  # 5-7: a NaN vertex
+            [0, 0, np.inf],  # 8: an infinite vertex
+            [0, 0, 0],
+            [1, 0, 0],
+            [1, 1, 0],
+            [0, 1, 0],  # 9-12: the unit square
+            [0, 0, 5],
+            [1, 0, 5],
+            [0, 1e-150, 5],  # 13-15: tiny, but its cross product is not 0
         ],
         dtype=np.float64,
     )

@@ -58,7 +58,8 @@ def wall_file(folder: Path, distance: float = 3.0) -> Path:
     path = folder / f"wall_{distance:g}.obj"
     half = 50.0
     path.write_text(
-        f"v {distance} {-half} {-half}\nv {distance} {half} {-half}\nv {distance} {half} {half}\nv {distance} {-half} {half}\n"
+        f"v {distance} {-half} {-half}\nv {distance} {half} {-half}\n"
+        f"v {distance} {half} {half}\nv {distance} {-half} {half}\n"
         "f 1 2 3\nf 1 3 4\n"
     )
     return path
@@ -89,8 +90,20 @@ def delft_outputs(tmp_path_factory):
     paths = {}
     for extension in ("pcd", "ply", "las", "npy"):
         path = folder / f"scan.{extension}"
-        code = main(["scan", "--scene", str(DATA / "delft.obj"), "--sensor", "velodyne_vlp16", "--pose", DELFT_POSE,
-                     "--ideal", "--out", str(path)])
+        code = main(
+            [
+                "scan",
+                "--scene",
+                str(DATA / "delft.obj"),
+                "--sensor",
+                "velodyne_vlp16",
+                "--pose",
+                DELFT_POSE,
+                "--ideal",
+                "--out",
+                str(path),
+            ]
+        )
         assert code == 0
         paths[extension] = path
     return paths
@@ -117,8 +130,23 @@ def test_scan_outputs_hold_the_same_points(delft_outputs):
 
 def test_scan_of_a_wall_with_a_depth_camera_writes_z_depth_exr(tmp_path, capsys):
     out = tmp_path / "depth.exr"
-    code, stdout, _ = run_cli(["scan", "--scene", str(wall_file(tmp_path)), "--sensor", "realsense_d435",
-                               "--pose", "0,0,0", "--ideal", "--out", str(out), "--fields", "intensity"], capsys)
+    code, stdout, _ = run_cli(
+        [
+            "scan",
+            "--scene",
+            str(wall_file(tmp_path)),
+            "--sensor",
+            "realsense_d435",
+            "--pose",
+            "0,0,0",
+            "--ideal",
+            "--out",
+            str(out),
+            "--fields",
+            "intensity",
+        ],
+        capsys,
+    )
     assert code == 0 and "realsense_d435" in stdout
     exr = OpenEXR.File(str(out), separate_channels=True)
     channels = exr.channels()
@@ -133,8 +161,22 @@ def test_scan_of_a_wall_with_a_depth_camera_writes_z_depth_exr(tmp_path, capsys)
 
 def test_scan_of_a_lidar_to_exr_is_its_range_image(tmp_path, capsys):
     out = tmp_path / "range.exr"
-    code, _, _ = run_cli(["scan", "--scene", "builtin:street", "--sensor", "velodyne_vlp16",
-                          "--pose", "0,-2.2,1.97", "--seed", "1", "--out", str(out)], capsys)
+    code, _, _ = run_cli(
+        [
+            "scan",
+            "--scene",
+            "builtin:street",
+            "--sensor",
+            "velodyne_vlp16",
+            "--pose",
+            "0,-2.2,1.97",
+            "--seed",
+            "1",
+            "--out",
+            str(out),
+        ],
+        capsys,
+    )
     assert code == 0
     values = OpenEXR.File(str(out), separate_channels=True).channels()["Z"].pixels
     assert values.shape == (16, 1800)
@@ -144,8 +186,24 @@ def test_scan_of_a_lidar_to_exr_is_its_range_image(tmp_path, capsys):
 
 def test_scan_world_frame_npz_with_fields_and_a_negative_pose(tmp_path, capsys):
     out = tmp_path / "world.npz"
-    code, _, _ = run_cli(["scan", "--scene", "builtin:street", "--sensor", "livox_mid40", "--pose", "-5,-2.2,1.97",
-                          "--frame", "world", "--fields", "range,normal,geometry_id", "--out", str(out)], capsys)
+    code, _, _ = run_cli(
+        [
+            "scan",
+            "--scene",
+            "builtin:street",
+            "--sensor",
+            "livox_mid40",
+            "--pose",
+            "-5,-2.2,1.97",
+            "--frame",
+            "world",
+            "--fields",
+            "range,normal,geometry_id",
+            "--out",
+            str(out),
+        ],
+        capsys,
+    )
     assert code == 0
     with np.load(out, allow_pickle=False) as archive:
         cloud, meta = archive["points"], json.loads(str(archive["meta"]))
@@ -159,8 +217,22 @@ def test_same_seed_same_file_other_seed_other_file(tmp_path, capsys):
     outputs = []
     for index, seed in enumerate(("7", "7", "8")):
         out = tmp_path / f"noisy{index}.npy"
-        code, _, _ = run_cli(["scan", "--scene", "builtin:street", "--sensor", "velodyne_vlp16", "--pose", "0,-2.2,1.97",
-                              "--seed", seed, "--out", str(out)], capsys)
+        code, _, _ = run_cli(
+            [
+                "scan",
+                "--scene",
+                "builtin:street",
+                "--sensor",
+                "velodyne_vlp16",
+                "--pose",
+                "0,-2.2,1.97",
+                "--seed",
+                seed,
+                "--out",
+                str(out),
+            ],
+            capsys,
+        )
         assert code == 0
         outputs.append(out.read_bytes())
     assert outputs[0] == outputs[1] and outputs[0] != outputs[2]
@@ -181,19 +253,124 @@ def bad_sensor_yaml(tmp_path) -> Path:
 @pytest.mark.parametrize(
     ("arguments", "needles"),
     [
-        (["scan", "--scene", "missing.obj", "--sensor", "velodyne_vlp16", "--pose", "0,0,0", "--out", "a.pcd"], ["--scene", "missing.obj"]),
-        (["scan", "--scene", "builtin:moon", "--sensor", "velodyne_vlp16", "--pose", "0,0,0", "--out", "a.pcd"], ["--scene", "builtin:street"]),
-        (["scan", "--scene", "builtin:street", "--sensor", "velodyne_vlp99", "--pose", "0,0,0", "--out", "a.pcd"], ["--sensor", "velodyne_vlp99"]),
-        (["scan", "--scene", "builtin:street", "--sensor", "velodyne_vlp16", "--pose", "0,0", "--out", "a.pcd"], ["--pose", "3 or 7"]),
-        (["scan", "--scene", "builtin:street", "--sensor", "velodyne_vlp16", "--pose", "0,0,x", "--out", "a.pcd"], ["--pose"]),
-        (["scan", "--scene", "builtin:street", "--sensor", "velodyne_vlp16", "--pose", "0,0,0,0,0,0,0", "--out", "a.pcd"], ["--pose.orientation"]),
-        (["scan", "--scene", "builtin:street", "--sensor", "velodyne_vlp16", "--pose", "0,0,0", "--out", "a.xyz"], ["--out", ".xyz"]),
+        (
+            ["scan", "--scene", "missing.obj", "--sensor", "velodyne_vlp16", "--pose", "0,0,0", "--out", "a.pcd"],
+            ["--scene", "missing.obj"],
+        ),
+        (
+            ["scan", "--scene", "builtin:moon", "--sensor", "velodyne_vlp16", "--pose", "0,0,0", "--out", "a.pcd"],
+            ["--scene", "builtin:street"],
+        ),
+        (
+            ["scan", "--scene", "builtin:street", "--sensor", "velodyne_vlp99", "--pose", "0,0,0", "--out", "a.pcd"],
+            ["--sensor", "velodyne_vlp99"],
+        ),
+        (
+            ["scan", "--scene", "builtin:street", "--sensor", "velodyne_vlp16", "--pose", "0,0", "--out", "a.pcd"],
+            ["--pose", "3 or 7"],
+        ),
+        (
+            ["scan", "--scene", "builtin:street", "--sensor", "velodyne_vlp16", "--pose", "0,0,x", "--out", "a.pcd"],
+            ["--pose"],
+        ),
+        (
+            [
+                "scan",
+                "--scene",
+                "builtin:street",
+                "--sensor",
+                "velodyne_vlp16",
+                "--pose",
+                "0,0,0,0,0,0,0",
+                "--out",
+                "a.pcd",
+            ],
+            ["--pose.orientation"],
+        ),
+        (
+            ["scan", "--scene", "builtin:street", "--sensor", "velodyne_vlp16", "--pose", "0,0,0", "--out", "a.xyz"],
+            ["--out", ".xyz"],
+        ),
         (["scan", "--scene", "builtin:street", "--sensor", "velodyne_vlp16", "--pose", "0,0,0"], ["--out"]),
-        (["scan", "--scene", "builtin:street", "--sensor", "velodyne_vlp16", "--pose", "0,0,0", "--out", "a.pcd", "--frame", "map"], ["--frame", "map"]),
-        (["scan", "--scene", "builtin:street", "--sensor", "velodyne_vlp16", "--pose", "0,0,0", "--out", "a.pcd", "--fields", "range,colour"], ["--fields[1]", "colour"]),
-        (["scan", "--scene", "builtin:street", "--sensor", "velodyne_vlp16", "--pose", "0,0,0", "--out", "a.pcd", "--seed", "-1"], ["--seed"]),
-        (["scan", "--scene", "builtin:street", "--sensor", "velodyne_vlp16", "--pose", "0,0,0", "--out", "a.pcd", "--threads", "0"], ["--threads"]),
-        (["scan", "--scene", "builtin:street", "--sensor", "velodyne_vlp16", "--pose", "0,0,0", "--out", "a.pcd", "--bogus"], ["--bogus"]),
+        (
+            [
+                "scan",
+                "--scene",
+                "builtin:street",
+                "--sensor",
+                "velodyne_vlp16",
+                "--pose",
+                "0,0,0",
+                "--out",
+                "a.pcd",
+                "--frame",
+                "map",
+            ],
+            ["--frame", "map"],
+        ),
+        (
+            [
+                "scan",
+                "--scene",
+                "builtin:street",
+                "--sensor",
+                "velodyne_vlp16",
+                "--pose",
+                "0,0,0",
+                "--out",
+                "a.pcd",
+                "--fields",
+                "range,colour",
+            ],
+            ["--fields[1]", "colour"],
+        ),
+        (
+            [
+                "scan",
+                "--scene",
+                "builtin:street",
+                "--sensor",
+                "velodyne_vlp16",
+                "--pose",
+                "0,0,0",
+                "--out",
+                "a.pcd",
+                "--seed",
+                "-1",
+            ],
+            ["--seed"],
+        ),
+        (
+            [
+                "scan",
+                "--scene",
+                "builtin:street",
+                "--sensor",
+                "velodyne_vlp16",
+                "--pose",
+                "0,0,0",
+                "--out",
+                "a.pcd",
+                "--threads",
+                "0",
+            ],
+            ["--threads"],
+        ),
+        (
+            [
+                "scan",
+                "--scene",
+                "builtin:street",
+                "--sensor",
+                "velodyne_vlp16",
+                "--pose",
+                "0,0,0",
+                "--out",
+                "a.pcd",
+                "--bogus",
+            ],
+            ["--bogus"],
+        ),
         (["scna"], ["scna"]),
         ([], ["command"]),
         (["run", "no_such_job.yaml"], ["job", "no_such_job.yaml"]),
@@ -208,16 +385,40 @@ def test_bad_arguments_exit_2_with_one_line(arguments, needles, capsys, tmp_path
 
 
 def test_a_bad_sensor_file_names_the_key(bad_sensor_yaml, capsys, tmp_path):
-    code, _, err = run_cli(["scan", "--scene", "builtin:street", "--sensor", str(bad_sensor_yaml), "--pose", "0,0,2",
-                            "--out", str(tmp_path / "a.pcd")], capsys)
+    code, _, err = run_cli(
+        [
+            "scan",
+            "--scene",
+            "builtin:street",
+            "--sensor",
+            str(bad_sensor_yaml),
+            "--pose",
+            "0,0,2",
+            "--out",
+            str(tmp_path / "a.pcd"),
+        ],
+        capsys,
+    )
     assert_one_line_error(code, err, "channels[3].elevation_deg", "95")
 
 
 def test_an_unwritable_output_is_reported_not_raised(capsys, tmp_path):
     blocker = tmp_path / "file"
     blocker.write_text("not a folder")
-    code, _, err = run_cli(["scan", "--scene", "builtin:street", "--sensor", "livox_mid40", "--pose", "0,0,2",
-                            "--out", str(blocker / "a.pcd")], capsys)
+    code, _, err = run_cli(
+        [
+            "scan",
+            "--scene",
+            "builtin:street",
+            "--sensor",
+            "livox_mid40",
+            "--pose",
+            "0,0,2",
+            "--out",
+            str(blocker / "a.pcd"),
+        ],
+        capsys,
+    )
     assert_one_line_error(code, err, "--out")
 
 
@@ -226,13 +427,24 @@ def test_a_real_process_prints_one_line_for_bad_arguments(tmp_path):
     env = dict(os.environ)
     env["PYTHONPATH"] = os.pathsep.join([str(Path(sensorsim.__file__).resolve().parents[1]), env.get("PYTHONPATH", "")])
     bad_job = tmp_path / "job.yaml"
-    bad_job.write_text("scene: builtin:street\nsensors: [velodyne_vlp16]\nposes: [[0, 0, 2]]\noutput: a.pcd\nseeed: 1\n")
+    bad_job.write_text(
+        "scene: builtin:street\nsensors: [velodyne_vlp16]\nposes: [[0, 0, 2]]\noutput: a.pcd\nseeed: 1\n"
+    )
     for arguments, needle in [
-        (["scan", "--scene", "builtin:street", "--sensor", "velodyne_vlp16", "--pose", "1,2", "--out", "a.pcd"], "--pose"),
+        (
+            ["scan", "--scene", "builtin:street", "--sensor", "velodyne_vlp16", "--pose", "1,2", "--out", "a.pcd"],
+            "--pose",
+        ),
         (["run", str(bad_job)], "seeed"),
     ]:
-        done = subprocess.run([sys.executable, "-m", "sensorsim.cli", *arguments], cwd=tmp_path, env=env,
-                              capture_output=True, text=True, timeout=120)
+        done = subprocess.run(
+            [sys.executable, "-m", "sensorsim.cli", *arguments],
+            cwd=tmp_path,
+            env=env,
+            capture_output=True,
+            text=True,
+            timeout=120,
+        )
         assert_one_line_error(done.returncode, done.stderr, needle)
 
 
@@ -279,13 +491,18 @@ def test_the_delft_job_runs_in_world_coordinates(tmp_path, monkeypatch, capsys):
 
 
 def test_a_job_on_a_trajectory_plans_back_to_back_scans(tmp_path):
-    job = load_job({
-        "scene": "builtin:street",
-        "sensors": ["velodyne_vlp16", {"sensor": "realsense_d435", "output": "cam_{frame}.exr"}],
-        "trajectory": {"poses": [{"time_s": 0.0, "position": [0, 0, 2]}, {"time_s": 0.35, "position": [3.5, 0, 2]}],
-                       "frame_period_s": 0.1},
-        "output": "{sensor}/{frame:03d}_{time:.1f}.pcd",
-    }, base_dir=tmp_path)
+    job = load_job(
+        {
+            "scene": "builtin:street",
+            "sensors": ["velodyne_vlp16", {"sensor": "realsense_d435", "output": "cam_{frame}.exr"}],
+            "trajectory": {
+                "poses": [{"time_s": 0.0, "position": [0, 0, 2]}, {"time_s": 0.35, "position": [3.5, 0, 2]}],
+                "frame_period_s": 0.1,
+            },
+            "output": "{sensor}/{frame:03d}_{time:.1f}.pcd",
+        },
+        base_dir=tmp_path,
+    )
     lidar = [f for f in job.frames if f.sensor_index == 0]
     camera = [f for f in job.frames if f.sensor_index == 1]
     assert [f.start_time_s for f in lidar] == pytest.approx([0.0, 0.1, 0.2])  # a 0.1 s scan must fit in 0.35 s
@@ -314,12 +531,34 @@ def _job(**changes) -> dict:
         ({"poses": [[0, 0, 2, 1]]}, "poses[0]"),
         ({"poses": [[0, 0, "high"]]}, "poses[0].position[2]"),
         ({"poses": None}, "poses"),
-        ({"trajectory": {"poses": [{"time_s": 0, "position": [0, 0, 2]}, {"time_s": 1, "position": [1, 0, 2]}]}}, "trajectory"),
-        ({"poses": None, "trajectory": {"poses": [{"time_s": 0, "position": [0, 0, 2]},
-                                                 {"time_s": 0, "position": [1, 0, 2]}]}}, "trajectory.poses[1].time_s"),
-        ({"sensors": [{"sensor": {"type": "spinning_lidar", "channels": [{"elevation_deg": 95.0}], "rotation_hz": 10.0,
-                                  "columns_per_rotation": 100, "range_min_m": 0.5, "range_max_m": 50.0}}]},
-         "sensors[0].channels[0].elevation_deg"),
+        (
+            {"trajectory": {"poses": [{"time_s": 0, "position": [0, 0, 2]}, {"time_s": 1, "position": [1, 0, 2]}]}},
+            "trajectory",
+        ),
+        (
+            {
+                "poses": None,
+                "trajectory": {"poses": [{"time_s": 0, "position": [0, 0, 2]}, {"time_s": 0, "position": [1, 0, 2]}]},
+            },
+            "trajectory.poses[1].time_s",
+        ),
+        (
+            {
+                "sensors": [
+                    {
+                        "sensor": {
+                            "type": "spinning_lidar",
+                            "channels": [{"elevation_deg": 95.0}],
+                            "rotation_hz": 10.0,
+                            "columns_per_rotation": 100,
+                            "range_min_m": 0.5,
+                            "range_max_m": 50.0,
+                        }
+                    }
+                ]
+            },
+            "sensors[0].channels[0].elevation_deg",
+        ),
         ({"sensors": [{"sensor": "velodyne_vlp16", "outptu": "a.pcd"}]}, "sensors[0].outptu"),
         ({"sensors": [5]}, "sensors[0]"),
         ({"seed": -1}, "seed"),
@@ -355,8 +594,9 @@ def test_dry_run_lists_the_files_without_writing(tmp_path, monkeypatch, capsys):
 
 def test_bench_scan_prints_its_stage_table(capsys, tmp_path):
     report = tmp_path / "bench.json"
-    code, out, _ = run_cli(["bench", "scan", "--quick", "--repeat", "1", "--threads", "1,2", "--json", str(report)],
-                           capsys)
+    code, out, _ = run_cli(
+        ["bench", "scan", "--quick", "--repeat", "1", "--threads", "1,2", "--json", str(report)], capsys
+    )
     assert code == 0
     for stage in ("ray generation", "casting", "measurement", "writing", "end to end"):
         assert stage in out

@@ -75,33 +75,92 @@ def _noisy_vlp16():
 #: name -> (scene key, sensor, motion, keyword arguments of scan)
 CASES = {
     "os1_128_noise_sensor": ("one", "ouster_os1_128", "pose", dict(seed=0)),
-    "os1_128_ideal_organized": ("one", "ouster_os1_128", "turned", dict(ideal=True, organized=True,
-                                                                        fields=["range", "primitive_id"])),
-    "os1_128_noise_world_moving": ("one", "ouster_os1_128", "moving", dict(seed=1, frame="world",
-                                                                           fields=["range", "normal"])),
-    "vlp16_noise_moving_sensor_fields": ("one", "velodyne_vlp16", "moving", dict(
-        seed=3, fields=["range", "normal", "incidence_deg", "primitive_id"])),
-    "vlp16_dropout_organized_reflectivity": ("two", "vlp16_dropout", "turned", dict(
-        seed=4, organized=True, reflectivity={0: 0.2, 1: 0.9, "default": 0.4},
-        fields=["range", "primitive_id", "geometry_id", "return_number", "number_of_returns", "normal",
-                "incidence_deg"])),
-    "vlp16_dropout_world_organized_moving": ("two", "vlp16_dropout", "moving", dict(
-        seed=5, organized=True, frame="world", reflectivity=[0.1, 2.0], fields=["range", "geometry_id", "normal"])),
-    "vlp16_cloud_and_image": ("one", "velodyne_vlp16", "pose", dict(
-        seed=6, products=("cloud", "image"), fields=["range", "incidence_deg", "normal", "primitive_id"])),
-    "vlp16_ideal_image": ("two", "velodyne_vlp16", "moving", dict(
-        ideal=True, products=("image",), reflectivity={1: 0.7}, fields=["intensity", "geometry_id", "range"])),
+    "os1_128_ideal_organized": (
+        "one",
+        "ouster_os1_128",
+        "turned",
+        dict(ideal=True, organized=True, fields=["range", "primitive_id"]),
+    ),
+    "os1_128_noise_world_moving": (
+        "one",
+        "ouster_os1_128",
+        "moving",
+        dict(seed=1, frame="world", fields=["range", "normal"]),
+    ),
+    "vlp16_noise_moving_sensor_fields": (
+        "one",
+        "velodyne_vlp16",
+        "moving",
+        dict(seed=3, fields=["range", "normal", "incidence_deg", "primitive_id"]),
+    ),
+    "vlp16_dropout_organized_reflectivity": (
+        "two",
+        "vlp16_dropout",
+        "turned",
+        dict(
+            seed=4,
+            organized=True,
+            reflectivity={0: 0.2, 1: 0.9, "default": 0.4},
+            fields=[
+                "range",
+                "primitive_id",
+                "geometry_id",
+                "return_number",
+                "number_of_returns",
+                "normal",
+                "incidence_deg",
+            ],
+        ),
+    ),
+    "vlp16_dropout_world_organized_moving": (
+        "two",
+        "vlp16_dropout",
+        "moving",
+        dict(seed=5, organized=True, frame="world", reflectivity=[0.1, 2.0], fields=["range", "geometry_id", "normal"]),
+    ),
+    "vlp16_cloud_and_image": (
+        "one",
+        "velodyne_vlp16",
+        "pose",
+        dict(seed=6, products=("cloud", "image"), fields=["range", "incidence_deg", "normal", "primitive_id"]),
+    ),
+    "vlp16_ideal_image": (
+        "two",
+        "velodyne_vlp16",
+        "moving",
+        dict(ideal=True, products=("image",), reflectivity={1: 0.7}, fields=["intensity", "geometry_id", "range"]),
+    ),
     "livox_noise_sensor": ("one", "livox_mid40", "turned", dict(seed=7, fields=["range", "normal", "incidence_deg"])),
-    "livox_ideal_world_moving_organized": ("one", "livox_mid40", "moving", dict(
-        ideal=True, frame="world", organized=True, fields=["range", "primitive_id"])),
-    "d435_noise_image": ("one", "realsense_d435", "turned", dict(
-        seed=8, fields=["intensity", "range", "normal", "incidence_deg", "primitive_id"])),
-    "d435_ideal_cloud_and_image_world": ("two", "realsense_d435", "pose", dict(
-        ideal=True, frame="world", products=("cloud", "image"), fields=["range", "geometry_id"])),
-    "d435_noise_moving_cloud_organized": ("one", "realsense_d435", "moving", dict(
-        seed=9, organized=True, products=("cloud",), fields=["range", "normal"])),
-    "kinect_noise_image_and_cloud": ("one", "azure_kinect_nfov", "turned", dict(
-        seed=10, products=("image", "cloud"), fields=["range", "incidence_deg"])),
+    "livox_ideal_world_moving_organized": (
+        "one",
+        "livox_mid40",
+        "moving",
+        dict(ideal=True, frame="world", organized=True, fields=["range", "primitive_id"]),
+    ),
+    "d435_noise_image": (
+        "one",
+        "realsense_d435",
+        "turned",
+        dict(seed=8, fields=["intensity", "range", "normal", "incidence_deg", "primitive_id"]),
+    ),
+    "d435_ideal_cloud_and_image_world": (
+        "two",
+        "realsense_d435",
+        "pose",
+        dict(ideal=True, frame="world", products=("cloud", "image"), fields=["range", "geometry_id"]),
+    ),
+    "d435_noise_moving_cloud_organized": (
+        "one",
+        "realsense_d435",
+        "moving",
+        dict(seed=9, organized=True, products=("cloud",), fields=["range", "normal"]),
+    ),
+    "kinect_noise_image_and_cloud": (
+        "one",
+        "azure_kinect_nfov",
+        "turned",
+        dict(seed=10, products=("image", "cloud"), fields=["range", "incidence_deg"]),
+    ),
 }
 
 DIGESTS = {
@@ -141,8 +200,16 @@ def test_scan_reproduces_its_stored_digest(street_scene, name):
 
 def test_streamed_blocks_reproduce_their_stored_digest(street_scene):
     mesh, _, two = street_scene
-    blocks = scan_blocks(two, _noisy_vlp16(), _moving(mesh.sensor_origin), seed=11, columns_per_block=97,
-                         fields=["range", "normal"], reflectivity={0: 0.3}, threads=1)
+    blocks = scan_blocks(
+        two,
+        _noisy_vlp16(),
+        _moving(mesh.sensor_origin),
+        seed=11,
+        columns_per_block=97,
+        fields=["range", "normal"],
+        reflectivity={0: 0.3},
+        threads=1,
+    )
     digest = hashlib.sha256()
     for block in blocks:
         digest.update(repr((block.start, block.stop)).encode())

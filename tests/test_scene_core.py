@@ -164,7 +164,12 @@ def test_no_leaks_through_convex_meshes(request, engine, name):
         targets, crossing = crossing_targets(vertices, faces, origin)
         assert crossing.all()  # convex, and the origin is strictly inside
         _assert_no_leaks(
-            scene, np.broadcast_to(origin, targets.shape).copy(), targets, crossing, what=f"{name} from {origin}", t_low=1 - 1e-5
+            scene,
+            np.broadcast_to(origin, targets.shape).copy(),
+            targets,
+            crossing,
+            what=f"{name} from {origin}",
+            t_low=1 - 1e-5,
         )
 
 
@@ -184,7 +189,9 @@ def test_no_leaks_through_spot_from_inside(spot_closed):
     for origin in interior_points(vertices, faces, 4, seed=24):
         targets, crossing = crossing_targets(vertices, faces, origin)
         assert crossing.mean() > 0.5
-        _assert_no_leaks(scene, np.broadcast_to(origin, targets.shape).copy(), targets, crossing, what=f"spot from {origin}")
+        _assert_no_leaks(
+            scene, np.broadcast_to(origin, targets.shape).copy(), targets, crossing, what=f"spot from {origin}"
+        )
 
 
 # ------------------------------------------------------------------ (c) far from the origin
@@ -438,11 +445,19 @@ def test_duplicated_triangles_go_to_the_lower_id_at_every_thread_count(spot_case
 def test_zero_area_and_non_finite_triangles_are_counted_and_never_hit():
     vertices = np.array(
         [
-            [0, 0, 1], [1, 1, 1], [2, 2, 1],        # 0-2: collinear, cross product exactly 0
-            [3, 3, 1], [4, 3, 1],                   # 3-4: with 3 again, a repeated vertex
-            [np.nan, 0, 1], [5, 5, 1], [6, 5, 1],   # 5-7: a NaN vertex
-            [0, 0, np.inf],                         # 8: an infinite vertex
-            [0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0],  # 9-12: the unit square
+            [0, 0, 1],
+            [1, 1, 1],
+            [2, 2, 1],  # 0-2: collinear, cross product exactly 0
+            [3, 3, 1],
+            [4, 3, 1],  # 3-4: with 3 again, a repeated vertex
+            [np.nan, 0, 1],
+            [5, 5, 1],
+            [6, 5, 1],  # 5-7: a NaN vertex
+            [0, 0, np.inf],  # 8: an infinite vertex
+            [0, 0, 0],
+            [1, 0, 0],
+            [1, 1, 0],
+            [0, 1, 0],  # 9-12: the unit square
         ],
         dtype=np.float64,
     )
@@ -546,7 +561,9 @@ def test_packets_of_coherent_rays_give_the_same_bits_as_single_rays(simd, column
         assert hit.min() >= t_min and hit.max() <= t_max
         if t_min > 0.0:
             occluded = scene.test_occlusions(origins, d, t_min, t_max)
-            np.testing.assert_array_equal(occluded, scene.test_occlusions(origins[order], d[order], t_min, t_max)[inverse])
+            np.testing.assert_array_equal(
+                occluded, scene.test_occlusions(origins[order], d[order], t_min, t_max)[inverse]
+            )
             np.testing.assert_array_equal(occluded, np.isfinite(together.t_hit))
 
 
@@ -683,8 +700,12 @@ def _tessellated_cube(cells: int):
     idx = np.arange((cells + 1) ** 2).reshape(cells + 1, cells + 1)
     a, b, c, d = idx[:-1, :-1].ravel(), idx[1:, :-1].ravel(), idx[1:, 1:].ravel(), idx[:-1, 1:].ravel()
     flip = ((np.arange(cells)[:, None] + np.arange(cells)[None, :]) % 2).ravel().astype(bool)  # alternate diagonals
-    tris = np.concatenate([np.where(flip[:, None], np.stack([a, b, c], 1), np.stack([a, b, d], 1)),
-                           np.where(flip[:, None], np.stack([a, c, d], 1), np.stack([b, c, d], 1))])
+    tris = np.concatenate(
+        [
+            np.where(flip[:, None], np.stack([a, b, c], 1), np.stack([a, b, d], 1)),
+            np.where(flip[:, None], np.stack([a, c, d], 1), np.stack([b, c, d], 1)),
+        ]
+    )
     vertices, faces = [], []
     for axis in range(3):
         for side in (-1.0, 1.0):
@@ -734,7 +755,9 @@ def test_faces_read_alike_packed_or_not_by_the_watertight_fallback(first_index):
     k = 5
     xs, ys = np.meshgrid(np.arange(k, dtype=np.float64), np.arange(k, dtype=np.float64), indexing="ij")
     grid = np.stack([xs.ravel(), ys.ravel(), np.zeros(k * k)], axis=1)
-    quads = [(i * k + j, (i + 1) * k + j, (i + 1) * k + j + 1, i * k + j + 1) for i in range(k - 1) for j in range(k - 1)]
+    quads = [
+        (i * k + j, (i + 1) * k + j, (i + 1) * k + j + 1, i * k + j + 1) for i in range(k - 1) for j in range(k - 1)
+    ]
     faces = np.array([t for a, b, c, d in quads for t in ((a, b, c), (a, c, d))], dtype=np.int64)
     far = np.zeros((first_index + k * k, 3))
     far[first_index:] = grid

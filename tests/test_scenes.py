@@ -68,9 +68,7 @@ def test_the_same_seed_gives_the_same_scene_and_another_seed_does_not():
         assert np.array_equal(first.vertices, again.vertices)
         assert np.array_equal(first.faces, again.faces)
         assert np.array_equal(first.sensor_origin, again.sensor_origin)
-        assert not (
-            first.vertices.shape == other.vertices.shape and np.array_equal(first.vertices, other.vertices)
-        )
+        assert not (first.vertices.shape == other.vertices.shape and np.array_equal(first.vertices, other.vertices))
 
 
 def test_street_solids_are_closed_and_the_ground_is_one_clean_sheet():

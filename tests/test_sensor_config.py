@@ -189,7 +189,14 @@ def _rosette() -> dict:
 
 
 def _camera() -> dict:
-    return {"type": "depth_camera", "width_px": 64, "height_px": 48, "hfov_deg": 60.0, "depth_min_m": 0.2, "depth_max_m": 5.0}
+    return {
+        "type": "depth_camera",
+        "width_px": 64,
+        "height_px": 48,
+        "hfov_deg": 60.0,
+        "depth_min_m": 0.2,
+        "depth_max_m": 5.0,
+    }
 
 
 def _set(data: dict, path: str, value) -> dict:
@@ -342,7 +349,11 @@ def test_tune_allocator_applies_on_glibc_and_leaves_glibc_variables_to_the_user(
     script = "from sensorsim.allocator import tune_allocator; print(tune_allocator())"
 
     def tuned(**extra):
-        env = {k: v for k, v in os.environ.items() if k not in ("MALLOC_TRIM_THRESHOLD_", "MALLOC_MMAP_THRESHOLD_", "GLIBC_TUNABLES")}
+        env = {
+            k: v
+            for k, v in os.environ.items()
+            if k not in ("MALLOC_TRIM_THRESHOLD_", "MALLOC_MMAP_THRESHOLD_", "GLIBC_TUNABLES")
+        }
         env.update(PYTHONPATH=os.pathsep.join([str(root), os.environ.get("PYTHONPATH", "")]), **extra)
         done = subprocess.run([sys.executable, "-c", script], env=env, capture_output=True, text=True, timeout=60)
         assert done.returncode == 0, done.stderr[-2000:]
@@ -351,7 +362,6 @@ def test_tune_allocator_applies_on_glibc_and_leaves_glibc_variables_to_the_user(
     assert tuned() == str(platform.libc_ver()[0] == "glibc")
     assert tuned(MALLOC_TRIM_THRESHOLD_="131072") == "False"
     assert tuned(GLIBC_TUNABLES="glibc.malloc.mmap_threshold=65536") == "False"
-
 
 
 def test_a_shared_preset_cannot_be_changed_in_place():

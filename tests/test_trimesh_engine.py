@@ -246,7 +246,10 @@ def test_intersects_any(engine, mesh_name):
 def test_lists_and_float32_inputs(engine):
     mesh = mesh_of("soup")
     origins, directions = rays_of("soup", count=60, seed=9)
-    origins, directions = origins.astype(np.float32).astype(np.float64), directions.astype(np.float32).astype(np.float64)
+    origins, directions = (
+        origins.astype(np.float32).astype(np.float64),
+        directions.astype(np.float32).astype(np.float64),
+    )
     intersector = engine(mesh)
     base = intersector.intersects_id(origins, directions)
     for other in (
@@ -388,9 +391,7 @@ def test_hits_are_ordered_by_ray_then_distance(ours, method):
     else:
         locations, index_ray, index_tri = intersector.intersects_location(origins, directions)
     assert np.all(np.diff(index_ray) >= 0)
-    _, first_ray, _ = intersector.intersects_id(
-        origins, directions, multiple_hits=False, return_locations=True
-    )
+    _, first_ray, _ = intersector.intersects_id(origins, directions, multiple_hits=False, return_locations=True)
     assert np.all(np.diff(first_ray) > 0)
     distance = np.einsum("ij,ij->i", locations - origins[index_ray], directions[index_ray])
     distance /= np.linalg.norm(directions[index_ray], axis=1)

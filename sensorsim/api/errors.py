@@ -146,7 +146,9 @@ def validation_response(errors: Sequence[dict]) -> JSONResponse:
             )
         if isinstance(e.get("input"), (bytes, bytearray)):
             return JSONResponse(
-                error_body("malformed_request", "the request body must be a JSON object (Content-Type: application/json)", None),
+                error_body(
+                    "malformed_request", "the request body must be a JSON object (Content-Type: application/json)", None
+                ),
                 status_code=400,
             )
     messages = []
@@ -154,7 +156,7 @@ def validation_response(errors: Sequence[dict]) -> JSONResponse:
         field = validation_field(e.get("loc", ()))
         message = str(e.get("msg", "invalid"))
         if message.startswith("Value error, "):
-            message = message[len("Value error, "):]
+            message = message[len("Value error, ") :]
         if field is not None and "input" in e and e.get("type") not in ("missing",):
             message += f" (got {_safe_input(e['input'])})"
         messages.append(f"{field}: {message}" if field else message)

@@ -62,7 +62,9 @@ class Metrics:
             "sensorsim_requests", "requests answered", ["method", "route", "status"], registry=self.registry
         )
         self.latency = Histogram(
-            "sensorsim_request_seconds", "request latency until the last byte", ["method", "route"],
+            "sensorsim_request_seconds",
+            "request latency until the last byte",
+            ["method", "route"],
             buckets=(0.005, 0.01, 0.025, 0.05, 0.1, 0.25, 0.5, 1, 2.5, 5, 10, 30, 60, 120, 300),
             registry=self.registry,
         )

@@ -34,12 +34,16 @@ class Settings(BaseSettings):
         32 * 2**20, ge=1, description="largest other request body, e.g. a scan with its trajectory (413 beyond)"
     )
     max_triangles: int = Field(20_000_000, ge=1, description="most triangles in one scene (413 beyond)")
-    max_rays_per_request: int = Field(50_000_000, ge=1, description="most rays one scan or depth request may cast (413 beyond)")
+    max_rays_per_request: int = Field(
+        50_000_000, ge=1, description="most rays one scan or depth request may cast (413 beyond)"
+    )
     request_timeout_s: float = Field(300.0, gt=0, description="longest a scan or depth computation may run")
     scene_cache_size: int = Field(8, ge=0, description="built scenes kept in memory (LRU)")
     threads: int | None = Field(None, ge=1, description="threads per ray cast and BVH build (default: all cores)")
     compute_threads: int | None = Field(
-        None, ge=1, le=256,
+        None,
+        ge=1,
+        le=256,
         description="requests computed at once: scans (block by block), depth images, uploads (default: the cores)",
     )
     log_level: str = Field("info", description="debug, info, warning, error")

@@ -117,8 +117,10 @@ async def receive_upload(request: Request, store: SceneStore) -> PendingUpload:
     declared = request.headers.get("content-length", "")
     if declared.isdigit() and int(declared) > store.max_upload_bytes + FRAMING_ALLOWANCE:
         raise LimitExceededError(
-            FILE_FIELD, f"the upload ({declared} bytes) is larger than the limit of {store.max_upload_bytes} bytes",
-            limit=store.max_upload_bytes, value=int(declared),
+            FILE_FIELD,
+            f"the upload ({declared} bytes) is larger than the limit of {store.max_upload_bytes} bytes",
+            limit=store.max_upload_bytes,
+            value=int(declared),
         )
 
     reader = _FilePartReader(store)
@@ -130,8 +132,10 @@ async def receive_upload(request: Request, store: SceneStore) -> PendingUpload:
             received += len(chunk)
             if received > body_limit:  # a body without Content-Length, mostly not the file
                 raise LimitExceededError(
-                    FILE_FIELD, f"the upload is larger than the limit of {store.max_upload_bytes} bytes",
-                    limit=store.max_upload_bytes, value=received,
+                    FILE_FIELD,
+                    f"the upload is larger than the limit of {store.max_upload_bytes} bytes",
+                    limit=store.max_upload_bytes,
+                    value=received,
                 )
             if chunk:
                 parser.write(chunk)

@@ -317,6 +317,7 @@ def _versions(*packages: str) -> dict[str, str]:
 
 # --- memory: RSS growth around one build, measured in a fresh interpreter ------------------------
 
+
 def resident_bytes() -> int | None:
     """This process's resident set size from /proc/self/statm, or None where there is none."""
     try:
@@ -358,7 +359,11 @@ def measure_build_rss(engine: str, scene: str, triangles_target: int, seed: int,
     args = [engine, scene, str(triangles_target), str(seed), str(threads)]
     try:
         done = subprocess.run(
-            [sys.executable, "-c", code, *args], env=env, capture_output=True, text=True, timeout=900,
+            [sys.executable, "-c", code, *args],
+            env=env,
+            capture_output=True,
+            text=True,
+            timeout=900,
             cwd=tempfile.gettempdir(),  # `-c` puts the working folder first on sys.path: not a checkout
         )
     except (OSError, subprocess.SubprocessError) as error:

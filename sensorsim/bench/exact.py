@@ -179,7 +179,7 @@ def filtered_pairs(
         for value, err in tests:
             fails |= det_known & (value < -err)
             passes &= value > err
-        fails |= (np.abs(det) + err_det == 0.0)  # every term exactly zero: det is exactly 0
+        fails |= np.abs(det) + err_det == 0.0  # every term exactly zero: det is exactly 0
         # t = t_num / det, with the errors of both carried to first order.
         t = t_num / det
         err_t = (err_t_num + np.abs(t) * err_det) / (np.abs(det) - err_det) + 4 * _U64 * np.abs(t)

@@ -62,7 +62,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "--repeat", type=positive_int, default=None, help="timed casts per figure, best kept (default 7, quick 3)"
     )
     parser.add_argument(
-        "--delft", metavar="FILE", default=None,
+        "--delft",
+        metavar="FILE",
+        default=None,
         help="the Delft mesh (default: tests/data/delft.obj of the source checkout; left out if missing)",
     )
 
@@ -315,6 +317,7 @@ def report(rows: list[dict], document: dict, chart: str | None) -> str:
         + (" [--quick]" if document["quick"] else "")
         + f"; truth = float64 reference + exact arithmetic on the float64 geometry; {document['seconds']:.0f} s",
     ]
+
     def line(texts: list[str]) -> str:  # kernel and scene left-aligned, figures right-aligned
         return "  ".join(x.rjust(w) if i > 1 else x.ljust(w) for i, (x, w) in enumerate(zip(texts, widths)))
 

@@ -103,7 +103,9 @@ def winding_numbers(points: np.ndarray, vertices: np.ndarray, faces: np.ndarray)
         la, lb, lc = (np.linalg.norm(x, axis=1) for x in (a, b, c))
         numerator = np.einsum("ij,ij->i", a, np.cross(b, c))
         denominator = (
-            la * lb * lc + np.einsum("ij,ij->i", a, b) * lc + np.einsum("ij,ij->i", b, c) * la
+            la * lb * lc
+            + np.einsum("ij,ij->i", a, b) * lc
+            + np.einsum("ij,ij->i", b, c) * la
             + np.einsum("ij,ij->i", c, a) * lb
         )
         out.append(2.0 * np.arctan2(numerator, denominator).sum() / (4.0 * np.pi))
@@ -172,8 +174,15 @@ def _from_inside(name, description, vertices, faces, origins, random_per_origin,
         posed.append(np.ones(random_per_origin, dtype=bool))
         aimed.append(np.zeros(random_per_origin, dtype=bool))
     return Case(
-        name, description, vertices, faces, np.concatenate(o), np.concatenate(d), closed=True,
-        well_posed=np.concatenate(posed), aimed=np.concatenate(aimed),
+        name,
+        description,
+        vertices,
+        faces,
+        np.concatenate(o),
+        np.concatenate(d),
+        closed=True,
+        well_posed=np.concatenate(posed),
+        aimed=np.concatenate(aimed),
     )
 
 
@@ -186,8 +195,13 @@ def sphere_case(subdivisions: int, random_per_origin: int) -> Case:
     mesh = trimesh.creation.icosphere(subdivisions=subdivisions, radius=1.0)
     origins = np.array([[0.0, 0.0, 0.0], [0.3125, -0.25, 0.125], [-0.5, 0.375, -0.25], [0.0625, 0.5625, 0.4375]])
     return _from_inside(
-        "sphere", f"icosphere r=1 m ({len(mesh.faces)} tris) from 4 inside points: vertices, edge midpoints, random",
-        mesh.vertices, mesh.faces, origins, random_per_origin, seed=1,
+        "sphere",
+        f"icosphere r=1 m ({len(mesh.faces)} tris) from 4 inside points: vertices, edge midpoints, random",
+        mesh.vertices,
+        mesh.faces,
+        origins,
+        random_per_origin,
+        seed=1,
     )
 
 
@@ -199,8 +213,13 @@ def block_case(triangles: int, random_per_origin: int) -> Case:
     base = float(vertices[:, 2].min())
     origins = np.array([[3.0, -7.0, base + 4.0], [-21.5, 17.25, base + 8.5]])
     return _from_inside(
-        "block", f"terrain closed into a 60 m solid ({len(faces)} tris) from 2 inside points",
-        vertices, faces, origins, random_per_origin, seed=2,
+        "block",
+        f"terrain closed into a 60 m solid ({len(faces)} tris) from 2 inside points",
+        vertices,
+        faces,
+        origins,
+        random_per_origin,
+        seed=2,
     )
 
 
@@ -251,8 +270,13 @@ def slivers_case(subdivisions: int, random_per_origin: int) -> Case:
     vertices, faces = slivers_mesh(subdivisions)
     origins = np.array([[0.125, 0.0625, -0.1875], [-0.375, -0.25, 0.3125]])
     return _from_inside(
-        "slivers", f"icosphere of needles and slivers, aspect to 1e6 ({len(faces)} tris), from 2 inside points",
-        vertices, faces, origins, random_per_origin, seed=5,
+        "slivers",
+        f"icosphere of needles and slivers, aspect to 1e6 ({len(faces)} tris), from 2 inside points",
+        vertices,
+        faces,
+        origins,
+        random_per_origin,
+        seed=5,
     )
 
 
@@ -290,8 +314,13 @@ def road_case(elevations: int, azimuths: int, seed: int = 6) -> Case:
     directions = np.column_stack([np.cos(el) * np.cos(az), np.cos(el) * np.sin(az), np.sin(el)])
     origins = np.broadcast_to(origin, directions.shape).copy()
     return Case(
-        "road", f"LiDAR 2 m above a 1.99 km road ({len(faces)} tris), elevation -0.1..-1e-3 rad and misses to +1e-3",
-        vertices, faces, origins, directions, closed=False,
+        "road",
+        f"LiDAR 2 m above a 1.99 km road ({len(faces)} tris), elevation -0.1..-1e-3 rad and misses to +1e-3",
+        vertices,
+        faces,
+        origins,
+        directions,
+        closed=False,
     )
 
 
@@ -318,8 +347,14 @@ def delft_case(rays: int, seed: int = 7, path: Path | str = DELFT) -> Case | Non
     targets += rng.normal(scale=0.3, size=targets.shape)
     directions = _unit(np.concatenate([targets - origins[:aimed], rng.normal(size=(rays - aimed, 3))]))
     return Case(
-        "delft", f"Delft, {len(faces)} tris in RD New coordinates, rays from above (3/4 aimed at the surface)",
-        vertices, faces, origins, directions, closed=False, movable=False,
+        "delft",
+        f"Delft, {len(faces)} tris in RD New coordinates, rays from above (3/4 aimed at the surface)",
+        vertices,
+        faces,
+        origins,
+        directions,
+        closed=False,
+        movable=False,
     )
 
 

@@ -40,13 +40,19 @@ TARGET_RATIO = 1.5
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--threads", type=positive_int_list, default=(1, 2),
-                        help="threads of every native stage; a list such as 1,2 measures each (default 1,2)")
+    parser.add_argument(
+        "--threads",
+        type=positive_int_list,
+        default=(1, 2),
+        help="threads of every native stage; a list such as 1,2 measures each (default 1,2)",
+    )
     parser.add_argument("--repeat", type=positive_int, default=5, help="timed runs, best kept (default 5)")
     parser.add_argument("--sensor", default=SENSOR, help=f"preset or YAML (default {SENSOR})")
     parser.add_argument("--format", choices=FORMATS, default="pcd", help="file written (default pcd)")
     parser.add_argument("--ideal", action="store_true", help="measure without noise, dropout or quantisation")
-    parser.add_argument("--quick", action="store_true", help=f"the {QUICK_STREET_TRIANGLES:,}-triangle street: a smoke run")
+    parser.add_argument(
+        "--quick", action="store_true", help=f"the {QUICK_STREET_TRIANGLES:,}-triangle street: a smoke run"
+    )
     parser.add_argument("--json", metavar="FILE", default=None, help="also write the figures to FILE")
 
 
@@ -90,39 +96,60 @@ def run(args: argparse.Namespace) -> int:
             _one_run(scene, args.sensor, pose, args, threads, path)  # warm-up: caches, page faults, imports
             runs = [_one_run(scene, args.sensor, pose, args, threads, path) for _ in range(args.repeat)]
             seconds, points, rays = min(runs, key=lambda run: run[0]["total"])
-            results.append({"threads": threads, "seconds": seconds, "points": points, "rays": rays,
-                            "size": path.stat().st_size})
+            results.append(
+                {"threads": threads, "seconds": seconds, "points": points, "rays": rays, "size": path.stat().st_size}
+            )
 
     first = results[0]
-    print(f"sensorsim bench scan: {config.name} ({config.shape[0]} x {config.shape[1]} = {first['rays']:,} beams) "
-          f"over the street scene ({scene.stats['triangles_kept']:,} triangles, built in {build_seconds * 1e3:.0f} ms)")
-    print(f"  {'ideal' if args.ideal else 'noise on (seed 0)'}, {args.format.upper()} "
-          f"({first['size'] / 1e6:.1f} MB, {first['points']:,} {'points' if args.format != 'exr' else 'valid pixels'}); "
-          f"best of {args.repeat} runs after a warm-up, for each thread count")
+    print(
+        f"sensorsim bench scan: {config.name} ({config.shape[0]} x {config.shape[1]} = {first['rays']:,} beams) "
+        f"over the street scene ({scene.stats['triangles_kept']:,} triangles, built in {build_seconds * 1e3:.0f} ms)"
+    )
+    print(
+        f"  {'ideal' if args.ideal else 'noise on (seed 0)'}, {args.format.upper()} "
+        f"({first['size'] / 1e6:.1f} MB, {first['points']:,} {'points' if args.format != 'exr' else 'valid pixels'}); "
+        f"best of {args.repeat} runs after a warm-up, for each thread count"
+    )
     for result in results:
         _print_stages(result)
     print()
-    print(f"  {'threads':>7}{'end to end ms':>15}{'Mbeams/s':>10}{'cast ms':>10}{'Mrays/s':>10}"
-          f"{'end to end / cast':>19}")
+    print(
+        f"  {'threads':>7}{'end to end ms':>15}{'Mbeams/s':>10}{'cast ms':>10}{'Mrays/s':>10}{'end to end / cast':>19}"
+    )
     for result in results:
         seconds, rays = result["seconds"], result["rays"]
         ratio = seconds["total"] / seconds["cast"]
         verdict = "within" if ratio <= TARGET_RATIO else "above"
-        print(f"  {result['threads']:>7}{seconds['total'] * 1e3:>15.1f}{rays / seconds['total'] / 1e6:>10.2f}"
-              f"{seconds['cast'] * 1e3:>10.1f}{rays / seconds['cast'] / 1e6:>10.2f}{ratio:>18.2f}x"
-              f"  ({verdict} the {TARGET_RATIO:g}x target)")
+        print(
+            f"  {result['threads']:>7}{seconds['total'] * 1e3:>15.1f}{rays / seconds['total'] / 1e6:>10.2f}"
+            f"{seconds['cast'] * 1e3:>10.1f}{rays / seconds['cast'] / 1e6:>10.2f}{ratio:>18.2f}x"
+            f"  ({verdict} the {TARGET_RATIO:g}x target)"
+        )
     if args.json:
-        runs = [{
-            "threads": r["threads"], "seconds": r["seconds"], "points": r["points"],
-            "points_per_s": r["points"] / r["seconds"]["total"],
-            "beams_per_s": r["rays"] / r["seconds"]["total"], "cast_rays_per_s": r["rays"] / r["seconds"]["cast"],
-            "end_to_end_over_cast": r["seconds"]["total"] / r["seconds"]["cast"],
-            "outside_cast_share": (r["seconds"]["total"] - r["seconds"]["cast"]) / r["seconds"]["total"],
-        } for r in results]
+        runs = [
+            {
+                "threads": r["threads"],
+                "seconds": r["seconds"],
+                "points": r["points"],
+                "points_per_s": r["points"] / r["seconds"]["total"],
+                "beams_per_s": r["rays"] / r["seconds"]["total"],
+                "cast_rays_per_s": r["rays"] / r["seconds"]["cast"],
+                "end_to_end_over_cast": r["seconds"]["total"] / r["seconds"]["cast"],
+                "outside_cast_share": (r["seconds"]["total"] - r["seconds"]["cast"]) / r["seconds"]["total"],
+            }
+            for r in results
+        ]
         document = {
-            "sensor": config.name, "beams": first["rays"], "triangles": scene.stats["triangles_kept"],
-            "build_s": build_seconds, "format": args.format, "ideal": args.ideal, "repeat": args.repeat,
-            "target_ratio": TARGET_RATIO, **runs[0], "runs": runs,
+            "sensor": config.name,
+            "beams": first["rays"],
+            "triangles": scene.stats["triangles_kept"],
+            "build_s": build_seconds,
+            "format": args.format,
+            "ideal": args.ideal,
+            "repeat": args.repeat,
+            "target_ratio": TARGET_RATIO,
+            **runs[0],
+            "runs": runs,
         }
         Path(args.json).write_text(json.dumps(document, indent=2) + "\n")
     return 0
@@ -138,5 +165,7 @@ def _print_stages(result: dict) -> None:
         print(f"  {label:<16}{seconds[key] * 1e3:>9.1f}{seconds[key] / total:>8.0%}{rays / seconds[key] / 1e6:>10.2f}")
     print(f"  {'end to end':<16}{total * 1e3:>9.1f}{1.0:>8.0%}{rays / total / 1e6:>10.2f}")
     outside = (total - seconds["cast"]) / total
-    print(f"  end to end: {points / total / 1e6:.2f} M points/s ({rays / total / 1e6:.2f} M beams/s), "
-          f"{1.0 / total:.1f} scans/s; the stages outside casting take {outside:.0%} of the time")
+    print(
+        f"  end to end: {points / total / 1e6:.2f} M points/s ({rays / total / 1e6:.2f} M beams/s), "
+        f"{1.0 / total:.1f} scans/s; the stages outside casting take {outside:.0%} of the time"
+    )

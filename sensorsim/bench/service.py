@@ -100,7 +100,10 @@ def _positive_seconds(text: str) -> float:
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--quick", action="store_true", help="smaller numbers: a smoke run of every check")
     parser.add_argument(
-        "--duration", type=_positive_seconds, default=None, metavar="S",
+        "--duration",
+        type=_positive_seconds,
+        default=None,
+        metavar="S",
         help=f"seconds of each load level (default {FULL.duration_s:g}, {QUICK.duration_s:g} with --quick)",
     )
     parser.add_argument("--mesh", default=None, help="the Delft OBJ (default: the repository's tests/data/delft.obj)")
@@ -157,9 +160,24 @@ class Server:
         env["PYTHONPATH"] = package_root + (os.pathsep + env["PYTHONPATH"] if env.get("PYTHONPATH") else "")
         with open(self.log_path, "ab") as log:
             self.process = subprocess.Popen(
-                [sys.executable, "-m", "sensorsim.cli", "serve", "--host", "127.0.0.1", "--port", str(self.port),
-                 "--data-dir", str(self.data_dir), "--workers", "1"],
-                env=env, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+                [
+                    sys.executable,
+                    "-m",
+                    "sensorsim.cli",
+                    "serve",
+                    "--host",
+                    "127.0.0.1",
+                    "--port",
+                    str(self.port),
+                    "--data-dir",
+                    str(self.data_dir),
+                    "--workers",
+                    "1",
+                ],
+                env=env,
+                stdout=log,
+                stderr=subprocess.STDOUT,
+                stdin=subprocess.DEVNULL,
                 # not the caller's folder: `python -m` puts it first on sys.path, and a checkout's
                 # sensorsim/ there would shadow the installed package (and its native module)
                 cwd=str(self.data_dir.parent),
@@ -231,8 +249,15 @@ def _server_problems(log_path: Path) -> list[str]:
 # --------------------------------------------------------------------------------- HTTP
 
 
-def request(port: int, method: str, path: str, body: bytes | None = None, *, content_type: str | None = None,
-            timeout: float = REQUEST_TIMEOUT_S) -> tuple[int, dict[str, str], bytes]:
+def request(
+    port: int,
+    method: str,
+    path: str,
+    body: bytes | None = None,
+    *,
+    content_type: str | None = None,
+    timeout: float = REQUEST_TIMEOUT_S,
+) -> tuple[int, dict[str, str], bytes]:
     """(status, headers, body) of one request on a new connection to 127.0.0.1:port."""
     connection = http.client.HTTPConnection("127.0.0.1", port, timeout=timeout)
     try:
@@ -244,8 +269,13 @@ def request(port: int, method: str, path: str, body: bytes | None = None, *, con
         connection.close()
 
 
-def _scan_body(position: tuple[float, ...] | None = None, *, trajectory: list[dict] | None = None,
-               format: str = "frames", **options: Any) -> bytes:
+def _scan_body(
+    position: tuple[float, ...] | None = None,
+    *,
+    trajectory: list[dict] | None = None,
+    format: str = "frames",
+    **options: Any,
+) -> bytes:
     body: dict[str, Any] = {"sensor": SENSOR, "format": format, **options}
     if trajectory is not None:
         body["trajectory"] = trajectory
@@ -271,7 +301,9 @@ def timed_scan(port: int, scene_id: str, body: bytes, connection: http.client.HT
     connection = connection or http.client.HTTPConnection("127.0.0.1", port, timeout=REQUEST_TIMEOUT_S)
     try:
         started = time.perf_counter()
-        connection.request("POST", f"/v1/scenes/{scene_id}/scan", body=body, headers={"Content-Type": "application/json"})
+        connection.request(
+            "POST", f"/v1/scenes/{scene_id}/scan", body=body, headers={"Content-Type": "application/json"}
+        )
         response = connection.getresponse()
         headers_s = time.perf_counter() - started
         first = response.read(1)
@@ -424,8 +456,10 @@ def first_byte(server: Server, scene_id: str, pose: tuple[float, float, float], 
         headers_s = statistics.median(r.headers_s for r in runs)
         first_s = statistics.median(r.first_s for r in runs)
         total_s = statistics.median(r.total_s for r in runs)
-        print(f"  {label:<28}{','.join(map(str, statuses)):>7}{headers_s * 1e3:>8.0f}ms{first_s * 1e3:>10.0f}ms"
-              f"{total_s * 1e3:>7.0f}ms{first_s / total_s if total_s else 0:>13.2f}{len(runs[-1].body):>11,}")
+        print(
+            f"  {label:<28}{','.join(map(str, statuses)):>7}{headers_s * 1e3:>8.0f}ms{first_s * 1e3:>10.0f}ms"
+            f"{total_s * 1e3:>7.0f}ms{first_s / total_s if total_s else 0:>13.2f}{len(runs[-1].body):>11,}"
+        )
         check(statuses == [200], f"{label}: every run answers 200")
         kept[key] = runs[-1]
         ratios[key] = first_s / total_s if total_s else 0.0
@@ -448,12 +482,16 @@ def first_byte(server: Server, scene_id: str, pose: tuple[float, float, float], 
         else:
             check(points > MIN_PCD_POINTS, f"{key}: pypcd4 reads {points:,} points (> {MIN_PCD_POINTS:,})")
     totals = read_frame_stream(io.BytesIO(kept["frames"].body))
-    check(totals.complete and totals.sweeps == 1 and totals.points == totals.end.get("points"),
-          f"frames: decodes to {totals.points:,} points in {totals.sweeps} sweep, end frame present")
+    check(
+        totals.complete and totals.sweeps == 1 and totals.points == totals.end.get("points"),
+        f"frames: decodes to {totals.points:,} points in {totals.sweeps} sweep, end frame present",
+    )
     print("  note: PCD without misses declares its point count in its header, so the whole sweep is cast and gated")
     print(f"        before the first byte, and the records follow block by block (first/total {ratios['pcd']:.2f});")
-    print(f"        organized PCD ({ratios['pcd-organized']:.2f}, one point per ray) and frames ({ratios['frames']:.2f}) "
-          "send their header before any ray is cast")
+    print(
+        f"        organized PCD ({ratios['pcd-organized']:.2f}, one point per ray) and frames ({ratios['frames']:.2f}) "
+        "send their header before any ray is cast"
+    )
 
 
 def _trajectory(pose: tuple[float, float, float], count: int, sweep_s: float) -> list[dict]:
@@ -461,7 +499,11 @@ def _trajectory(pose: tuple[float, float, float], count: int, sweep_s: float) ->
     span = count * sweep_s
     step = span / (count - 1) if count > 1 else 0.0
     return [
-        {"position": [pose[0] + 0.1 * k, pose[1], pose[2]], "orientation": [0.0, 0.0, 0.0, 1.0], "time_s": round(k * step, 9)}
+        {
+            "position": [pose[0] + 0.1 * k, pose[1], pose[2]],
+            "orientation": [0.0, 0.0, 0.0, 1.0],
+            "time_s": round(k * step, 9),
+        }
         for k in range(count)
     ]
 
@@ -481,25 +523,35 @@ def memory(server: Server, scene_id: str, pose: tuple[float, float, float], plan
         try:
             with PeakMemory(server.pid, max_seconds=REQUEST_TIMEOUT_S) as measured:
                 started = time.perf_counter()
-                connection.request("POST", f"/v1/scenes/{scene_id}/scan", body=body,
-                                   headers={"Content-Type": "application/json"})
+                connection.request(
+                    "POST", f"/v1/scenes/{scene_id}/scan", body=body, headers={"Content-Type": "application/json"}
+                )
                 response = connection.getresponse()
                 status = response.status
                 sweeps_header = int(response.getheader("X-Sensorsim-Sweeps") or 0)
                 rays = int(response.getheader("X-Sensorsim-Rays") or 0)
-                totals = read_frame_stream(response) if status == 200 else FrameTotals(error=response.read()[:300].decode())
+                totals = (
+                    read_frame_stream(response) if status == 200 else FrameTotals(error=response.read()[:300].decode())
+                )
                 seconds = time.perf_counter() - started
         finally:
             connection.close()
         peaks[count] = max(peaks[count], measured.peak)
-        print(f"  {count:>6}{totals.sweeps:>8}{totals.points:>13,}{rays / 1e6:>8.1f}{seconds:>9.2f}"
-              f"{_mib(measured.before):>13}{_mib(measured.peak):>12}  {measured.source}")
-        check(status == 200 and totals.complete and totals.sweeps == count == sweeps_header,
-              f"{count} poses: 200, {totals.sweeps} sweeps streamed to the end frame{' ' + totals.error if totals.error else ''}")
+        print(
+            f"  {count:>6}{totals.sweeps:>8}{totals.points:>13,}{rays / 1e6:>8.1f}{seconds:>9.2f}"
+            f"{_mib(measured.before):>13}{_mib(measured.peak):>12}  {measured.source}"
+        )
+        check(
+            status == 200 and totals.complete and totals.sweeps == count == sweeps_header,
+            f"{count} poses: 200, {totals.sweeps} sweeps streamed to the end frame"
+            f"{' ' + totals.error if totals.error else ''}",
+        )
     growth = peaks[many] - peaks[few]
-    check(growth <= MEMORY_SLACK_BYTES,
-          f"peak memory does not grow with the poses: {many} poses peak {_mib(peaks[many])} vs {few} poses "
-          f"{_mib(peaks[few])} (difference {_mib(growth)}, allowed {_mib(MEMORY_SLACK_BYTES)})")
+    check(
+        growth <= MEMORY_SLACK_BYTES,
+        f"peak memory does not grow with the poses: {many} poses peak {_mib(peaks[many])} vs {few} poses "
+        f"{_mib(peaks[few])} (difference {_mib(growth)}, allowed {_mib(MEMORY_SLACK_BYTES)})",
+    )
 
 
 def concurrency(server: Server, scene_id: str, pose: tuple[float, float, float], plan: Plan, check: Checks) -> None:
@@ -526,10 +578,14 @@ def concurrency(server: Server, scene_id: str, pose: tuple[float, float, float],
     wall = time.perf_counter() - started
     statuses = [r[0] for r in results]
     print(f"  statuses: {statuses}")
-    print(f"  complete bodies: {sum(r[2] for r in results)} of {len(results)}; wall {wall:.2f} s, "
-          f"slowest request {max(r[3] for r in results):.2f} s")
-    check(all(s == 200 for s in statuses) and all(r[2] for r in results),
-          f"all {plan.concurrent} concurrent scans answer 200 with a complete body")
+    print(
+        f"  complete bodies: {sum(r[2] for r in results)} of {len(results)}; wall {wall:.2f} s, "
+        f"slowest request {max(r[3] for r in results):.2f} s"
+    )
+    check(
+        all(s == 200 for s in statuses) and all(r[2] for r in results),
+        f"all {plan.concurrent} concurrent scans answer 200 with a complete body",
+    )
 
 
 def load(server: Server, scene_id: str, pose: tuple[float, float, float], plan: Plan, check: Checks) -> None:
@@ -551,8 +607,12 @@ def load(server: Server, scene_id: str, pose: tuple[float, float, float], plan: 
                         return
                     started = time.perf_counter()
                     try:
-                        connection.request("POST", f"/v1/scenes/{scene_id}/scan", body=body,
-                                           headers={"Content-Type": "application/json"})
+                        connection.request(
+                            "POST",
+                            f"/v1/scenes/{scene_id}/scan",
+                            body=body,
+                            headers={"Content-Type": "application/json"},
+                        )
                         response = connection.getresponse()
                         if response.status != 200:
                             response.read()
@@ -587,23 +647,32 @@ def load(server: Server, scene_id: str, pose: tuple[float, float, float], plan: 
         done = len(latencies)
         ordered = sorted(latencies) or [0.0]
         p95 = ordered[min(len(ordered) - 1, int(0.95 * len(ordered)))]
-        print(f"  {clients:>7}{done:>10}{len(errors):>8}{done / wall:>9.2f}{rays[0] / wall / 1e6:>9.2f}"
-              f"{statistics.median(ordered):>8.2f}s{p95:>8.2f}s")
-        check(done > 0 and not errors, f"{clients} client(s): {done} scans, no errors{': ' + errors[0] if errors else ''}")
+        print(
+            f"  {clients:>7}{done:>10}{len(errors):>8}{done / wall:>9.2f}{rays[0] / wall / 1e6:>9.2f}"
+            f"{statistics.median(ordered):>8.2f}s{p95:>8.2f}s"
+        )
+        check(
+            done > 0 and not errors, f"{clients} client(s): {done} scans, no errors{': ' + errors[0] if errors else ''}"
+        )
 
 
 def _begin_upload(port: int, data: bytes, file_name: str, sent: int) -> socket.socket:
     """An upload of ``data`` whose multipart body is declared whole but sent only ``sent`` bytes in."""
     boundary = "sensorsim-bench-crash"
-    head = (f'--{boundary}\r\nContent-Disposition: form-data; name="file"; filename="{file_name}"\r\n'
-            "Content-Type: application/octet-stream\r\n\r\n").encode()
+    head = (
+        f'--{boundary}\r\nContent-Disposition: form-data; name="file"; filename="{file_name}"\r\n'
+        "Content-Type: application/octet-stream\r\n\r\n"
+    ).encode()
     tail = f"\r\n--{boundary}--\r\n".encode()
     sock = socket.create_connection(("127.0.0.1", port), timeout=30)
     sock.sendall(
-        (f"POST /v1/scenes HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\n"
-         f"Content-Type: multipart/form-data; boundary={boundary}\r\n"
-         f"Content-Length: {len(head) + len(data) + len(tail)}\r\n\r\n").encode()
-        + head + data[:sent]
+        (
+            f"POST /v1/scenes HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\n"
+            f"Content-Type: multipart/form-data; boundary={boundary}\r\n"
+            f"Content-Length: {len(head) + len(data) + len(tail)}\r\n\r\n"
+        ).encode()
+        + head
+        + data[:sent]
     )
     return sock
 
@@ -652,20 +721,29 @@ def crash(server: Server, data_dir: Path, scenes: dict[str, tuple[float, ...]], 
     check(listed == sorted(scenes), "every acknowledged scene is listed, and no other")
     names = sorted(p.name for p in scenes_dir.iterdir())
     expected = sorted(n for i in scenes for n in (f"{i}.json", f"{i}.obj"))
-    check(names == expected, f"the store holds exactly the acknowledged scenes' files ({len(names)} files, no temporary file)")
+    check(
+        names == expected,
+        f"the store holds exactly the acknowledged scenes' files ({len(names)} files, no temporary file)",
+    )
     for scene_id, position in scenes.items():
         status, _, _ = request(restarted.port, "GET", f"/v1/scenes/{scene_id}")
         connection = http.client.HTTPConnection("127.0.0.1", restarted.port, timeout=REQUEST_TIMEOUT_S)
         try:
-            connection.request("POST", f"/v1/scenes/{scene_id}/scan", body=_scan_body(position, seed=4),
-                               headers={"Content-Type": "application/json"})
+            connection.request(
+                "POST",
+                f"/v1/scenes/{scene_id}/scan",
+                body=_scan_body(position, seed=4),
+                headers={"Content-Type": "application/json"},
+            )
             response = connection.getresponse()
             totals = read_frame_stream(response) if response.status == 200 else FrameTotals()
             scan_status = response.status
         finally:
             connection.close()
-        check(status == 200 and scan_status == 200 and totals.complete and totals.points > 0,
-              f"scene {scene_id[:12]}: GET {status}, scan {scan_status}, {totals.points:,} points")
+        check(
+            status == 200 and scan_status == 200 and totals.complete and totals.points > 0,
+            f"scene {scene_id[:12]}: GET {status}, scan {scan_status}, {totals.points:,} points",
+        )
     again = client.upload(data, file_name="half.obj")
     check(again["id"] not in scenes, "the interrupted file uploads whole after the restart, as a new scene")
     return restarted
@@ -685,8 +763,10 @@ def run(args: argparse.Namespace) -> int:
         print(f"sensorsim: error: --mesh: no file {mesh.name!r} (give the Delft OBJ with --mesh)", file=sys.stderr)
         return 2
     check = Checks()
-    print(f"sensorsim bench service{' --quick' if args.quick else ''}: a real server on 127.0.0.1, "
-          f"{os.cpu_count()} cores, scene {mesh.name}")
+    print(
+        f"sensorsim bench service{' --quick' if args.quick else ''}: a real server on 127.0.0.1, "
+        f"{os.cpu_count()} cores, scene {mesh.name}"
+    )
     with tempfile.TemporaryDirectory(prefix="sensorsim-bench-service-") as folder:
         data_dir = Path(folder) / "data"
         log_path = Path(folder) / "server.log"
@@ -698,8 +778,10 @@ def run(args: argparse.Namespace) -> int:
             record = Client(f"http://127.0.0.1:{server.port}").upload(mesh)
             upload_s = time.perf_counter() - started
             stats = record["stats"]
-            print(f"uploaded {mesh.name}: {record['bytes']:,} bytes, {stats['triangles']:,} triangles, "
-                  f"{upload_s:.2f} s (BVH build {stats['build_seconds']:.2f} s)")
+            print(
+                f"uploaded {mesh.name}: {record['bytes']:,} bytes, {stats['triangles']:,} triangles, "
+                f"{upload_s:.2f} s (BVH build {stats['build_seconds']:.2f} s)"
+            )
             scene_id = record["id"]
             pose = _street_pose(mesh)
             print(f"sensor pose: {pose[0]:.2f}, {pose[1]:.2f}, {pose[2]:.2f} (RD New, NAP), facing +x")

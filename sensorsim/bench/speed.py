@@ -46,9 +46,7 @@ def _name_list(choices: tuple[str, ...]):
         names = [name.strip() for name in text.split(",") if name.strip()]
         unknown = [name for name in names if name not in choices]
         if unknown or not names:
-            raise argparse.ArgumentTypeError(
-                f"expected a comma-separated list of {', '.join(choices)}; got {text!r}"
-            )
+            raise argparse.ArgumentTypeError(f"expected a comma-separated list of {', '.join(choices)}; got {text!r}")
         return list(dict.fromkeys(names))
 
     return parse
@@ -56,29 +54,40 @@ def _name_list(choices: tuple[str, ...]):
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
-        "--threads", type=positive_int_list, default=(2,),
-        help="threads for every engine; several, comma-separated (1,2), run the whole table at each "
-        "(default 2)",
+        "--threads",
+        type=positive_int_list,
+        default=(2,),
+        help="threads for every engine; several, comma-separated (1,2), run the whole table at each (default 2)",
     )
     parser.add_argument(
-        "--repeat", type=positive_int, default=5,
-        help="timed rounds per figure after a warm-up; the median is reported with the spread (default 5)"
+        "--repeat",
+        type=positive_int,
+        default=5,
+        help="timed rounds per figure after a warm-up; the median is reported with the spread (default 5)",
     )
     parser.add_argument(
-        "--scenes", type=_name_list(tuple(SCENE_TRIANGLES)), default=list(SCENE_TRIANGLES),
+        "--scenes",
+        type=_name_list(tuple(SCENE_TRIANGLES)),
+        default=list(SCENE_TRIANGLES),
         help="comma-separated: street,terrain (default both)",
     )
     parser.add_argument(
-        "--workloads", type=_name_list(WORKLOADS), default=list(WORKLOADS),
+        "--workloads",
+        type=_name_list(WORKLOADS),
+        default=list(WORKLOADS),
         help="comma-separated: lidar,camera,random (default all)",
     )
     parser.add_argument(
-        "--anchors", type=_name_list(ANCHOR_NAMES), default=list(ANCHOR_NAMES),
+        "--anchors",
+        type=_name_list(ANCHOR_NAMES),
+        default=list(ANCHOR_NAMES),
         help="comma-separated: open3d,embreex,mitsuba,mitsuba-coherent (default all; missing ones are reported)",
     )
     parser.add_argument("--quick", action="store_true", help="small scenes and ray sets: a smoke run")
     parser.add_argument(
-        "--no-rss", dest="rss", action="store_false",
+        "--no-rss",
+        dest="rss",
+        action="store_false",
         help="skip the per-engine memory probes (each builds the scene again in a child process)",
     )
     parser.add_argument("--json", metavar="FILE", default=None, help="also write every figure to FILE")
@@ -188,8 +197,12 @@ WORKER_TIMEOUT_S = 900
 def _spread(samples: list[float]) -> dict:
     """Median of the samples and their spread: (max - min) / median."""
     median = float(np.median(samples))
-    return {"median_s": median, "min_s": float(min(samples)), "max_s": float(max(samples)),
-            "spread": (max(samples) - min(samples)) / median if median > 0 else 0.0}
+    return {
+        "median_s": median,
+        "min_s": float(min(samples)),
+        "max_s": float(max(samples)),
+        "spread": (max(samples) - min(samples)) / median if median > 0 else 0.0,
+    }
 
 
 def run(args: argparse.Namespace) -> int:
@@ -249,17 +262,40 @@ def _run_once(args: argparse.Namespace) -> tuple[int, dict]:
                 np.save(faces_path, np.ascontiguousarray(mesh.faces, dtype=np.int32))
                 built: list[str] = []
                 for name, worker in workers.items():
-                    row = _build_row(worker, engine_module, scene_name, triangles, str(vertices_path),
-                                     str(faces_path), threads, repeat, args.rss, targets)
+                    row = _build_row(
+                        worker,
+                        engine_module,
+                        scene_name,
+                        triangles,
+                        str(vertices_path),
+                        str(faces_path),
+                        threads,
+                        repeat,
+                        args.rss,
+                        targets,
+                    )
                     build_rows.append(row)
                     if "error" not in row:
                         built.append(name)
                     _progress(f"  {name}: build {row.get('build_s', float('nan')):.3f} s {row.get('error', '')}")
                 for workload in args.workloads:
                     label, origins, directions, grid = _workload(workload, mesh, args.quick)
-                    cast_rows.append(_measure_workload(
-                        scene_name, triangles, workload, label, origins, directions, grid,
-                        {name: workers[name] for name in built}, reference, threads, repeat, Path(folder)))
+                    cast_rows.append(
+                        _measure_workload(
+                            scene_name,
+                            triangles,
+                            workload,
+                            label,
+                            origins,
+                            directions,
+                            grid,
+                            {name: workers[name] for name in built},
+                            reference,
+                            threads,
+                            repeat,
+                            Path(folder),
+                        )
+                    )
                     _progress(f"  {workload}: done")
                 for name in built:
                     try:
@@ -287,10 +323,15 @@ def _run_once(args: argparse.Namespace) -> tuple[int, dict]:
     return 0, document
 
 
-def _build_row(worker, engine_module, scene_name, triangles, vertices_path, faces_path, threads, repeat,
-               rss, targets) -> dict:
-    row: dict[str, Any] = {"scene": scene_name, "triangles": triangles, "engine": worker.name,
-                           "build_note": _build_note(worker.name)}
+def _build_row(
+    worker, engine_module, scene_name, triangles, vertices_path, faces_path, threads, repeat, rss, targets
+) -> dict:
+    row: dict[str, Any] = {
+        "scene": scene_name,
+        "triangles": triangles,
+        "engine": worker.name,
+        "build_note": _build_note(worker.name),
+    }
     try:
         built = worker.call("build", vertices_path, faces_path, threads, repeat)
         stats = _spread(built["times_s"])
@@ -323,15 +364,22 @@ def _build_note(name: str) -> str:
     return ENGINE_CLASSES[name].build_note
 
 
-def _measure_workload(scene_name, triangles, workload, label, origins, directions, grid,
-                      workers, reference, threads, repeat, folder: Path) -> dict:
+def _measure_workload(
+    scene_name, triangles, workload, label, origins, directions, grid, workers, reference, threads, repeat, folder: Path
+) -> dict:
     """Every engine casts the same rays in every order of the workload (and sensorsim its grid):
     a warm-up cast each (its result kept for the agreement check), then ``repeat`` rounds over
     all engines in turn, so that a noisy moment of the machine spreads over every engine rather
     than hitting one. Each engine's figure is the median of its best order."""
     n = int(origins.shape[0])
-    row: dict[str, Any] = {"scene": scene_name, "triangles": triangles, "workload": workload,
-                           "rays_label": label, "rays": n, "engines": {}}
+    row: dict[str, Any] = {
+        "scene": scene_name,
+        "triangles": triangles,
+        "workload": workload,
+        "rays_label": label,
+        "rays": n,
+        "engines": {},
+    }
     results: dict[tuple[str, str], tuple[np.ndarray, np.ndarray]] = {}
     samples: dict[tuple[str, str], list[float]] = {}
     errors: dict[str, str] = {}
@@ -390,8 +438,13 @@ def _measure_workload(scene_name, triangles, workload, label, origins, direction
             continue
         best = max(orders, key=lambda order: orders[order]["mrays_s"])
         t_hit, _ = results[(name, best)]
-        entry: dict[str, Any] = {"mrays_s": orders[best]["mrays_s"], "order": best, "spread": orders[best]["spread"],
-                                 "orders": orders, "hit_fraction": float(np.mean(np.isfinite(t_hit)))}
+        entry: dict[str, Any] = {
+            "mrays_s": orders[best]["mrays_s"],
+            "order": best,
+            "spread": orders[best]["spread"],
+            "orders": orders,
+            "hit_fraction": float(np.mean(np.isfinite(t_hit))),
+        }
         reference_key = (reference, "row-major") if (reference, "row-major") in results else (reference, "as drawn")
         if reference_key in results:
             if name != reference:
@@ -404,8 +457,11 @@ def _measure_workload(scene_name, triangles, workload, label, origins, direction
                 entry.update(worst or {})
             else:  # the same engine in another order must give the very same answers
                 entry["orders_identical"] = all(
-                    np.array_equal(results[reference_key][0], answer[0]) and np.array_equal(results[reference_key][1], answer[1])
-                    for (engine, _), answer in results.items() if engine == name)
+                    np.array_equal(results[reference_key][0], answer[0])
+                    and np.array_equal(results[reference_key][1], answer[1])
+                    for (engine, _), answer in results.items()
+                    if engine == name
+                )
         if name == "sensorsim":
             flat = [o for o in orders if o != "grid"]
             if flat:
@@ -439,10 +495,12 @@ def _measure_workload(scene_name, triangles, workload, label, origins, direction
 
 # --- the printed report ---------------------------------------------------------------------------
 
+
 def _table(columns: list[tuple[str, str]], rows: list[list[str]]) -> list[str]:
     """Right-aligned columns under a two-line header: group names over their columns' span."""
-    widths = [max(len(label), *(len(r[i]) for r in rows)) if rows else len(label)
-              for i, (_, label) in enumerate(columns)]
+    widths = [
+        max(len(label), *(len(r[i]) for r in rows)) if rows else len(label) for i, (_, label) in enumerate(columns)
+    ]
     spans: list[tuple[str, int, int]] = []  # group, first column, last column
     for i, (group, _) in enumerate(columns):
         if spans and spans[-1][0] == group:
@@ -451,7 +509,7 @@ def _table(columns: list[tuple[str, str]], rows: list[list[str]]) -> list[str]:
             spans.append((group, i, i))
     # Widen a group's last column if its name does not fit over the span.
     for group, first, last in spans:
-        span = sum(widths[first:last + 1]) + 2 * (last - first)
+        span = sum(widths[first : last + 1]) + 2 * (last - first)
         if len(group) > span:
             widths[last] += len(group) - span
     separator = " | "
@@ -469,7 +527,7 @@ def _table(columns: list[tuple[str, str]], rows: list[list[str]]) -> list[str]:
     starts = [first for _, first, _ in spans]
     group_line = ""
     for k, (group, first, last) in enumerate(spans):
-        span = sum(widths[first:last + 1]) + 2 * (last - first)
+        span = sum(widths[first : last + 1]) + 2 * (last - first)
         group_line += (separator if k else "") + group.center(span)
     lines = [group_line.rstrip(), join([label for _, label in columns], starts)]
     lines.append("-" * len(lines[1]))
@@ -536,8 +594,12 @@ def _report(args, status, descriptions, reference, build_rows, cast_rows, target
         if name != "sensorsim" and "sensorsim" in present:
             columns.append((name, "ratio"))
     if "sensorsim" in present and anchors:
-        columns += [("vs best anchor", "anchor"), ("vs best anchor", "ratio"), ("vs best anchor", "rounds"),
-                    ("vs best anchor", "flat ratio")]
+        columns += [
+            ("vs best anchor", "anchor"),
+            ("vs best anchor", "ratio"),
+            ("vs best anchor", "rounds"),
+            ("vs best anchor", "flat ratio"),
+        ]
     rows = []
     for r in cast_rows:
         entries = r["engines"]
@@ -553,9 +615,12 @@ def _report(args, status, descriptions, reference, build_rows, cast_rows, target
                 row.append(_f(e.get("ratio_sensorsim_over_this"), 2, "x"))
         if "sensorsim" in present and anchors:
             spread = r.get("ratio_best_anchor_range")
-            row += [r.get("best_anchor", "-"), _f(r.get("ratio_sensorsim_over_best_anchor"), 2, "x"),
-                    "-" if spread is None else f"{spread[0]:.2f}-{spread[1]:.2f}",
-                    _f(r.get("ratio_sensorsim_flat_over_best_anchor"), 2, "x")]
+            row += [
+                r.get("best_anchor", "-"),
+                _f(r.get("ratio_sensorsim_over_best_anchor"), 2, "x"),
+                "-" if spread is None else f"{spread[0]:.2f}-{spread[1]:.2f}",
+                _f(r.get("ratio_sensorsim_flat_over_best_anchor"), 2, "x"),
+            ]
         rows.append(row)
     lines.append("End-to-end throughput, each engine in its best order (median Mrays/s)")
     lines += _table(columns, rows)
@@ -572,9 +637,11 @@ def _report(args, status, descriptions, reference, build_rows, cast_rows, target
             row = [r["scene"], r["workload"]]
             for name in compared:
                 e = r["engines"].get(name, {})
-                row += [_f(None if e.get("hit_agreement") is None else 100 * e["hit_agreement"], 3, "%"),
-                        _f(None if e.get("primitive_agreement") is None else 100 * e["primitive_agreement"], 3, "%"),
-                        "-" if e.get("t_relative_difference_p99") is None else f"{e['t_relative_difference_p99']:.1e}"]
+                row += [
+                    _f(None if e.get("hit_agreement") is None else 100 * e["hit_agreement"], 3, "%"),
+                    _f(None if e.get("primitive_agreement") is None else 100 * e["primitive_agreement"], 3, "%"),
+                    "-" if e.get("t_relative_difference_p99") is None else f"{e['t_relative_difference_p99']:.1e}",
+                ]
             rows.append(row)
         lines.append(f"Agreement with {reference} on the same rays (each engine's worst order)")
         lines += _table(columns, rows)
@@ -596,7 +663,10 @@ def _report(args, status, descriptions, reference, build_rows, cast_rows, target
             row = [r["scene"], r["workload"], name]
             for order in order_names:
                 o = orders.get(order)
-                row += [_f(None if o is None else o["mrays_s"], 2), _f(None if o is None else 100 * o["spread"], 0, "%")]
+                row += [
+                    _f(None if o is None else o["mrays_s"], 2),
+                    _f(None if o is None else 100 * o["spread"], 0, "%"),
+                ]
             rows.append(row)
     if rows:
         lines.append("Every order of the sweep and the frame (median Mrays/s)")
@@ -604,12 +674,20 @@ def _report(args, status, descriptions, reference, build_rows, cast_rows, target
         lines.append("")
 
     errors = [f"  {r['engine']} on {r['scene']}: {r['error']}" for r in build_rows if "error" in r]
-    errors += [f"  {name} on {r['scene']} {r['workload']}: {e['error']}"
-               for r in cast_rows for name, e in r["engines"].items() if "error" in e]
-    errors += [f"  {r['engine']} on {r['scene']}: RSS probe failed: {r['rss_error']}"
-               for r in build_rows if "rss_error" in r]
-    errors += [f"  sensorsim on {r['scene']} {r['workload']}: the orders gave different answers"
-               for r in cast_rows if r["engines"].get("sensorsim", {}).get("orders_identical") is False]
+    errors += [
+        f"  {name} on {r['scene']} {r['workload']}: {e['error']}"
+        for r in cast_rows
+        for name, e in r["engines"].items()
+        if "error" in e
+    ]
+    errors += [
+        f"  {r['engine']} on {r['scene']}: RSS probe failed: {r['rss_error']}" for r in build_rows if "rss_error" in r
+    ]
+    errors += [
+        f"  sensorsim on {r['scene']} {r['workload']}: the orders gave different answers"
+        for r in cast_rows
+        if r["engines"].get("sensorsim", {}).get("orders_identical") is False
+    ]
     if errors:
         lines.append("Errors:")
         lines += errors
@@ -633,8 +711,10 @@ def _report(args, status, descriptions, reference, build_rows, cast_rows, target
     for name in present:
         description = descriptions.get(name) or {}
         versions = ", ".join(f"{k} {v}" for k, v in description.get("versions", {}).items())
-        notes.append(f"  {name} ({versions}): {description.get('settings', '')}; computes "
-                     f"{', '.join(description.get('outputs', []))}.")
+        notes.append(
+            f"  {name} ({versions}): {description.get('settings', '')}; computes "
+            f"{', '.join(description.get('outputs', []))}."
+        )
     if args.rss:
         notes.append(
             "  RSS B/tri: growth of the resident set (/proc/self/statm) across build + first cast, in a "
@@ -643,9 +723,11 @@ def _report(args, status, descriptions, reference, build_rows, cast_rows, target
             "trim, which also counts build scratch the allocator kept, is in --json as rss_bytes_untrimmed)."
         )
     if "sensorsim" in present and anchors:
-        notes.append("  ratio = the median over the rounds of that engine's time / sensorsim's in the same round, "
-                     "each in its best order (above 1: sensorsim is faster); rounds = the lowest and highest "
-                     "of those ratios; spread = (max - min) / median of an engine's times.")
+        notes.append(
+            "  ratio = the median over the rounds of that engine's time / sensorsim's in the same round, "
+            "each in its best order (above 1: sensorsim is faster); rounds = the lowest and highest "
+            "of those ratios; spread = (max - min) / median of an engine's times."
+        )
     if len(present) > 1:
         notes.append(
             f"  hits = share of rays that hit ({reference}); hit/miss = share of rays on which {reference} "

@@ -17,10 +17,21 @@ from sensorsim.geometry.scene import _core
 
 #: The record fields the kernel writes, in its order (measure.h, RecordField), with their dtypes.
 RECORD_FIELDS = {
-    "x": np.float32, "y": np.float32, "z": np.float32, "intensity": np.float32, "ring": np.uint16,
-    "time": np.float32, "range": np.float32, "primitive_id": np.int32, "geometry_id": np.int32,
-    "return_number": np.uint8, "number_of_returns": np.uint8, "normal_x": np.float32, "normal_y": np.float32,
-    "normal_z": np.float32, "value": np.float32,
+    "x": np.float32,
+    "y": np.float32,
+    "z": np.float32,
+    "intensity": np.float32,
+    "ring": np.uint16,
+    "time": np.float32,
+    "range": np.float32,
+    "primitive_id": np.int32,
+    "geometry_id": np.int32,
+    "return_number": np.uint8,
+    "number_of_returns": np.uint8,
+    "normal_x": np.float32,
+    "normal_y": np.float32,
+    "normal_z": np.float32,
+    "value": np.float32,
 }
 
 #: How records are placed (measure.h, Placement).
@@ -42,8 +53,17 @@ def _halves(value: int) -> tuple[int, int]:
     return value >> 64, value & (2**64 - 1)
 
 
-def measure_returns(model: Any, t: np.ndarray, index: np.ndarray, axial: np.ndarray | None,
-                    uniform: np.ndarray | None, log_term: np.ndarray | None, threads: int, *, image: bool = False):
+def measure_returns(
+    model: Any,
+    t: np.ndarray,
+    index: np.ndarray,
+    axial: np.ndarray | None,
+    uniform: np.ndarray | None,
+    log_term: np.ndarray | None,
+    threads: int,
+    *,
+    image: bool = False,
+):
     """Effects 1-3 of n rays: ``(valid (n,) bool, range (n,) float64, depth (n,) float64 or None,
     pixels (n,) float32 or None)``; pixels (with ``image``) are an image's values: the depth
     (camera) or range (LiDAR) where valid, NaN elsewhere.
@@ -69,8 +89,15 @@ def draw_uniforms(stream: tuple[int, int], shape: tuple[int, ...], threads: int)
     return out
 
 
-def write_records(outputs: Mapping[str, tuple[np.ndarray, int]], *, records: int, placement: str, xyz64: bool,
-                  threads: int, **inputs: Any) -> None:
+def write_records(
+    outputs: Mapping[str, tuple[np.ndarray, int]],
+    *,
+    records: int,
+    placement: str,
+    xyz64: bool,
+    threads: int,
+    **inputs: Any,
+) -> None:
     """Writes ``records`` records into ``outputs`` (field name -> (uint8 view starting at the field,
     stride in bytes)). ``inputs`` are the keyword arguments of ``_core.write_records`` (measure.h,
     RecordInputs); ``records`` is what the placement writes (the valid rays, or all of them)."""
@@ -85,7 +112,12 @@ def write_records(outputs: Mapping[str, tuple[np.ndarray, int]], *, records: int
         fields.append(view)
         strides.append(int(stride))
     written = _core().write_records(
-        fields=fields, strides=strides, xyz64=bool(xyz64), placement=PLACEMENTS[placement], threads=int(threads),
-        **inputs)
+        fields=fields,
+        strides=strides,
+        xyz64=bool(xyz64),
+        placement=PLACEMENTS[placement],
+        threads=int(threads),
+        **inputs,
+    )
     if written != rows:
         raise ValueError(f"the kernel wrote {written} records where {rows} were expected (valid does not match)")

@@ -112,9 +112,7 @@ class ReferenceScene:
         self._build(arrays, cull)
 
     @classmethod
-    def from_meshes(
-        cls, meshes: Iterable[Any], *, threads: int | None = None, cull: bool = True
-    ) -> ReferenceScene:
+    def from_meshes(cls, meshes: Iterable[Any], *, threads: int | None = None, cull: bool = True) -> ReferenceScene:
         """One geometry per mesh, ids in the order given; primitive ids are local to each mesh.
 
         meshes : iterable of ``(vertices, faces)`` pairs or objects with ``vertices`` and ``faces``.
@@ -347,7 +345,9 @@ class ReferenceScene:
     def _descend_groups(self, rays, verts, ray_of_pair, group_of_pair, low, high, best) -> None:
         for part in self._steps(self._group_leaf_count[group_of_pair]):
             ray, leaf = _expand_ranges(
-                ray_of_pair[part], self._group_leaf_start[group_of_pair[part]], self._group_leaf_count[group_of_pair[part]]
+                ray_of_pair[part],
+                self._group_leaf_start[group_of_pair[part]],
+                self._group_leaf_count[group_of_pair[part]],
             )
             inside = self._near_sphere(rays, ray, self._leaf_center[leaf], self._leaf_radius[leaf], low, high)
             ray, leaf = ray[inside], leaf[inside]

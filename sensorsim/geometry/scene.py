@@ -153,9 +153,7 @@ class Scene:
         return scene
 
     @classmethod
-    def from_file(
-        cls, path: Any, *, threads: int | None = None, kernel: str = "auto", simd: str = "auto"
-    ) -> Scene:
+    def from_file(cls, path: Any, *, threads: int | None = None, kernel: str = "auto", simd: str = "auto") -> Scene:
         """Load any mesh or scene file trimesh reads; each mesh in it becomes one geometry id."""
         from sensorsim.geometry.loading import load_meshes
 
@@ -180,13 +178,9 @@ class Scene:
             offsets[index + 1] = offsets[index] + faces.shape[0]
         if vertex_offset >= 2**31 or offsets[-1] >= 2**31:
             raise InvalidInputError("faces", "at most 2**31 - 1 vertices and triangles are supported")
-        vertices = (
-            np.concatenate([v for v, _ in arrays]) if arrays else np.zeros((0, 3), np.float64)
-        )
+        vertices = np.concatenate([v for v, _ in arrays]) if arrays else np.zeros((0, 3), np.float64)
         faces = (
-            np.ascontiguousarray(np.concatenate(faces_all), dtype=np.int32)
-            if arrays
-            else np.zeros((0, 3), np.int32)
+            np.ascontiguousarray(np.concatenate(faces_all), dtype=np.int32) if arrays else np.zeros((0, 3), np.int32)
         )
         geometry_of_face = np.repeat(np.arange(len(arrays), dtype=np.int32), np.diff(offsets))
         start = time.perf_counter()

@@ -98,9 +98,7 @@ class RayMeshIntersector:
                     raise InvalidInputError("engine", f"must have a {method}() method like sensorsim.Scene")
             count = getattr(engine, "geometry_count", 1)
             if count != 1:
-                raise InvalidInputError(
-                    "engine", f"must hold the mesh as its only geometry, got {count} geometries"
-                )
+                raise InvalidInputError("engine", f"must hold the mesh as its only geometry, got {count} geometries")
         self.mesh = mesh
         self._engine = engine
         self._key: Any = None
@@ -280,7 +278,8 @@ class RayMeshIntersector:
         self.__dict__.update(state)
 
     def __repr__(self) -> str:
-        return f"RayMeshIntersector(faces={len(self.mesh.faces)}, engine={type(self._engine).__name__ if self._engine is not None else 'Scene (default)'})"
+        engine = type(self._engine).__name__ if self._engine is not None else "Scene (default)"
+        return f"RayMeshIntersector(faces={len(self.mesh.faces)}, engine={engine})"
 
 
 class _AllHits:

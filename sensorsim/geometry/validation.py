@@ -21,9 +21,7 @@ def _as_real_array(name: str, value: Any) -> np.ndarray:
         array = np.asarray(value)
     except Exception as error:  # ragged lists and the like
         raise InvalidInputError(name, f"cannot be read as an array ({error})") from None
-    if array.dtype == object or not (
-        np.issubdtype(array.dtype, np.floating) or np.issubdtype(array.dtype, np.integer)
-    ):
+    if array.dtype == object or not (np.issubdtype(array.dtype, np.floating) or np.issubdtype(array.dtype, np.integer)):
         raise InvalidInputError(name, f"must hold real numbers, got dtype {array.dtype}")
     return array
 

@@ -208,9 +208,7 @@ def _returns(block: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     elif np.all(returns == 1):
         count = np.ones(n, np.uint8)
     else:
-        raise InvalidInputError(
-            "cloud.number_of_returns", "LAS needs it for a cloud with return numbers other than 1"
-        )
+        raise InvalidInputError("cloud.number_of_returns", "LAS needs it for a cloud with return numbers other than 1")
     if np.any((returns < 1) | (returns > 15)):
         raise InvalidInputError("cloud.return_number", "LAS holds return numbers 1..15")
     if np.any((count < returns) | (count > 15)):

@@ -165,9 +165,7 @@ def icosphere(subdivisions: int) -> tuple[np.ndarray, np.ndarray]:
     return vertices, faces
 
 
-def placed(
-    vertices: np.ndarray, rotation: np.ndarray | None = None, translation=(0.0, 0.0, 0.0)
-) -> np.ndarray:
+def placed(vertices: np.ndarray, rotation: np.ndarray | None = None, translation=(0.0, 0.0, 0.0)) -> np.ndarray:
     """``vertices @ rotation.T + translation``; rotation must be proper (det +1) to keep the winding."""
     out = vertices if rotation is None else vertices @ np.asarray(rotation, dtype=np.float64).T
     return out + np.asarray(translation, dtype=np.float64)

@@ -128,9 +128,7 @@ def _ground(cell: float) -> tuple[np.ndarray, np.ndarray]:
     y, z = _ground_rows(cell)
     x = np.linspace(-HALF_LENGTH, HALF_LENGTH, int(P.box_segments(2 * HALF_LENGTH, cell)) + 1)
     nx, ny = x.size, y.size
-    vertices = np.column_stack(
-        [np.repeat(x, ny), np.tile(y, nx), np.tile(z, nx)]
-    )  # vertex (i, j) at i * ny + j
+    vertices = np.column_stack([np.repeat(x, ny), np.tile(y, nx), np.tile(z, nx)])  # vertex (i, j) at i * ny + j
     i, j = np.meshgrid(np.arange(nx - 1), np.arange(ny - 1), indexing="ij")
     base = (i * ny + j).ravel()
     quads = np.column_stack([base, base + ny, base + ny + 1, base + 1])  # +x then +y: faces +z

@@ -20,7 +20,9 @@ async def healthz() -> dict:
 async def readyz(request: Request, store: StoreDep) -> JSONResponse:
     checks = {"store": store.is_open, "native_core": _native_core_loads()}
     ready = all(checks.values())
-    return JSONResponse({"status": "ready" if ready else "not_ready", "checks": checks}, status_code=200 if ready else 503)
+    return JSONResponse(
+        {"status": "ready" if ready else "not_ready", "checks": checks}, status_code=200 if ready else 503
+    )
 
 
 @router.get("/metrics", summary="Prometheus metrics", response_class=Response)

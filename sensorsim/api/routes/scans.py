@@ -62,8 +62,15 @@ class ProducerStream(StreamingResponse):
     nothing (the request is counted as 499).
     """
 
-    def __init__(self, chunks: Iterator[bytes], stop: threading.Event, pool: ComputePool, *,
-                 media_type: str, headers: dict[str, str]):
+    def __init__(
+        self,
+        chunks: Iterator[bytes],
+        stop: threading.Event,
+        pool: ComputePool,
+        *,
+        media_type: str,
+        headers: dict[str, str],
+    ):
         # StreamingResponse's own iterator is not used: __call__ pulls ``chunks`` itself
         super().__init__(iter(()), status_code=200, headers=headers, media_type=media_type)
         self.chunks = chunks
@@ -121,16 +128,28 @@ class ProducerStream(StreamingResponse):
     "/{scene_id}/scan",
     summary="what a sensor measures from a pose (streamed)",
     description=_SCAN_DESCRIPTION,
-    responses={200: {"content": {framing.MEDIA_TYPE: {}, "application/x-pcd": {}}, "description": "the scan"}, **ERRORS},
+    responses={
+        200: {"content": {framing.MEDIA_TYPE: {}, "application/x-pcd": {}}, "description": "the scan"},
+        **ERRORS,
+    },
     response_class=Response,
 )
 async def scan(
     scene_id: str, body: ScanRequest, store: StoreDep, settings: SettingsDep, metrics: MetricsDep, pool: ComputeDep
 ) -> Response:
     plan = await pool.run(
-        scans.plan_scan, store, scene_id,
-        sensor=body.sensor, poses=_poses(body), format=body.format, fields=body.fields, frame=body.frame,
-        organized=body.organized, ideal=body.ideal, seed=body.seed, limits=_limits(settings),
+        scans.plan_scan,
+        store,
+        scene_id,
+        sensor=body.sensor,
+        poses=_poses(body),
+        format=body.format,
+        fields=body.fields,
+        frame=body.frame,
+        organized=body.organized,
+        ideal=body.ideal,
+        seed=body.seed,
+        limits=_limits(settings),
     )
     stop = threading.Event()
     chunks = scans.scan_chunks(plan, stop, on_rays=metrics.rays_cast.inc)
@@ -159,11 +178,20 @@ async def depth(
     scene_id: str, body: DepthRequest, store: StoreDep, settings: SettingsDep, metrics: MetricsDep, pool: ComputeDep
 ) -> Response:
     data = await pool.run(
-        scans.depth_exr, store, scene_id, sensor=body.sensor, poses=_poses(body), limits=_limits(settings),
-        fields=body.fields, ideal=body.ideal, seed=body.seed, on_rays=metrics.rays_cast.inc,
+        scans.depth_exr,
+        store,
+        scene_id,
+        sensor=body.sensor,
+        poses=_poses(body),
+        limits=_limits(settings),
+        fields=body.fields,
+        ideal=body.ideal,
+        seed=body.seed,
+        on_rays=metrics.rays_cast.inc,
     )
     return Response(
-        data, media_type=scans.EXR_MEDIA_TYPE,
+        data,
+        media_type=scans.EXR_MEDIA_TYPE,
         headers={"Content-Disposition": 'attachment; filename="depth.exr"', "Cache-Control": "no-store"},
     )
 

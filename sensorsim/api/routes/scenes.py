@@ -36,7 +36,9 @@ async def upload_scene(request: Request, store: StoreDep, pool: ComputeDep) -> J
     )
 
 
-@router.get("", response_model=SceneList, response_model_exclude_none=True, summary="every stored scene", responses=ERRORS)
+@router.get(
+    "", response_model=SceneList, response_model_exclude_none=True, summary="every stored scene", responses=ERRORS
+)
 async def list_scenes(store: StoreDep) -> dict:
     records = await run_in_threadpool(store.list)
     listed = []
