@@ -69,10 +69,10 @@ class SensorsimEngine(Engine):
     build_note = "sensorsim.Scene(v, f, threads=N), validation and conversions included"
 
     def __init__(self) -> None:
-        from sensorsim.geometry.scene import _core
-
-        _core()  # raises NativeCoreMissingError when the extension is not built
         from sensorsim import Scene
+        from sensorsim.geometry.scene import require_core
+
+        require_core()  # NativeCoreMissingError when the extension is not built
 
         self._scene_class = Scene
 

@@ -95,6 +95,12 @@ def core_available() -> bool:
     return True
 
 
+def require_core() -> None:
+    """Raises :class:`NativeCoreMissingError` (an ImportError) when the native core is not built,
+    with the reason and the fix in its message."""
+    _core()
+
+
 def thread_count(threads: Any) -> int:
     """The worker threads for ``threads`` (None: every core this process may use), checked as
     ``Scene.cast_rays`` checks it: the one rule for every native call's ``threads``."""
