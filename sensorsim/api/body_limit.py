@@ -49,7 +49,7 @@ class BodyLimitMiddleware:
             parts.append(message.get("body", b""))
             if not message.get("more_body", False):
                 break
-        body = {"type": "http.request", "body": b"".join(parts), "more_body": False}
+        body: dict[str, object] | None = {"type": "http.request", "body": b"".join(parts), "more_body": False}
 
         async def replay() -> dict:
             nonlocal body

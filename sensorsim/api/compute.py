@@ -52,7 +52,8 @@ class Lane:
         self.queued += 1
         try:
             with anyio.CancelScope(shield=True):
-                return await asyncio.wrap_future(future)
+                result = await asyncio.wrap_future(future)
+            return result
         finally:
             self.queued -= 1
 

@@ -39,7 +39,7 @@ class _FilePartReader:
         self._headers: dict[bytes, bytes] = {}
         self._in_file = False
 
-    def callbacks(self) -> dict:
+    def callbacks(self) -> Any:  # python-multipart's MultipartCallbacks
         return {
             "on_part_begin": self._part_begin,
             "on_header_field": self._header_field_data,

@@ -122,6 +122,7 @@ def cast_kernel(case, kernel: str | None, offset_m: float, threads: int | None =
     options = {} if kernel is None else {"kernel": kernel}
     scene = Scene(vertices, case.faces, threads=threads, **options)
     hits = scene.cast_rays(origins, case.directions, outputs=["primitive_ids"], threads=threads)
+    assert hits.primitive_ids is not None  # asked for
     return {
         "scene": scene,
         "t": hits.t_hit.astype(np.float64),

@@ -27,6 +27,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -256,8 +257,8 @@ def slivers_mesh(subdivisions: int, seed: int = 4) -> tuple[np.ndarray, np.ndarr
     e0 = q[np.arange(q.shape[0]), side]
     e1 = q[np.arange(q.shape[0]), (side + 1) % 3]
     e2 = q[np.arange(q.shape[0]), (side + 2) % 3]
-    along = rng.uniform(0.2, 0.8, q.shape[0])
-    off = 10.0 ** rng.uniform(-6.0, -2.0, q.shape[0])
+    along = np.asarray(rng.uniform(0.2, 0.8, q.shape[0]))
+    off = np.full(q.shape[0], 10.0) ** rng.uniform(-6.0, -2.0, q.shape[0])
     foot = vertices[e0] + along[:, None] * (vertices[e1] - vertices[e0])
     apex = foot + off[:, None] * (vertices[e2] - foot)
     apex_id = vertices.shape[0] + np.arange(q.shape[0])
@@ -305,7 +306,7 @@ def road_case(elevations: int, azimuths: int, seed: int = 6) -> Case:
     c, d = index[1:, 1:].ravel(), index[:-1, 1:].ravel()
     faces = np.concatenate([np.stack([a, b, c], 1), np.stack([a, c, d], 1)])
     x0 = -ROAD_LENGTH / 2.0 + 10.0
-    origin = snap([x0, 0.0, float(road_height(np.array(x0), np.array(0.0))) + LIDAR_HEIGHT], ORIGIN_GRID)
+    origin = snap(np.array([x0, 0.0, float(road_height(np.array(x0), np.array(0.0))) + LIDAR_HEIGHT]), ORIGIN_GRID)
     grazing = elevations * 7 // 8
     elevation = np.concatenate([-np.geomspace(1e-1, 1e-3, grazing), np.linspace(-9e-4, 1e-3, elevations - grazing)])
     azimuth = np.linspace(-4e-3, 4e-3, azimuths)
@@ -331,7 +332,7 @@ def delft_case(rays: int, seed: int = 7, path: Path | str = DELFT) -> Case | Non
         return None
     import trimesh
 
-    mesh = trimesh.load(path, process=False)
+    mesh: Any = trimesh.load(path, process=False)  # a Trimesh for an OBJ file
     vertices, faces = np.asarray(mesh.vertices, np.float64), np.asarray(mesh.faces, np.int64)
     rng = np.random.default_rng(seed)
     lo, hi = vertices.min(axis=0), vertices.max(axis=0)
@@ -361,6 +362,7 @@ def delft_case(rays: int, seed: int = 7, path: Path | str = DELFT) -> Case | Non
 def report_cases(quick: bool = False, delft: Path | str = DELFT) -> list[Case]:
     """The report's cases; ``quick`` makes each about five times smaller; ``delft``: the mesh file
     of the Delft case (left out if it does not exist)."""
+    cases: list[Case | None]
     if quick:
         cases = [sphere_case(2, 256), block_case(600, 256), slivers_case(1, 256), road_case(64, 16)]
     else:

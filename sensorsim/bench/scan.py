@@ -126,7 +126,7 @@ def run(args: argparse.Namespace) -> int:
             f"  ({verdict} the {TARGET_RATIO:g}x target)"
         )
     if args.json:
-        runs = [
+        rows = [
             {
                 "threads": r["threads"],
                 "seconds": r["seconds"],
@@ -148,8 +148,8 @@ def run(args: argparse.Namespace) -> int:
             "ideal": args.ideal,
             "repeat": args.repeat,
             "target_ratio": TARGET_RATIO,
-            **runs[0],
-            "runs": runs,
+            **rows[0],
+            "runs": rows,
         }
         Path(args.json).write_text(json.dumps(document, indent=2) + "\n")
     return 0

@@ -442,7 +442,7 @@ def first_byte(server: Server, scene_id: str, pose: tuple[float, float, float], 
     print(f"\n1. One {SENSOR} sweep from the street: time to first byte and total (median of {plan.repeat})")
     warm = timed_scan(server.port, scene_id, _scan_body(pose))  # thread pools, first-call costs
     check(warm.status == 200, f"warm-up scan answers 200 (got {warm.status})")
-    cases = (
+    cases: tuple[tuple[str, str, dict[str, Any]], ...] = (
         ("pcd", "PCD (misses dropped)", {"format": "pcd", "seed": 1}),
         ("pcd-organized", "PCD organized (NaN misses)", {"format": "pcd", "organized": True, "seed": 1}),
         ("frames", "frames stream", {"format": "frames", "seed": 1}),
@@ -469,7 +469,7 @@ def first_byte(server: Server, scene_id: str, pose: tuple[float, float, float], 
 
     for key, expect_all in (("pcd", False), ("pcd-organized", True)):
         try:
-            cloud = pypcd4.PointCloud.from_fileobj(io.BytesIO(kept[key].body))
+            cloud = pypcd4.PointCloud.from_fileobj(io.BufferedReader(io.BytesIO(kept[key].body)))
             fields, points = tuple(cloud.fields), int(cloud.points)
         except Exception as error:  # noqa: BLE001 - any reader failure is the finding
             check(False, f"{key}: pypcd4 reads the body ({type(error).__name__}: {error})")
@@ -512,7 +512,8 @@ def memory(server: Server, scene_id: str, pose: tuple[float, float, float], plan
     from sensorsim.sensors import load_sensor
 
     config = load_sensor(SENSOR)
-    sweep_s = 1.0 / float(config.rotation_hz)
+    # a spinning head; until the pipeline refactor gives every sensor model its own timing
+    sweep_s = 1.0 / float(config.rotation_hz)  # type: ignore[union-attr]
     few, many = plan.poses
     print(f"\n2. Server memory during one streamed trajectory request: {few} poses vs {many} poses, each twice")
     print(f"  {'poses':>6}{'sweeps':>8}{'points':>13}{'Mrays':>8}{'seconds':>9}{'RSS before':>13}{'peak':>12}  source")

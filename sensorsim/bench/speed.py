@@ -481,15 +481,17 @@ def _measure_workload(
                 row["engines"][name]["ratio_rounds"] = ratios
         anchors = {name: speed for name, speed in speeds.items() if name != "sensorsim"}
         if anchors:
-            best_anchor = max(anchors, key=anchors.get)
+            best_anchor = max(anchors, key=lambda name: anchors[name])
             row["best_anchor"] = best_anchor
             row["ratio_sensorsim_over_best_anchor"] = row["engines"][best_anchor]["ratio_sensorsim_over_this"]
-            ratios = row["engines"][best_anchor]["ratio_rounds"]
-            row["ratio_best_anchor_range"] = [float(min(ratios)), float(max(ratios))]
+            rounds = row["engines"][best_anchor]["ratio_rounds"]
+            row["ratio_best_anchor_range"] = [float(min(rounds)), float(max(rounds))]
             if "flat_mrays_s" in row["engines"]["sensorsim"]:
-                flat = samples[("sensorsim", row["engines"]["sensorsim"]["flat_order"])]
+                mine_flat = samples[("sensorsim", row["engines"]["sensorsim"]["flat_order"])]
                 theirs = samples[(best_anchor, row["engines"][best_anchor]["order"])]
-                row["ratio_sensorsim_flat_over_best_anchor"] = float(np.median([b / a for a, b in zip(flat, theirs)]))
+                row["ratio_sensorsim_flat_over_best_anchor"] = float(
+                    np.median([b / a for a, b in zip(mine_flat, theirs)])
+                )
     return row
 
 

@@ -38,7 +38,7 @@ import io
 import os
 import re
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 
@@ -124,9 +124,8 @@ def load_meshes(source: Any, file_type: str | None = None) -> list[LoadedMesh]:
             skipped[kind] = skipped.get(kind, 0) + 1
             continue
         label_node = _instance_label(graph, node)
-        instances.append(
-            (geometry_rank.get(geometry_name, len(geometry_rank)), label_node, geometry_name, geometry, transform)
-        )
+        name = cast(str, geometry_name)  # trimesh types node data loosely; a mesh node names its geometry
+        instances.append((geometry_rank.get(name, len(geometry_rank)), label_node, name, geometry, transform))
 
     if not instances:
         if skipped:

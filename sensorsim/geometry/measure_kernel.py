@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-from sensorsim.geometry.scene import _core
+from sensorsim.geometry.scene import native
 
 #: The record fields the kernel writes, in its order (measure.h, RecordField), with their dtypes.
 RECORD_FIELDS = {
@@ -43,7 +43,7 @@ ROW_SOURCES = {"record": 0, "index": 1, "one": 2}
 
 def return_model(**values: Any) -> Any:
     """A native ``ReturnModel`` (measure.h) with these attributes set (flags and double constants)."""
-    model = _core().ReturnModel()
+    model = native.ReturnModel()
     for name, value in values.items():
         setattr(model, name, value)
     return model
@@ -76,7 +76,7 @@ def measure_returns(
     range_m = np.empty(n, dtype=np.float64)
     depth = np.empty(n, dtype=np.float64) if model.depth_camera else None
     pixels = np.empty(n, dtype=np.float32) if image else None
-    _core().measure_returns(model, t, index, axial, uniform, log_term, valid, range_m, depth, pixels, int(threads))
+    native.measure_returns(model, t, index, axial, uniform, log_term, valid, range_m, depth, pixels, int(threads))
     return valid.view(np.bool_), range_m, depth, pixels
 
 
@@ -85,7 +85,7 @@ def draw_uniforms(stream: tuple[int, int], shape: tuple[int, ...], threads: int)
     the state ``stream`` = ``(state, inc)`` of ``bit_generator.state["state"]``, drawn on ``threads``
     threads (the generator itself is not moved on)."""
     out = np.empty(shape, dtype=np.float64)
-    _core().draw_uniforms(*_halves(stream[0]), *_halves(stream[1]), out.reshape(-1), int(threads))
+    native.draw_uniforms(*_halves(stream[0]), *_halves(stream[1]), out.reshape(-1), int(threads))
     return out
 
 
@@ -111,7 +111,7 @@ def write_records(
             raise ValueError(f"the {name} output holds {view.shape[0]} bytes, fewer than {rows} records need")
         fields.append(view)
         strides.append(int(stride))
-    written = _core().write_records(
+    written = native.write_records(
         fields=fields,
         strides=strides,
         xyz64=bool(xyz64),

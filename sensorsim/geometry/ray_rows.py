@@ -12,8 +12,8 @@ from typing import Any
 
 import numpy as np
 
-from sensorsim.geometry.scene import _core, thread_count
 from sensorsim.geometry.scene import core_available as available
+from sensorsim.geometry.scene import native, thread_count
 
 
 def rotate_rows_numpy(vectors: np.ndarray, matrix: np.ndarray) -> np.ndarray:
@@ -39,7 +39,7 @@ def rotate_rows(rows: np.ndarray, matrix: np.ndarray, threads: Any = None) -> np
     if not available():
         return rotate_rows_numpy(rows, matrix)
     out = np.empty((rows.shape[0], 3), dtype=np.float64)
-    _core().rotate_rows(rows, matrix, out, thread_count(threads))
+    native.rotate_rows(rows, matrix, out, thread_count(threads))
     return out
 
 
@@ -51,7 +51,7 @@ def take_rows(rows: np.ndarray, index: np.ndarray, threads: Any = None) -> np.nd
     if not available() or not rows.flags.c_contiguous:
         return np.take(rows, index, axis=0)
     out = np.empty((index.shape[0], 3), dtype=np.float64)
-    _core().take_rows(rows, index, out, thread_count(threads))
+    native.take_rows(rows, index, out, thread_count(threads))
     return out
 
 
@@ -62,5 +62,5 @@ def repeat_row(row: np.ndarray, count: int, threads: Any = None) -> np.ndarray:
     if not available():
         out[:] = row
         return out
-    _core().repeat_row(row, out, thread_count(threads))
+    native.repeat_row(row, out, thread_count(threads))
     return out

@@ -189,7 +189,7 @@ class ReferenceScene:
             stack.append((start + half, end))  # pushed first, so the left half is taken first
             stack.append((start, start + half))
         self._leaf_start = np.array(leaves, dtype=np.int64)
-        self._leaf_count = np.diff(np.append(self._leaf_start, a.shape[0]))
+        self._leaf_count: np.ndarray = np.diff(np.append(self._leaf_start, a.shape[0]))
         return order
 
     def _spheres(self) -> None:

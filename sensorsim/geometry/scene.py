@@ -5,7 +5,7 @@ from __future__ import annotations
 import os
 import time
 from collections.abc import Iterable, Sequence
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -14,7 +14,7 @@ from sensorsim.geometry import validation
 from sensorsim.geometry.hits import OUTPUTS, RayHits
 
 
-def _core():
+def _core() -> Any:
     try:
         from sensorsim import _core
     except ImportError as error:  # a source checkout without a build, or a broken wheel
@@ -23,6 +23,21 @@ def _core():
             f"`pip install .` (needs a C++17 compiler) ({error})"
         ) from None
     return _core
+
+
+class _NativeOnFirstUse:
+    """``sensorsim._core``, imported when one of its names is first used, so that a missing build
+    is a readable NativeCoreMissingError there and not an import crash."""
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(_core(), name)
+
+
+if TYPE_CHECKING:
+    # The type checker reads the module's generated stub (sensorsim/_core.pyi) through this name.
+    from sensorsim import _core as native
+else:
+    native = _NativeOnFirstUse()
 
 
 #: The ray/triangle kernels a Scene can be built with (src/core/kernel.h has each contract).
@@ -65,11 +80,11 @@ def choose_simd(simd: Any) -> int:
     """The native instruction-set id for ``simd`` ("auto", "sse2", "avx2" or "avx512"); one the
     CPU lacks is refused rather than silently replaced."""
     if simd is None or simd == "auto":
-        return max(i for i in SIMD.values() if _core().isa_available(i))
+        return max(i for i in SIMD.values() if native.isa_available(i))
     if not isinstance(simd, str) or simd not in SIMD:
         raise InvalidInputError("simd", f"unknown instruction set {simd!r}; known: auto, {', '.join(SIMD)}")
-    if not _core().isa_available(SIMD[simd]):
-        available = ", ".join(name for name, i in SIMD.items() if _core().isa_available(i))
+    if not native.isa_available(SIMD[simd]):
+        available = ", ".join(name for name, i in SIMD.items() if native.isa_available(i))
         raise InvalidInputError("simd", f"{simd!r} is not available on this CPU; available: {available}")
     return SIMD[simd]
 
@@ -142,7 +157,7 @@ class Scene:
         arrays = []
         for index, mesh in enumerate(meshes):
             if hasattr(mesh, "vertices") and hasattr(mesh, "faces"):
-                pair = (mesh.vertices, mesh.faces)
+                pair: tuple[Any, ...] = (mesh.vertices, mesh.faces)
             else:
                 try:
                     pair = tuple(mesh)
@@ -171,7 +186,6 @@ class Scene:
     def _build(
         self, arrays: Sequence[tuple[np.ndarray, np.ndarray]], threads: Any, kernel: Any, simd: Any = "auto"
     ) -> None:
-        core = _core()
         nthreads = _threads(threads)
         kernel_name, kernel_reason = choose_kernel(kernel)
         isa = choose_simd(simd)
@@ -190,7 +204,7 @@ class Scene:
         )
         geometry_of_face = np.repeat(np.arange(len(arrays), dtype=np.int32), np.diff(offsets))
         start = time.perf_counter()
-        self._native = core.Scene(vertices, faces, geometry_of_face, nthreads, KERNELS[kernel_name], isa)
+        self._native = native.Scene(vertices, faces, geometry_of_face, nthreads, KERNELS[kernel_name], isa)
         build_seconds = time.perf_counter() - start
         self._face_offsets = offsets[:-1].astype(np.int32)
         self.geometry_count = len(arrays)
@@ -246,6 +260,7 @@ class Scene:
         geom = np.empty(n, dtype=np.int32) if "geometry_ids" in wanted else None
         uvs = np.empty((n, 2), dtype=np.float32) if "primitive_uvs" in wanted else None
         normals = np.empty((n, 3), dtype=np.float32) if "primitive_normals" in wanted else None
+        geom_scratch: np.ndarray | None
         if geom is None and prim is not None and self.geometry_count > 1:
             geom_scratch = np.empty(n, dtype=np.int32)  # needed to make ids local to their geometry
         else:
@@ -253,6 +268,7 @@ class Scene:
         columns = shape[-1] if len(shape) >= 2 else 0
         self._native.cast(o, d, low, high, t_hit, prim, geom_scratch, uvs, normals, _threads(threads), columns)
         if prim is not None and self.geometry_count > 1:
+            assert geom_scratch is not None  # allocated above for this case
             hit = prim >= 0
             prim[hit] -= self._face_offsets[geom_scratch[hit]]
 

@@ -35,6 +35,7 @@ from typing import Any
 import numpy as np
 
 from sensorsim.errors import InvalidInputError
+from sensorsim.geometry.engine import RayEngine
 
 __all__ = ["RayMeshIntersector", "attach"]
 
@@ -53,7 +54,7 @@ _EMPTY_INT = np.zeros(0, dtype=np.int64)
 class _MeshState:
     """What the queries need from the mesh, built once per mesh content."""
 
-    def __init__(self, mesh: Any, engine: Any):
+    def __init__(self, mesh: Any, engine: RayEngine | None):
         vertices = np.asarray(mesh.vertices, dtype=np.float64)
         faces = np.asarray(mesh.faces, dtype=np.int64).reshape(-1, 3)
         if vertices.ndim != 2 or vertices.shape[1] != 3:
@@ -64,7 +65,7 @@ class _MeshState:
             from sensorsim.geometry.scene import Scene
 
             engine = Scene(vertices, faces)
-        self.engine = engine
+        self.engine: RayEngine = engine
         self.face_count = len(faces)
         a = vertices[faces[:, 0]]
         self.plane_origins = a
@@ -89,7 +90,7 @@ class RayMeshIntersector:
         exactly ``mesh.faces`` as one geometry; default: a ``sensorsim.Scene`` of the mesh.
     """
 
-    def __init__(self, mesh: Any, engine: Any = None):
+    def __init__(self, mesh: Any, engine: RayEngine | None = None):
         if not (hasattr(mesh, "vertices") and hasattr(mesh, "faces")):
             raise InvalidInputError("mesh", f"must have vertices and faces, got {type(mesh).__name__}")
         if engine is not None:
@@ -107,7 +108,7 @@ class RayMeshIntersector:
     # -- the engine ---------------------------------------------------------------------------
 
     @property
-    def engine(self) -> Any:
+    def engine(self) -> RayEngine:
         """The Scene answering the queries (built on first use unless one was passed in)."""
         return self._current().engine
 
@@ -295,7 +296,7 @@ class _AllHits:
         )
 
 
-def attach(mesh: Any, engine: Any = None) -> RayMeshIntersector:
+def attach(mesh: Any, engine: RayEngine | None = None) -> RayMeshIntersector:
     """Make ``mesh.ray`` a sensorsim-backed :class:`RayMeshIntersector` and return it.
 
     trimesh creates a fresh ``ray`` for copies of the mesh; attach those again.

@@ -104,6 +104,18 @@ class CloudMeta:
         return d
 
 
+def field_names(dtype: np.dtype) -> tuple[str, ...]:
+    """A record dtype's field names in order; none for a plain dtype."""
+    return dtype.names or ()
+
+
+def field_dtype(dtype: np.dtype, name: str) -> np.dtype:
+    """The dtype of field ``name`` of a record dtype (KeyError if it has no such field)."""
+    if dtype.fields is None:
+        raise KeyError(name)
+    return dtype.fields[name][0]
+
+
 def finite_vector(name: str, value: Any, n: int) -> tuple[float, ...]:
     """``value`` as a tuple of ``n`` finite floats, or ``InvalidInputError(name, ...)``."""
     try:
@@ -121,7 +133,8 @@ def unit_quaternion(name: str, value: Any) -> tuple[float, float, float, float]:
     norm = math.sqrt(sum(c * c for c in q))
     if abs(norm - 1.0) > 1e-3:
         raise InvalidInputError(name, f"must be a unit quaternion (x, y, z, w), has norm {norm:.6g}")
-    return tuple(c / norm for c in q)
+    x, y, z, w = (c / norm for c in q)
+    return x, y, z, w
 
 
 def cloud_dtype(optional: Iterable[str] = (), *, xyz: Any = np.float32) -> np.dtype:
@@ -153,7 +166,7 @@ def layout(dtype: Any) -> np.dtype:
     dtype = np.dtype(dtype)
     if dtype.names is None:
         raise InvalidInputError("cloud", f"must be a structured array with named fields, got dtype {dtype}")
-    present = dict((name, dtype.fields[name][0]) for name in dtype.names)
+    present = {name: field_dtype(dtype, name) for name in field_names(dtype)}
     missing = [name for name in REQUIRED_FIELDS if name not in present]
     if missing:
         raise InvalidInputError(
@@ -208,15 +221,15 @@ def conform(cloud: Any, dtype: np.dtype, *, name: str = "cloud") -> np.ndarray:
         raise InvalidInputError(name, f"must be one-dimensional (one record per point), got shape {cloud.shape}")
     if cloud.dtype == dtype and cloud.flags.c_contiguous:
         return cloud
-    have, want = set(cloud.dtype.names), set(dtype.names)
+    have, want = set(field_names(cloud.dtype)), set(field_names(dtype))
     if have != want:
         extra, lacking = sorted(have - want), sorted(want - have)
         field = f"{name}.{(lacking or extra)[0]}"
         raise InvalidInputError(field, f"fields differ from the declared ones (missing {lacking}, unexpected {extra})")
     out = np.empty(cloud.shape[0], dtype=dtype)
-    for field in dtype.names:
-        source = cloud.dtype.fields[field][0]
-        target = dtype.fields[field][0]
+    for field in field_names(dtype):
+        source = field_dtype(cloud.dtype, field)
+        target = field_dtype(dtype, field)
         if source.newbyteorder("<") != target.newbyteorder("<"):
             raise InvalidInputError(f"{name}.{field}", f"must be {target.name}, got {source}")
         out[field] = cloud[field]

@@ -33,14 +33,14 @@ import datetime
 import json
 import tempfile
 from collections.abc import Iterable, Iterator
-from typing import Any, BinaryIO
+from typing import Any
 
 import laspy
 import numpy as np
 
 from sensorsim.errors import InvalidInputError
-from sensorsim.io.cloud import CloudMeta, conform, layout, validate_cloud
-from sensorsim.io.stream import output
+from sensorsim.io.cloud import CloudMeta, conform, field_dtype, field_names, layout, validate_cloud
+from sensorsim.io.stream import ByteSink, output
 
 POINT_FORMAT = 6
 DEFAULT_SCALE_M = 0.001
@@ -80,7 +80,7 @@ class LasStreamWriter:
 
     def __init__(
         self,
-        file: BinaryIO,
+        file: ByteSink,
         fields: Any,
         meta: CloudMeta,
         *,
@@ -116,9 +116,9 @@ class LasStreamWriter:
         header.generating_software = "sensorsim"
         if creation_date is not None:
             header.creation_date = creation_date
-        extra = [n for n in self.dtype.names if n not in _STANDARD]
+        extra = [n for n in field_names(self.dtype) if n not in _STANDARD]
         header.add_extra_dims(
-            [laspy.ExtraBytesParams(n, self.dtype.fields[n][0], _DESCRIPTIONS.get(n, "")) for n in extra]
+            [laspy.ExtraBytesParams(n, field_dtype(self.dtype, n), _DESCRIPTIONS.get(n, "")) for n in extra]
         )
         for vlr in header.vlrs.get("ExtraBytesVlr"):
             for struct in vlr.extra_bytes_structs:
@@ -152,7 +152,7 @@ class LasStreamWriter:
         record["gps_time"] = self.meta.scan_start_s + block["time"].astype(np.float64)
         returns, count = _returns(block)
         record["return_number"], record["number_of_returns"] = returns, count
-        for name in self.dtype.names:
+        for name in field_names(self.dtype):
             if name not in _STANDARD:
                 record[name] = block[name]
         return record
@@ -196,7 +196,7 @@ def _scaled(name: str, values: np.ndarray, offset: float, scale: float) -> np.nd
 
 
 def _returns(block: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    names = block.dtype.names
+    names = field_names(block.dtype)
     n = block.shape[0]
     if "return_number" not in names:
         if "number_of_returns" in names:

@@ -21,12 +21,12 @@ import io
 import json
 import zipfile
 from collections.abc import Iterable, Iterator
-from typing import Any, BinaryIO
+from typing import Any
 
 import numpy as np
 
 from sensorsim.io.cloud import CloudMeta, validate_cloud
-from sensorsim.io.stream import BlockEncoder, StreamWriter, iter_chunks, output, write_whole
+from sensorsim.io.stream import BlockEncoder, ByteSink, StreamWriter, iter_chunks, output, write_whole
 
 #: Zip's earliest date: members carry it instead of the time of writing.
 _ZIP_EPOCH = (1980, 1, 1, 0, 0, 0)
@@ -54,7 +54,7 @@ class NpyEncoder(BlockEncoder):
 class NpyStreamWriter(StreamWriter):
     """Writes an NPY file to ``file`` as blocks of points arrive; ``count`` is declared up front."""
 
-    def __init__(self, file: BinaryIO, fields: Any, count: int):
+    def __init__(self, file: ByteSink, fields: Any, count: int):
         super().__init__(file, NpyEncoder(fields, count))
 
 
@@ -73,10 +73,10 @@ class _ForwardOnly:
     """A file seen without ``tell`` and ``seek``, so that zipfile writes the same bytes to any
     destination (data descriptors instead of going back to patch member headers)."""
 
-    def __init__(self, file: BinaryIO):
+    def __init__(self, file: ByteSink):
         self._file = file
 
-    def write(self, data) -> int:
+    def write(self, data: bytes, /) -> int:
         self._file.write(data)
         return len(data)
 
@@ -84,6 +84,9 @@ class _ForwardOnly:
         flush = getattr(self._file, "flush", None)
         if flush is not None:
             flush()
+
+    def close(self) -> None:
+        """Nothing: the file belongs to the caller (zipfile does not close a file it was given)."""
 
 
 class NpzStreamWriter:
@@ -93,7 +96,7 @@ class NpzStreamWriter:
     central directory); the file itself is left open. Usable as a context manager.
     """
 
-    def __init__(self, file: BinaryIO, fields: Any, count: int, meta: CloudMeta, *, compress: bool = False):
+    def __init__(self, file: ByteSink, fields: Any, count: int, meta: CloudMeta, *, compress: bool = False):
         self.encoder = NpyEncoder(fields, count)
         self.closed = False
         method = zipfile.ZIP_DEFLATED if compress else zipfile.ZIP_STORED

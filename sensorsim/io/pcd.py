@@ -15,12 +15,12 @@ from __future__ import annotations
 
 import json
 from collections.abc import Iterable, Iterator
-from typing import Any, BinaryIO
+from typing import Any
 
 import numpy as np
 
-from sensorsim.io.cloud import CloudMeta, validate_cloud
-from sensorsim.io.stream import BlockEncoder, StreamWriter, iter_chunks, write_whole
+from sensorsim.io.cloud import CloudMeta, field_dtype, field_names, validate_cloud
+from sensorsim.io.stream import BlockEncoder, ByteSink, StreamWriter, iter_chunks, write_whole
 
 _TYPE = {"f": "F", "i": "I", "u": "U"}
 
@@ -33,7 +33,7 @@ class PcdEncoder(BlockEncoder):
         self.meta = meta
 
     def header(self) -> bytes:
-        types = [self.dtype.fields[name][0] for name in self.dtype.names]
+        types = [field_dtype(self.dtype, name) for name in field_names(self.dtype)]
         meta = self.meta
         if meta.frame == "world":
             qx, qy, qz, qw = meta.orientation
@@ -44,7 +44,7 @@ class PcdEncoder(BlockEncoder):
             "# .PCD v0.7 - Point Cloud Data file format",
             "# sensorsim " + json.dumps(meta.to_dict(), separators=(",", ":")),
             "VERSION 0.7",
-            "FIELDS " + " ".join(self.dtype.names),
+            "FIELDS " + " ".join(field_names(self.dtype)),
             "SIZE " + " ".join(str(t.itemsize) for t in types),
             "TYPE " + " ".join(_TYPE[t.kind] for t in types),
             "COUNT " + " ".join("1" for _ in types),
@@ -60,7 +60,7 @@ class PcdEncoder(BlockEncoder):
 class PcdStreamWriter(StreamWriter):
     """Writes a PCD file to ``file`` as blocks of points arrive; ``count`` is declared up front."""
 
-    def __init__(self, file: BinaryIO, fields: Any, count: int, meta: CloudMeta):
+    def __init__(self, file: ByteSink, fields: Any, count: int, meta: CloudMeta):
         super().__init__(file, PcdEncoder(fields, count, meta))
 
 

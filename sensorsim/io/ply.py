@@ -10,13 +10,13 @@ from __future__ import annotations
 
 import json
 from collections.abc import Iterable, Iterator
-from typing import Any, BinaryIO
+from typing import Any
 
 import numpy as np
 
 from sensorsim.errors import InvalidInputError
-from sensorsim.io.cloud import CloudMeta, validate_cloud
-from sensorsim.io.stream import BlockEncoder, StreamWriter, iter_chunks, write_whole
+from sensorsim.io.cloud import CloudMeta, field_dtype, field_names, validate_cloud
+from sensorsim.io.stream import BlockEncoder, ByteSink, StreamWriter, iter_chunks, write_whole
 
 #: PLY's type names for the dtypes a cloud's fields may have.
 _TYPE = {
@@ -42,11 +42,11 @@ class PlyEncoder(BlockEncoder):
             "comment sensorsim " + json.dumps(self.meta.to_dict(), separators=(",", ":")),
             f"element vertex {self.count}",
         ]
-        names = [PLY_NAMES.get(name, name) for name in self.dtype.names]
-        for name, ply_name in zip(self.dtype.names, names):
+        names = [PLY_NAMES.get(name, name) for name in field_names(self.dtype)]
+        for name, ply_name in zip(field_names(self.dtype), names):
             if names.count(ply_name) > 1:
                 raise InvalidInputError(f"cloud.{name}", f"is written to PLY as {ply_name!r}, which another field has")
-            t = self.dtype.fields[name][0]
+            t = field_dtype(self.dtype, name)
             lines.append(f"property {_TYPE[t.kind + str(t.itemsize)]} {ply_name}")
         lines.append("end_header")
         return ("\n".join(lines) + "\n").encode("ascii")
@@ -55,7 +55,7 @@ class PlyEncoder(BlockEncoder):
 class PlyStreamWriter(StreamWriter):
     """Writes a PLY file to ``file`` as blocks of points arrive; ``count`` is declared up front."""
 
-    def __init__(self, file: BinaryIO, fields: Any, count: int, meta: CloudMeta):
+    def __init__(self, file: ByteSink, fields: Any, count: int, meta: CloudMeta):
         super().__init__(file, PlyEncoder(fields, count, meta))
 
 

@@ -54,6 +54,7 @@ def pointcloud2_fields(dtype: np.dtype) -> list[PointField]:
     dtype = np.dtype(dtype)
     if dtype.names is None:
         raise InvalidInputError("dtype", f"must be a structured dtype, got {dtype}")
+    assert dtype.fields is not None  # a record dtype has both
     fields = []
     for name in dtype.names:
         field_type, offset = dtype.fields[name][:2]

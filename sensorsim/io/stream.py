@@ -12,12 +12,19 @@ from __future__ import annotations
 import contextlib
 import os
 from collections.abc import Iterable, Iterator
-from typing import Any, BinaryIO
+from typing import Any, Protocol
 
 import numpy as np
 
 from sensorsim.errors import InvalidInputError
 from sensorsim.io.cloud import conform, layout
+
+
+class ByteSink(Protocol):
+    """Where a writer puts its bytes: a binary file, a spooled temporary file, a socket's file, or
+    a collector that hands the chunks on. Only ``write`` is asked for; the sink stays open."""
+
+    def write(self, data: bytes | memoryview, /) -> object: ...
 
 
 class BlockEncoder:
@@ -47,7 +54,7 @@ class BlockEncoder:
                 "count", f"declared {self.count} points, given {self.written + block.shape[0]} so far"
             )
         self.written += block.shape[0]
-        return memoryview(block).cast("B") if block.size else b""
+        return block.data.cast("B") if block.size else b""
 
     def trailer(self) -> bytes:
         if self.written != self.count:
@@ -63,7 +70,7 @@ class StreamWriter:
     it belongs to the caller.
     """
 
-    def __init__(self, file: BinaryIO, encoder: BlockEncoder):
+    def __init__(self, file: ByteSink, encoder: BlockEncoder):
         self.file = file
         self.encoder = encoder
         self.closed = False
@@ -110,7 +117,7 @@ def write_whole(file: Any, encoder: BlockEncoder, cloud: np.ndarray) -> None:
 
 
 @contextlib.contextmanager
-def output(path_or_file: Any) -> Iterator[BinaryIO]:
+def output(path_or_file: Any) -> Iterator[ByteSink]:
     """A binary file to write to: opened (and closed) here for a path, as given for a file object."""
     if isinstance(path_or_file, (str, os.PathLike)):
         with open(path_or_file, "wb") as f:

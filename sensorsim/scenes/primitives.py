@@ -120,12 +120,12 @@ def cone(sides: int, radius: float, z0: float, z1: float) -> tuple[np.ndarray, n
 
 def _icosahedron() -> tuple[np.ndarray, np.ndarray]:
     phi = (1.0 + np.sqrt(5.0)) / 2.0
-    vertices = []
+    corners: list[list[float]] = []
     for s1 in (-1.0, 1.0):
         for s2 in (-1.0, 1.0):
             # The three cyclic placements of (0, +-1, +-phi): the twelve corners.
-            vertices += [[0.0, s1, s2 * phi], [s1, s2 * phi, 0.0], [s2 * phi, 0.0, s1]]
-    vertices = np.array(vertices)
+            corners += [[0.0, s1, s2 * phi], [s1, s2 * phi, 0.0], [s2 * phi, 0.0, s1]]
+    vertices = np.array(corners)
     # The faces are the vertex triples at mutual distance 2 (the edge length); found, not typed.
     triples = np.array([(i, j, k) for i in range(12) for j in range(i + 1, 12) for k in range(j + 1, 12)])
     p, q, r = (vertices[triples[:, m]] for m in range(3))

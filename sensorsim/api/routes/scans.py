@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 import threading
-from collections.abc import Iterator
-from typing import Any
+from collections.abc import Generator, Iterator
+from typing import Any, cast
 
 import anyio
 from fastapi import APIRouter
@@ -73,7 +73,8 @@ class ProducerStream(StreamingResponse):
     ):
         # StreamingResponse's own iterator is not used: __call__ pulls ``chunks`` itself
         super().__init__(iter(()), status_code=200, headers=headers, media_type=media_type)
-        self.chunks = chunks
+        # a generator (service.scans.scan_chunks): closing it stops the scan
+        self.chunks = cast(Generator[bytes, None, None], chunks)
         self.stop = stop
         self.pool = pool
 
