@@ -33,8 +33,31 @@ target_link_libraries(_core PRIVATE Threads::Threads)
 # Numerics are part of the contract: IEEE semantics (NaN, inf, signed zero) and no fused
 # multiply-add contraction, so that the watertight test's shared-edge values are bit-identical
 # at every call site and results do not change with the instruction set. Never -ffast-math.
+#
+# SENSORSIM_WERROR turns the core's warnings into errors (CI builds with it on).
+# SENSORSIM_SANITIZE builds the core under AddressSanitizer and UndefinedBehaviorSanitizer, at -O1
+# with debug info, for CI's sanitizer run of the core tests: the interpreter is not instrumented,
+# so that run preloads libasan (see .ci/run). Any UB report aborts the process, so a test run
+# cannot pass with one. The numerics flags stay the same in both builds.
+option(SENSORSIM_WERROR "compile the native core with -Werror" OFF)
+option(SENSORSIM_SANITIZE "build the native core with ASan and UBSan (-O1 -g)" OFF)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(_core PRIVATE -O3 -ffp-contract=off -fno-fast-math -Wall -Wextra)
+  if(SENSORSIM_SANITIZE)
+    set(_opt -O1 -g -fno-omit-frame-pointer)
+  else()
+    set(_opt -O3)
+  endif()
+  target_compile_options(_core PRIVATE ${_opt} -ffp-contract=off -fno-fast-math -Wall -Wextra)
+  if(SENSORSIM_WERROR)
+    target_compile_options(_core PRIVATE -Werror)
+  endif()
+  if(SENSORSIM_SANITIZE)
+    set(_sanitize -fsanitize=address,undefined -fno-sanitize-recover=undefined)
+    target_compile_options(_core PRIVATE ${_sanitize})
+    target_link_options(_core PRIVATE ${_sanitize})
+  endif()
+elseif(SENSORSIM_WERROR OR SENSORSIM_SANITIZE)
+  message(FATAL_ERROR "SENSORSIM_WERROR and SENSORSIM_SANITIZE need GCC or Clang")
 endif()
 
 if(SKBUILD)
