@@ -30,7 +30,9 @@ class _NativeOnFirstUse:
     is a readable NativeCoreMissingError there and not an import crash."""
 
     def __getattr__(self, name: str) -> Any:
-        return getattr(_core(), name)
+        value = getattr(_core(), name)
+        setattr(self, name, value)  # found directly from now on: no import per native call
+        return value
 
 
 if TYPE_CHECKING:
