@@ -124,31 +124,6 @@ Scene::Scene(const double* vertices, size_t nv, const int32_t* faces, size_t nf,
     stats_.bytes_fallback = vertices_.size() * sizeof(Vec3f) + faces_.bytes();
 }
 
-void Scene::write_hit(size_t i, bool found, const Hit& hit, const HitOutputs& out) const {
-    if (!found) {
-        if (out.t) out.t[i] = std::numeric_limits<float>::infinity();
-        if (out.prim) out.prim[i] = -1;
-        if (out.geom) out.geom[i] = -1;
-        if (out.uv) out.uv[2 * i] = out.uv[2 * i + 1] = 0.0f;
-        if (out.normal) out.normal[3 * i] = out.normal[3 * i + 1] = out.normal[3 * i + 2] = 0.0f;
-        return;
-    }
-    const TriRecord& r = records_[hit.record];
-    if (out.t) out.t[i] = static_cast<float>(hit.t_user);  // already a float32 value (report_distance)
-    if (out.prim) out.prim[i] = static_cast<int32_t>(r.prim);
-    if (out.geom) out.geom[i] = static_cast<int32_t>(r.geom);
-    if (out.uv) {
-        out.uv[2 * i] = hit.lam + 0.0f;  // + 0.0f: no -0.0 in results
-        out.uv[2 * i + 1] = hit.mu + 0.0f;
-    }
-    if (out.normal) {
-        const Vec3f nrm = record_normal(r);
-        out.normal[3 * i] = nrm.x;
-        out.normal[3 * i + 1] = nrm.y;
-        out.normal[3 * i + 2] = nrm.z;
-    }
-}
-
 bool isa_available(Isa isa) {
     switch (isa) {
         case Isa::Sse2: return true;  // the baseline: SSE2 on x86-64, scalar code elsewhere

@@ -85,65 +85,13 @@ public:
     Isa isa() const { return isa_; }
 
 private:
-    struct Hit {
-        float t;          // unit-direction distance of the float test (orders the hits)
-        uint32_t record;  // index into records_, valid when found
-        float lam, mu;
-        double t_user;    // the distance reported to the caller (report_distance)
-    };
-
-    /// The state of one ray's closest-hit search.
-    struct Search {
-        float best = 0.0f;  // the far end of the accepted interval: the closest hit so far
-        uint32_t best_prim = ~0u;
-        bool found = false;
-        bool shear_ready = false;  // the watertight test's per-ray setup, made on first use
-        RayShear shear{};
-        Hit hit{};
-    };
-
-    // The traversal (trace.h), instantiated once per instruction-set tag Simd.
-    template <typename Simd, bool AnyHit, Kernel K>
-    bool trace(const Ray& ray, Hit& hit) const;
-
-    /// Closest hits of the rays l < N with valid[l] (found[l] and hits[l] of the others are left
-    /// alone), their walks interleaved step by step so that their cache misses overlap; the
-    /// results equal trace<false> ray by ray.
-    template <typename Simd, Kernel K, int N>
-    void trace_interleaved(const Ray* rays, const bool* valid, Hit* hits, bool* found) const;
-
-    /// Tests the records [first, first + count) of a leaf; true when AnyHit found one.
-    template <typename Simd, bool AnyHit, Kernel K, typename Lanes>
-    bool test_leaf(uint32_t first, uint32_t count, const Ray& ray, const Lanes& lanes, Search& s) const;
-
-    /// One triangle of a leaf, with kernel K (may call the watertight fallback for Record).
-    template <typename Simd, Kernel K>
-    Verdict test_triangle(const TriRecord& r, const Ray& ray, RayShear& shear, bool& shear_ready, float t_far,
-                          float& t, float& lam, float& mu) const;
-
-    template <typename Simd, Kernel K, typename T>
-    void cast_with(const T* origins, const T* directions, size_t n, size_t columns, double t_min, double t_max,
-                   const HitOutputs& out, int threads) const;
-    template <typename Simd, Kernel K, typename T>
-    void occluded_with(const T* origins, const T* directions, size_t n, double t_min, double t_max, uint8_t* out,
-                       int threads) const;
-
-    /// Closest hits of V::kLanes rays that share direction signs, traced as one packet in the
-    /// lanes of V (trace.h); setup holds the same rays in lanes and their frustum. found[l] says
-    /// whether ray l hit; the results equal trace<false> ray by ray.
-    template <typename Simd, typename V, typename Setup>
-    void trace_packet(const Ray* rays, const Setup& setup, Hit* hits, bool* found) const;
-
-    /// The kernel switch of one instruction set (defined in its trace_<isa>.cpp).
+    /// The traversal of one instruction set (trace.h; instantiated in its trace_<isa>.cpp).
     template <typename Simd, typename T>
     void cast_isa(const T* origins, const T* directions, size_t n, size_t columns, double t_min, double t_max,
                   const HitOutputs& out, int threads) const;
     template <typename Simd, typename T>
     void occluded_isa(const T* origins, const T* directions, size_t n, double t_min, double t_max, uint8_t* out,
                       int threads) const;
-
-    /// Writes ray i's results (or its miss values) into the requested outputs.
-    void write_hit(size_t i, bool found, const Hit& hit, const HitOutputs& out) const;
 
     PageVector<TriRecord> records_;  // leaf order
     PageVector<WideNode> nodes_;
