@@ -10,8 +10,8 @@
 namespace sensorsim {
 
 /// Children per node of the traversal BVH. 8: one AVX slab test covers a node (two SSE tests
-/// in the baseline variant); against 4-wide nodes, 1.04-1.18x on five of the six bench rows
-/// and 0.96x on the street camera (AVX2 variant, 2 threads, same process), with fewer bytes.
+/// in the baseline variant), and a shallower tree than with 4 costs fewer bytes
+/// (docs/decisions.md has the measurements).
 constexpr int kWidth = 8;
 
 /// A wide node, 256 bytes for 8 children (four cache lines), its children's boxes stored by
@@ -47,21 +47,17 @@ struct Bvh {
 /// of their surface areas to the parent's.
 struct BuildOptions {
     int bins = 16;
-    // 6 rather than 8: leaves of 5.2 / 4.5 triangles on the street / terrain instead of 5.8 /
-    // 6.0, +5-7% on the terrain's frame and +0-3% elsewhere (2 threads), for 2.0 / 1.7 more
-    // bytes a triangle (79.1 / 78.3 in all); 5 would be 88.9 / 81.8.
+    // Small leaves: fewer records tested a leaf, for a few more bytes of nodes a triangle
+    // (docs/decisions.md).
     uint32_t max_leaf = 6;
-    // 4: with leaf records prefetched, as fast as 2 on the 2M-triangle terrain and the street
-    // (within the machine's noise, 1 thread, interleaved runs), with leaves of 6.6 instead of
-    // 3.2 triangles on average: 74 instead of 87 bytes per triangle in all.
+    // High enough that the SAH keeps leaves of several records: with leaf records prefetched,
+    // larger leaves cost no speed and save bytes (docs/decisions.md).
     float traversal_cost = 4.0f;
     float intersect_cost = 1.0f;
     int threads = 1;
     // Binary subtrees of at most this many primitives become one leaf of the wide tree
-    // (bvh_build.cpp). 4: leaves of 5.8 / 6.0 triangles on the street / terrain instead of 9.4
-    // with 12, which packets test record by record: +3-13% on sweeps and frames, 0.97-1.06x on
-    // random rays (AVX-512, 2 threads), for 6 / 4 more bytes of nodes a triangle, paid for by
-    // the packed faces of face_table.h.
+    // (bvh_build.cpp). Small, because packets test a leaf record by record: a large leaf costs
+    // them every record (docs/decisions.md).
     uint32_t collapse_leaf = 4;
 };
 

@@ -104,7 +104,7 @@ struct LaneTypes {
 template <>
 struct LaneTypes<simd::Avx2> {
     using Leaf = F8;
-    using Packet = Pair<F8>;  // sixteen rays (thirty-two measured 0.86-0.99x)
+    using Packet = Pair<F8>;  // sixteen rays: wider packets waste lanes (docs/decisions.md)
 };
 #endif
 #if defined(SENSORSIM_TRACE_AVX512)
