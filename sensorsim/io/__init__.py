@@ -1,14 +1,14 @@
 """File outputs: point clouds (PCD, PLY, LAS, NPY, NPZ), range and depth images (OpenEXR).
 
 ``write_cloud`` and ``write_image`` pick the format from the file name's extension, or from
-``format=``. Each format's module also has a streaming writer for points that arrive in
-blocks (see ``sensorsim.io.stream``) and a generator of byte chunks for an HTTP response.
-A format's third-party library is imported only when that format is written.
+``format=``, in the one registry of formats (:mod:`sensorsim.io.formats`). Each format's module
+also has a streaming writer for points that arrive in blocks (see ``sensorsim.io.stream``) and a
+generator of byte chunks for an HTTP response. A format's third-party library is imported only
+when that format is written.
 """
 
 from __future__ import annotations
 
-import importlib
 import os
 from typing import Any, Mapping
 
@@ -16,17 +16,8 @@ import numpy as np
 
 from sensorsim.errors import InvalidInputError
 from sensorsim.io.cloud import CloudMeta, cloud_dtype, layout, validate_cloud
+from sensorsim.io.formats import CLOUD_FORMATS, FORMATS, IMAGE_FORMATS, FileFormat
 from sensorsim.io.image import DepthImage, ImageMeta, Intrinsics, RangeImage, SensorImage
-
-#: format name -> (module, writer function); the extension is "." + the name.
-CLOUD_FORMATS = {
-    "pcd": ("sensorsim.io.pcd", "write_pcd"),
-    "ply": ("sensorsim.io.ply", "write_ply"),
-    "las": ("sensorsim.io.las", "write_las"),
-    "npy": ("sensorsim.io.npz", "write_npy"),
-    "npz": ("sensorsim.io.npz", "write_npz"),
-}
-IMAGE_FORMATS = {"exr": ("sensorsim.io.exr", "write_exr")}
 
 
 def format_of(path_or_file: Any, format: str | None, formats: Mapping[str, Any]) -> str:
@@ -63,8 +54,7 @@ def write_cloud(
     if not isinstance(meta, CloudMeta):
         raise InvalidInputError("meta", f"must be a CloudMeta, got {type(meta).__name__}")
     cloud = validate_cloud(cloud)
-    module, function = CLOUD_FORMATS[name]
-    writer = getattr(importlib.import_module(module), function)
+    writer = CLOUD_FORMATS[name].writer_function()
     if name == "npy":
         writer(path_or_file, cloud, **options)
     else:
@@ -92,8 +82,7 @@ def write_image(
         image = SensorImage(image, meta, channels or {})
     elif channels is not None or meta is not None:
         raise InvalidInputError("channels", "give channels and meta in the image object or beside an array, not both")
-    module, function = IMAGE_FORMATS[name]
-    getattr(importlib.import_module(module), function)(path_or_file, image, threads)
+    IMAGE_FORMATS[name].writer_function()(path_or_file, image, threads)
 
 
 __all__ = [
@@ -110,5 +99,7 @@ __all__ = [
     "write_image",
     "format_of",
     "CLOUD_FORMATS",
+    "FORMATS",
+    "FileFormat",
     "IMAGE_FORMATS",
 ]

@@ -3,46 +3,47 @@
 ``.pcd .ply .las .npy .npz`` get the point cloud (``sensorsim.io.write_cloud``); ``.exr`` gets the
 image: a depth camera's z-depth image, or a LiDAR's range image (rows = channels, row 0 the
 highest), NaN where there is no return (``sensorsim.io.write_image``). A depth camera may also
-write a cloud (its valid pixels as points); a LiDAR an image.
+write a cloud (its valid pixels as points); a LiDAR an image. The formats are those of the one
+registry, :mod:`sensorsim.io.formats`.
 """
 
 from __future__ import annotations
 
 import os
 from pathlib import Path
-from typing import Any
+
+import numpy as np
 
 from sensorsim.errors import InvalidInputError
-from sensorsim.io import CLOUD_FORMATS, IMAGE_FORMATS, write_cloud, write_image
+from sensorsim.io import write_cloud, write_image
+from sensorsim.io.formats import FORMATS, Product, of_path
+from sensorsim.sensors.scan import ScanResult
 
-EXTENSIONS = tuple("." + name for name in (*CLOUD_FORMATS, *IMAGE_FORMATS))
+EXTENSIONS = tuple(f.extension for f in FORMATS.values())
 
 
-def product_of(path: str | os.PathLike, key: str = "out") -> str:
+def product_of(path: str | os.PathLike[str], key: str = "out") -> Product:
     """``"cloud"`` or ``"image"``: what a file of this name holds; InvalidInputError naming ``key`` otherwise."""
-    extension = Path(path).suffix.lower()
-    if extension.lstrip(".") in CLOUD_FORMATS:
-        return "cloud"
-    if extension.lstrip(".") in IMAGE_FORMATS:
-        return "image"
-    shown = repr(extension) if extension else "no extension"
-    raise InvalidInputError(key, f"{os.fspath(path)!r} has {shown}; the format follows the extension: {', '.join(EXTENSIONS)}")
+    return of_path(path, key=key).product
 
 
-def write_result(path: str | os.PathLike, result: Any, key: str = "out", threads: int | None = None) -> int:
-    """Writes ``result`` (a :class:`~sensorsim.sensors.scan.ScanResult`) to ``path``, making missing
-    parent folders; returns the number of points (cloud) or valid pixels (image) written.
-    threads : the scan's thread count, for the writers that compress on threads (EXR)."""
+def write_result(path: str | os.PathLike[str], result: ScanResult, key: str = "out", threads: int | None = None) -> int:
+    """Writes ``result`` to ``path``, making missing parent folders; returns the number of points
+    (cloud) or valid pixels (image) written. threads : the scan's thread count, for the writers
+    that compress on threads (EXR)."""
     product = product_of(path, key)
     target = Path(path)
+    cloud, image = result.cloud, result.image
+    if (cloud if product == "cloud" else image) is None:
+        raise InvalidInputError(key, f"{os.fspath(path)!r} holds the {product}, and the scan did not make one")
     try:
         target.parent.mkdir(parents=True, exist_ok=True)
-        if product == "cloud":
-            write_cloud(target, result.cloud, result.meta)
-            return int(result.cloud.shape[0])
-        write_image(target, result.image, threads=threads)
+        if cloud is not None and product == "cloud":
+            write_cloud(target, cloud, result.meta)
+            return int(cloud.shape[0])
+        if image is not None:
+            write_image(target, image, threads=threads)
+            return int(np.count_nonzero(np.isfinite(image.values)))
     except OSError as error:
         raise InvalidInputError(key, f"cannot write {os.fspath(path)!r}: {error.strerror or error}") from None
-    import numpy as np
-
-    return int(np.count_nonzero(np.isfinite(result.image.values)))
+    raise AssertionError("unreachable: the product was checked above")
