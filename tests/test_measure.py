@@ -456,7 +456,7 @@ def _noisy_vlp16(dropout: float):
 
 
 def test_measure_from_returns_made_first_equals_measure_in_one_step(delft_scenes, delft_pose):
-    from sensorsim.sensors.measure import measure_returns
+    from sensorsim.sensors.measure import measure_records, measure_returns
 
     scene = delft_scenes[0]
     config = _noisy_vlp16(0.2)
@@ -466,28 +466,28 @@ def test_measure_from_returns_made_first_equals_measure_in_one_step(delft_scenes
     direct, _ = measure(beams, hits, rng=np.random.default_rng(4), index=index, fields=["range", "normal"])
     returns = measure_returns(beams, hits, rng=np.random.default_rng(4), index=index)
     assert returns.count == direct.shape[0] and 0 < returns.count < beams.ray_count
-    rng = np.random.default_rng(99)  # not drawn from: the returns hold every draw
-    state = rng.bit_generator.state
-    later, _ = measure(beams, hits, rng=rng, index=index, fields=["range", "normal"], returns=returns)
-    assert later.tobytes() == direct.tobytes() and rng.bit_generator.state == state
+    later = measure_records(beams, hits, returns, fields=["range", "normal"])  # draws nothing: no generator
+    assert later.tobytes() == direct.tobytes()
+    first_block = firing_order(beams)[:160]
     with pytest.raises(InvalidInputError) as error:
-        measure(beams, hits, ideal=True, returns=returns)  # made for the firing order, not row-major
-    assert error.value.field == "returns"
+        measure_records(beams, scene.cast_rays(beams.origins[first_block], beams.directions[first_block]), returns)
+    assert error.value.field == "returns"  # made for every ray, given the hits of a block
 
 
 def test_measure_with_the_rays_as_cast_equals_measure_gathering_them(delft_scenes, delft_pose):
+    from sensorsim.sensors.measure import measure_records, measure_returns
     from sensorsim.sensors.scan import cast_runs, firing_blocks
 
     scene = delft_scenes[0]
     beams = make_beams("velodyne_vlp16", delft_pose)
     for block in firing_blocks(beams, 97 * 16):
         hits = cast_runs(scene, block.origins, block.directions, block.run, beams.range_max_m, None, 1)
-        given, _ = measure(beams, hits, ideal=True, index=block.index, fields=["range", "normal"],
-                           rays=(block.origins, block.directions))
+        returns = measure_returns(beams, hits, ideal=True, index=block.index)
+        given = measure_records(beams, hits, returns, fields=["range", "normal"], rays=(block.origins, block.directions))
         gathered, _ = measure(beams, hits, ideal=True, index=block.index, fields=["range", "normal"])
         assert given.tobytes() == gathered.tobytes()
     with pytest.raises(InvalidInputError) as error:
-        measure(beams, hits, ideal=True, index=block.index, rays=(block.origins[1:], block.directions))
+        measure_records(beams, hits, returns, rays=(block.origins[1:], block.directions))
     assert error.value.field == "rays"
 
 

@@ -18,7 +18,7 @@ from sensorsim.errors import InvalidInputError
 from sensorsim.geometry.reference import ReferenceScene
 from sensorsim.scenes import street
 from sensorsim.sensors import Pose, Trajectory, load_sensor, make_beams
-from sensorsim.sensors.measure import measure, measure_image, measure_returns
+from sensorsim.sensors.measure import measure, measure_image, measure_records, measure_returns
 from sensorsim.sensors.scan import firing_blocks, firing_order
 
 CLOUD_FIELDS = ["range", "primitive_id", "geometry_id", "return_number", "number_of_returns", "normal",
@@ -77,6 +77,15 @@ def _same_state(a: np.random.Generator, b: np.random.Generator) -> bool:
     return a.bit_generator.state == b.bit_generator.state and a.random() == b.random()
 
 
+def _cloud(beams, hits, *, index, rng, rays=None, engine="auto", threads=None, **options):
+    """``measure``'s cloud; with ``rays`` (as cast), its two halves: the returns, then the records
+    given those rays."""
+    if rays is None:
+        return measure(beams, hits, index=index, rng=rng, engine=engine, threads=threads, **options)[0]
+    returns = measure_returns(beams, hits, index=index, rng=rng, engine=engine, threads=threads)
+    return measure_records(beams, hits, returns, rays=rays, engine=engine, threads=threads, **options)
+
+
 def _cast(scene, beams, index):
     origins = np.ascontiguousarray(beams.origins[index])
     directions = np.ascontiguousarray(beams.directions[index])
@@ -115,8 +124,8 @@ def test_native_returns_clouds_and_images_equal_the_reference(street_scene, sens
         rays = (origins, directions) if given else None
         common = dict(index=index, frame=frame, organized=organized, reflectivity=reflectivity, fields=CLOUD_FIELDS,
                       rays=rays)
-        ref_cloud, _ = measure(beams, hits, rng=a, engine="numpy", **common)
-        nat_cloud, _ = measure(beams, hits, rng=b, engine="native", threads=threads, **common)
+        ref_cloud = _cloud(beams, hits, rng=a, engine="numpy", **common)
+        nat_cloud = _cloud(beams, hits, rng=b, engine="native", threads=threads, **common)
         assert nat_cloud.dtype == ref_cloud.dtype
         assert nat_cloud.tobytes() == ref_cloud.tobytes(), (frame, organized, reflectivity, given)
         assert _same_state(a, b)
@@ -170,8 +179,8 @@ def test_blocks_measured_natively_equal_the_whole_reference(street_scene):
     parts = []
     for block in firing_blocks(beams, 77 * beams.shape[0]):
         hits = scene.cast_rays(block.origins, block.directions, 0.0, beams.range_max_m)
-        cloud, _ = measure(beams, hits, index=block.index, rng=rng, engine="native", fields=["range", "normal"],
-                           rays=(block.origins, block.directions))
+        cloud = _cloud(beams, hits, index=block.index, rng=rng, engine="native", fields=["range", "normal"],
+                       rays=(block.origins, block.directions))
         parts.append(cloud)
     assert np.concatenate(parts).tobytes() == reference.tobytes()
 
@@ -190,10 +199,9 @@ def test_a_firing_order_block_read_in_order_equals_one_gathered(street_scene, mo
         hits = scene.cast_rays(block.origins, block.directions, 0.0, beams.range_max_m)
         for frame in ("sensor", "world"):
             common = dict(frame=frame, fields=["range", "normal"], rays=(block.origins, block.directions))
-            in_order, _ = measure(beams, hits, index=block.index, rng=np.random.default_rng(1), **common)
-            gathered, _ = measure(beams, hits, index=block.index.copy(), rng=np.random.default_rng(1), **common)
-            reference, _ = measure(beams, hits, index=block.index, rng=np.random.default_rng(1), engine="numpy",
-                                   **common)
+            in_order = _cloud(beams, hits, index=block.index, rng=np.random.default_rng(1), **common)
+            gathered = _cloud(beams, hits, index=block.index.copy(), rng=np.random.default_rng(1), **common)
+            reference = _cloud(beams, hits, index=block.index, rng=np.random.default_rng(1), engine="numpy", **common)
             assert in_order.tobytes() == gathered.tobytes() == reference.tobytes()
 
 

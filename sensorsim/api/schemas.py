@@ -2,10 +2,11 @@
 
 from __future__ import annotations
 
-import math
 from typing import Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, FiniteFloat, field_validator, model_validator
+from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+
+from sensorsim.sensors.pose import TimedPose
 
 
 class ErrorOut(BaseModel):
@@ -62,24 +63,8 @@ class SceneList(BaseModel):
     scenes: list[SceneOut]
 
 
-class PoseIn(BaseModel):
-    """A sensor pose: position in metres and a unit quaternion (x, y, z, w — ROS order) of the
-    sensor's body frame (REP 103: x forward, y left, z up). The quaternion is normalised; a zero
-    or non-finite one is refused."""
-
-    model_config = ConfigDict(extra="forbid")
-
-    position: tuple[FiniteFloat, FiniteFloat, FiniteFloat]
-    orientation: tuple[FiniteFloat, FiniteFloat, FiniteFloat, FiniteFloat] = (0.0, 0.0, 0.0, 1.0)
-    time_s: FiniteFloat | None = Field(None, description="timestamp in a trajectory (seconds)")
-
-    @field_validator("orientation")
-    @classmethod
-    def _unit_quaternion(cls, value: tuple[float, float, float, float]) -> tuple[float, float, float, float]:
-        norm = math.hypot(*value)  # no overflow: (0, 0, 0, 1e300) is the identity
-        if not norm > 1e-9:
-            raise ValueError("the quaternion (x, y, z, w) must not be zero")
-        return tuple(c / norm for c in value)  # type: ignore[return-value]
+#: a pose in a request: the one pose model of the sensor layer (what job files use too)
+PoseIn = TimedPose
 
 
 class _SensorRequest(BaseModel):

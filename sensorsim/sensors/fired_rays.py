@@ -15,17 +15,16 @@ from __future__ import annotations
 import threading
 from collections import OrderedDict
 from dataclasses import dataclass
-from typing import Any
+
 
 import numpy as np
 
 from sensorsim.sensors.beams import BeamSet
-from sensorsim.sensors.config import SpinningLidarConfig
-from sensorsim.sensors.sensor_models import sensor_frame_rays
+from sensorsim.sensors.sensor_models import sensor_model
 
 #: the fired copies kept, in bytes all told (a 128 x 2048 head's are about 10 MB)
 FIRED_RAYS_CACHE_BYTES = 64 * 2**20
-_cache: OrderedDict[int, tuple[Any, "FiredRays"]] = OrderedDict()  # id(config) -> (config, fired)
+_cache: OrderedDict[int, tuple[object, "FiredRays"]] = OrderedDict()  # id(config) -> (config, fired)
 _cache_lock = threading.Lock()
 
 
@@ -58,11 +57,15 @@ def spinning_order(rows: int, columns: int) -> np.ndarray:
 
 
 def fired_rays(beams: BeamSet) -> FiredRays | None:
-    """The fired copies for ``beams``, or None where they do not apply: not a spinning head of
-    several rows, or a BeamSet whose body-frame arrays are not its config's kept ones."""
+    """The fired copies for ``beams``, or None where they do not apply: a sensor that fires in
+    BeamSet order (anything but a spinning head of several rows), or a BeamSet whose body-frame
+    arrays are not its config's kept ones."""
     config = beams.config
     rows, columns = beams.shape
-    if not isinstance(config, SpinningLidarConfig) or rows < 2:
+    if config is None:
+        return None
+    model = sensor_model(config)
+    if model.fires_in_beamset_order:
         return None
     with _cache_lock:
         entry = _cache.get(id(config))
@@ -71,7 +74,7 @@ def fired_rays(beams: BeamSet) -> FiredRays | None:
             return entry[1]
     # Not kept, or kept for body-frame rays that have since been made again (the kept ones fell
     # out of sensor_models' budget): made anew from the ones this BeamSet holds, if they are its config's.
-    body = sensor_frame_rays(config)
+    body = model.body_rays()
     if not (body.directions is beams.directions_sensor and body.ring is beams.ring and body.time_s is beams.time_s):
         return None
     order = spinning_order(rows, columns)

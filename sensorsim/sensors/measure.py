@@ -82,10 +82,10 @@ from sensorsim.errors import InvalidInputError
 from sensorsim.geometry.ray_rows import rotate_rows_numpy as rotate_rows
 from sensorsim.geometry.scene import core_available, thread_count
 from sensorsim.io.cloud import FRAMES, OPTIONAL_FIELDS, REQUIRED_FIELDS, CloudMeta, cloud_dtype
-from sensorsim.io.image import DepthImage, ImageMeta, Intrinsics, RangeImage
+from sensorsim.io.image import DepthImage, ImageMeta, RangeImage
 from sensorsim.sensors import measure_native
 from sensorsim.sensors.beams import BeamSet
-from sensorsim.sensors.config import DepthCameraConfig, PatternLidarConfig, SpinningLidarConfig
+from sensorsim.sensors.sensor_models import DepthReturns, Measurement, SensorModel, is_sensor_config, sensor_model
 
 #: Reflectivity of a geometry that no mapping names (a mid-grey Lambertian surface).
 DEFAULT_REFLECTIVITY = 0.5
@@ -100,7 +100,6 @@ FIELD_ALIASES = {"normal": ("normal_x", "normal_y", "normal_z")}
 IMAGE_CHANNELS = ("intensity", "range", "primitive_id", "geometry_id", "normal_x", "normal_y", "normal_z", "incidence_deg")
 
 _NORMAL_FIELDS = ("normal_x", "normal_y", "normal_z")
-_LIDARS = (SpinningLidarConfig, PatternLidarConfig)
 
 #: The implementations of the model a caller may choose (see "Engines" above).
 ENGINES = ("auto", "native", "numpy")
@@ -222,13 +221,15 @@ class Returns:
         return int(np.count_nonzero(self.valid))
 
 
-def _config_of(beams: BeamSet, config: Any) -> Any:
+def _model_of(beams: BeamSet, config: Any) -> SensorModel:
+    """The model whose measurement applies: of ``config``, default the BeamSet's."""
     config = beams.config if config is None else config
-    if not isinstance(config, (*_LIDARS, DepthCameraConfig)):
+    if not is_sensor_config(config):
         raise InvalidInputError("config", f"must be a sensor config (the BeamSet has none), got {type(config).__name__}")
-    if isinstance(config, DepthCameraConfig) != (beams.axial_factor is not None):
+    model = sensor_model(config)
+    if isinstance(model.measurement, DepthReturns) != (beams.axial_factor is not None):
         raise InvalidInputError("config", "a depth camera config needs a depth camera's BeamSet, and a LiDAR's a LiDAR's")
-    return config
+    return model
 
 
 def _ray_index(beams: BeamSet, index: Any) -> np.ndarray:
@@ -253,12 +254,6 @@ def _hit_array(hits: Any, name: str, count: int, tail: tuple[int, ...] = ()) -> 
     return array
 
 
-def _noise_sigma(config: Any) -> bool:
-    if isinstance(config, DepthCameraConfig):
-        return (config.axial_noise_c0_m, config.axial_noise_c1, config.axial_noise_c2_per_m) != (0.0, 0.0, 0.0)
-    return config.range_noise_sigma_m > 0.0
-
-
 def _engine(engine: Any, hits: Any) -> str:
     """"native" or "numpy": the implementation that measures these hits (see "Engines" above)."""
     if not isinstance(engine, str) or engine not in ENGINES:
@@ -273,10 +268,10 @@ def _engine(engine: Any, hits: Any) -> str:
     return "native" if fits else "numpy"
 
 
-def _random_effects(config: Any, ideal: bool, rng: Any) -> tuple[bool, bool]:
+def _random_effects(measurement: Measurement, ideal: bool, rng: Any) -> tuple[bool, bool]:
     """(noisy, dropout): the random effects that apply; ``rng`` must be a Generator if any does."""
-    noisy = bool(not ideal and _noise_sigma(config))
-    dropout = bool(not ideal and config.dropout_probability > 0.0)
+    noisy = bool(not ideal and measurement.noisy)
+    dropout = bool(not ideal and measurement.dropout_probability > 0.0)
     if (noisy or dropout) and not isinstance(rng, np.random.Generator):
         effects = " and ".join(n for n, on in (("noise", noisy), ("dropout", dropout)) if on)
         raise InvalidInputError(
@@ -285,18 +280,18 @@ def _random_effects(config: Any, ideal: bool, rng: Any) -> tuple[bool, bool]:
     return noisy, dropout
 
 
-def _uniforms(config: Any, ideal: bool, rng: Any, count: int) -> tuple[np.ndarray | None, bool, bool]:
+def _uniforms(measurement: Measurement, ideal: bool, rng: Any, count: int) -> tuple[np.ndarray | None, bool, bool]:
     """(uniform draws (count, columns) or None, noisy, dropout): ``2 * noisy + dropout`` draws per ray."""
-    noisy, dropout = _random_effects(config, ideal, rng)
+    noisy, dropout = _random_effects(measurement, ideal, rng)
     columns = 2 * noisy + dropout
     if columns == 0:
         return None, False, False
     return rng.random((count, columns)), noisy, dropout
 
 
-def _draws(config: Any, ideal: bool, rng: Any, count: int) -> tuple[np.ndarray | None, np.ndarray | None]:
+def _draws(measurement: Measurement, ideal: bool, rng: Any, count: int) -> tuple[np.ndarray | None, np.ndarray | None]:
     """(standard normals or None, dropout uniforms or None) for ``count`` rays: a fixed number per ray."""
-    uniform, noisy, dropout = _uniforms(config, ideal, rng, count)
+    uniform, noisy, dropout = _uniforms(measurement, ideal, rng, count)
     if uniform is None:
         return None, None
     normal = None
@@ -325,49 +320,50 @@ def measure_returns(
     """Which rays ``beams[index]`` give a return, and their reported range: the part of
     :func:`measure` that decides how many points there are (and draws every random number).
 
-    ``measure(..., returns=measure_returns(...))`` then makes the cloud without drawing again, so a writer
+    :func:`measure_records` then makes the cloud's records without drawing again, so a writer
     can learn a cloud's point count before any record is made (a PCD header declares it).
     Arguments as :func:`measure`."""
-    config = _config_of(beams, config)
+    model = _model_of(beams, config)
     index = _ray_index(beams, index)
     engine = _engine(engine, hits)
-    return _returns(beams, hits, config, index, bool(ideal), rng, engine, thread_count(threads))
+    return _returns(beams, hits, model.measurement, index, bool(ideal), rng, engine, thread_count(threads))
 
 
-def _returns(beams: BeamSet, hits: Any, config: Any, index: np.ndarray, ideal: bool, rng: Any, engine: str = "numpy",
-             threads: int = 1, image: bool = False) -> Returns:
+def _returns(beams: BeamSet, hits: Any, measurement: Measurement, index: np.ndarray, ideal: bool, rng: Any,
+             engine: str = "numpy", threads: int = 1, image: bool = False) -> Returns:
     count = index.shape[0]
+    m = measurement
     if engine == "native":
         t = _hit_array(hits, "t_hit", count)
-        noisy, dropout = _random_effects(config, ideal, rng)
+        noisy, dropout = _random_effects(m, ideal, rng)
         valid, range_m, depth, pixels = measure_native.returns(
-            config, ideal, t, index, beams.axial_factor, rng, noisy, dropout, threads, image)
+            m, ideal, t, index, beams.axial_factor, rng, noisy, dropout, threads, image)
         return Returns(index=index, valid=valid, range_m=range_m, depth_m=depth, pixels=pixels)
     t = _hit_array(hits, "t_hit", count).astype(np.float64)  # a copy; inf on a miss
-    normal, dropout_u = _draws(config, ideal, rng, count)
+    normal, dropout_u = _draws(m, ideal, rng, count)
     depth = None
     # A miss stays inf (or becomes NaN: inf times a zero draw); both fail the gate below.
     with np.errstate(invalid="ignore"):
-        if isinstance(config, DepthCameraConfig):
+        if isinstance(m, DepthReturns):
             axial = beams.axial_factor[index]
             depth = t
             depth *= axial
             if normal is not None:
-                sigma = config.axial_noise_c0_m + depth * (config.axial_noise_c1 + config.axial_noise_c2_per_m * depth)
+                sigma = m.noise_c0_m + depth * (m.noise_c1 + m.noise_c2_per_m * depth)
                 depth += sigma * normal
-            valid = (depth >= config.depth_min_m) & (depth <= config.depth_max_m)
+            valid = (depth >= m.depth_min_m) & (depth <= m.depth_max_m)
             range_m = depth / axial
         else:
             range_m = t
             if normal is not None:
-                range_m += config.range_noise_sigma_m * normal
-            if not ideal and config.range_resolution_m > 0.0:
-                step = config.range_resolution_m
+                range_m += m.noise_sigma_m * normal
+            if not ideal and m.resolution_m > 0.0:
+                step = m.resolution_m
                 np.round(range_m / step, out=range_m)
                 range_m *= step
-            valid = (range_m >= config.range_min_m) & (range_m <= config.range_max_m)
+            valid = (range_m >= m.range_min_m) & (range_m <= m.range_max_m)
     if dropout_u is not None:
-        valid &= dropout_u >= config.dropout_probability
+        valid &= dropout_u >= m.dropout_probability
     return Returns(index=index, valid=valid, range_m=range_m, depth_m=depth)
 
 
@@ -448,12 +444,11 @@ def measure(
     index: Any = None,
     organized: bool = False,
     scan_start_s: float = 0.0,
-    returns: Returns | None = None,
-    rays: tuple[np.ndarray, np.ndarray] | None = None,
     threads: int | None = None,
     engine: str = "auto",
 ) -> tuple[np.ndarray, CloudMeta]:
-    """The point cloud that the rays ``beams[index]`` measure, given their ``hits``.
+    """The point cloud that the rays ``beams[index]`` measure, given their ``hits``: what
+    :func:`measure_returns` and then :func:`measure_records` give, with the cloud's metadata.
 
     beams : the scan's :class:`BeamSet`. hits : a ``RayHits`` with one ray per entry of ``index``
         (at least the outputs ``cast_outputs(fields, reflectivity)``), cast with ``t_min = 0`` and
@@ -465,41 +460,79 @@ def measure(
     rng : the generator every random effect draws from (needed when one is configured and not ideal).
     reflectivity : see :func:`reflectivity_table`. index : (n,) ray indices (default: all rays).
     organized : one record per ray, NaN where there is no return. scan_start_s : for the meta.
-    returns : what :func:`measure_returns` gave for these very ``beams``, ``hits``, ``config``, ``index``
-        and ``ideal`` (then ``rng`` is not drawn from again); default: made here.
-    rays : ``(origins, directions)``, the (n, 3) rays of ``index`` in its order, as they were cast
-        (a caller that copied them out for the cast saves gathering them again); default: from ``beams``.
     threads : the native kernel's threads (default: every core, as ``Scene.cast_rays``).
     engine : "auto", "native" or "numpy" (see "Engines" in the module docstring).
     Returns ``(cloud, meta)``: a structured array in the layout of ``sensorsim.io.cloud``.
     """
-    config = _config_of(beams, config)
-    if frame not in FRAMES:
-        raise InvalidInputError("frame", f"must be one of {', '.join(FRAMES)}, got {frame!r}")
+    model = _model_of(beams, config)
+    _check_frame(frame)
     optional = optional_fields(fields)
     index = _ray_index(beams, index)
     engine = _engine(engine, hits)
     threads = thread_count(threads)
-    if returns is None:
-        returns = _returns(beams, hits, config, index, bool(ideal), rng, engine, threads)
-    elif returns.index is not index and not np.array_equal(returns.index, index):
-        raise InvalidInputError("returns", "were made for other rays than index")
-    count = index.shape[0]
+    returns = _returns(beams, hits, model.measurement, index, bool(ideal), rng, engine, threads)
+    cloud = _records(beams, hits, returns, optional, frame, organized, reflectivity, None, engine, threads)
+    return cloud, cloud_meta(beams, frame=frame, scan_start_s=scan_start_s, config=model.config)
+
+
+def measure_records(
+    beams: BeamSet,
+    hits: Any,
+    returns: Returns,
+    *,
+    frame: str = "sensor",
+    fields: Any = None,
+    organized: bool = False,
+    reflectivity: Any = None,
+    rays: tuple[np.ndarray, np.ndarray] | None = None,
+    threads: int | None = None,
+    engine: str = "auto",
+) -> np.ndarray:
+    """The cloud records of the rays ``returns`` were made for (by :func:`measure_returns`, from
+    these ``beams`` and ``hits``): the second half of :func:`measure`, which draws nothing. A
+    caller that needs the point count before any record is made (a PCD header declares it)
+    makes the returns of every block first and the records later.
+
+    rays : ``(origins, directions)``, the (n, 3) rays of ``returns.index`` in its order, as they
+        were cast (a caller that copied them out for the cast saves gathering them again); default:
+        from ``beams``. Other arguments as :func:`measure`.
+    """
+    _check_frame(frame)
+    optional = optional_fields(fields)
+    if not isinstance(returns, Returns):
+        raise InvalidInputError("returns", f"must be what measure_returns gives, got {type(returns).__name__}")
+    count = returns.index.shape[0]
+    t_hit = getattr(hits, "t_hit", None)
+    if t_hit is not None and np.size(t_hit) != count:
+        raise InvalidInputError("returns", f"were made for {count} rays; the hits hold {np.size(t_hit)}")
     if rays is not None and any(np.shape(a) != (count, 3) for a in rays):
-        raise InvalidInputError("rays", f"must be (origins, directions) of shape ({count}, 3), one ray per entry of index")
-    if engine == "native":
-        cloud = _native_cloud(beams, hits, returns, optional, frame, organized, reflectivity, rays, threads)
-    else:
-        cloud = _numpy_cloud(beams, hits, returns, optional, frame, organized, reflectivity, rays)
+        raise InvalidInputError("rays", f"must be (origins, directions) of shape ({count}, 3), one ray per return")
+    engine = _engine(engine, hits)
+    return _records(beams, hits, returns, optional, frame, organized, reflectivity, rays, engine, thread_count(threads))
+
+
+def cloud_meta(beams: BeamSet, *, frame: str, scan_start_s: float, config: Any = None) -> CloudMeta:
+    """The metadata of a cloud of ``beams`` (the sensor's name and its pose at scan start)."""
     pose = beams.pose
-    meta = CloudMeta(
+    return CloudMeta(
         frame=frame,
-        sensor=str(getattr(config, "name", "")),
+        sensor=_model_of(beams, config).name,
         scan_start_s=scan_start_s,
         position=tuple(float(v) for v in pose.position),
         orientation=tuple(float(v) for v in pose.orientation),
     )
-    return cloud, meta
+
+
+def _check_frame(frame: Any) -> None:
+    if frame not in FRAMES:
+        raise InvalidInputError("frame", f"must be one of {', '.join(FRAMES)}, got {frame!r}")
+
+
+def _records(beams: BeamSet, hits: Any, returns: Returns, optional: tuple[str, ...], frame: str, organized: bool,
+             reflectivity: Any, rays: tuple[np.ndarray, np.ndarray] | None, engine: str, threads: int) -> np.ndarray:
+    if engine == "native":
+        return _native_cloud(beams, hits, returns, optional, frame, organized, reflectivity, rays, threads)
+    return _numpy_cloud(beams, hits, returns, optional, frame, organized, reflectivity, rays)
 
 
 def _flat_hits(hits: Any, names: Sequence[str], count: int) -> dict[str, np.ndarray]:
@@ -624,27 +657,29 @@ def measure_image(
     start); they hold NaN (ids: -1, intensity: 0) where the image does. Other arguments as :func:`measure`;
     the same rays with the same generator state give the same numbers as ``measure``.
     """
-    config = _config_of(beams, config)
+    model = _model_of(beams, config)
+    measurement = model.measurement
     channels_wanted = optional_fields(fields, allowed=IMAGE_CHANNELS)
     in_order = index is None  # every ray in BeamSet order: the kernel can write the image in place
     index = _ray_index(beams, index)
     engine = _engine(engine, hits)
     threads = thread_count(threads)
-    returns = _returns(beams, hits, config, index, bool(ideal), rng, engine, threads, image=True)
+    returns = _returns(beams, hits, measurement, index, bool(ideal), rng, engine, threads, image=True)
+    depth = isinstance(measurement, DepthReturns)
     if engine == "native":
-        image, channels = _native_image(beams, hits, config, returns, channels_wanted, reflectivity, in_order, threads)
+        image, channels = _native_image(beams, hits, depth, returns, channels_wanted, reflectivity, in_order, threads)
     else:
-        image, channels = _numpy_image(beams, hits, config, returns, channels_wanted, reflectivity)
+        image, channels = _numpy_image(beams, hits, depth, returns, channels_wanted, reflectivity)
     shape = beams.shape
     pose = beams.pose
     common = dict(
-        sensor=str(getattr(config, "name", "")),
+        sensor=model.name,
         scan_start_s=scan_start_s,
         position=tuple(float(v) for v in pose.position),
         orientation=tuple(float(v) for v in pose.orientation),
     )
-    if isinstance(config, DepthCameraConfig):
-        meta = ImageMeta(kind="depth", intrinsics=Intrinsics(*config.intrinsics), **common)
+    if isinstance(measurement, DepthReturns):
+        meta = ImageMeta(kind="depth", intrinsics=measurement.intrinsics, **common)
         return DepthImage(image.reshape(shape), meta, channels)
     return RangeImage(image.reshape(shape), ImageMeta(kind="range", **common), channels)
 
@@ -656,7 +691,7 @@ def _channel_fill(name: str) -> tuple[Any, Any]:
     return np.float32, (0.0 if name == "intensity" else np.nan)
 
 
-def _native_image(beams, hits, config, returns, channels_wanted, reflectivity, in_order, threads):
+def _native_image(beams, hits, depth, returns, channels_wanted, reflectivity, in_order, threads):
     """The image and channels of :func:`measure_image` from the native kernel: written in place
     when the rays come in BeamSet order, else per ray and then put where ``index`` says (as the
     NumPy path does, so a repeated index ends the same way)."""
@@ -674,7 +709,7 @@ def _native_image(beams, hits, config, returns, channels_wanted, reflectivity, i
     if any(name in channels_wanted for name in (*_NORMAL_FIELDS, "incidence_deg")):
         names.append("primitive_normals")
     arrays = _flat_hits(hits, dict.fromkeys(names), count)
-    source = returns.depth_m if isinstance(config, DepthCameraConfig) else returns.range_m
+    source = returns.depth_m if depth else returns.range_m
     per_ray = {name: np.empty(count, dtype=_channel_fill(name)[0]) for name in channels_wanted}
     values = returns.pixels
     if channels_wanted or values is None:  # the returns kernel made the values alone
@@ -706,14 +741,14 @@ def _placed(beams: BeamSet, index: np.ndarray, values: np.ndarray, per_ray: Mapp
     return image, channels
 
 
-def _numpy_image(beams, hits, config, returns, channels_wanted, reflectivity):
+def _numpy_image(beams, hits, depth, returns, channels_wanted, reflectivity):
     """The image and channels of :func:`measure_image`, in NumPy: the reference implementation."""
     index = returns.index
     count = index.shape[0]
     rows = np.arange(count)
     kept = returns.valid
     surface = _Surface(beams, hits, index, rows, count)
-    values = returns.depth_m if isinstance(config, DepthCameraConfig) else returns.range_m
+    values = returns.depth_m if depth else returns.range_m
     per_ray: dict[str, np.ndarray] = {}
     if "intensity" in channels_wanted:
         with np.errstate(invalid="ignore"):

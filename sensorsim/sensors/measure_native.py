@@ -23,8 +23,8 @@ import numpy as np
 
 from sensorsim.geometry import measure_kernel
 from sensorsim.sensors.beams import BeamSet
-from sensorsim.sensors.config import DepthCameraConfig
 from sensorsim.sensors.fired_rays import fired_slice
+from sensorsim.sensors.sensor_models import DepthReturns, Measurement
 
 #: The hits' dtypes the kernel reads (what ``Scene.cast_rays`` gives).
 HIT_DTYPES = {"t_hit": np.float32, "primitive_normals": np.float32, "primitive_ids": np.int32, "geometry_ids": np.int32}
@@ -40,7 +40,7 @@ def fits(hits: Any) -> bool:
     return True
 
 
-def returns(config: Any, ideal: bool, t: np.ndarray, index: np.ndarray, axial: np.ndarray | None,
+def returns(measurement: Measurement, ideal: bool, t: np.ndarray, index: np.ndarray, axial: np.ndarray | None,
             rng: np.random.Generator | None, noisy: bool, dropout: bool, threads: int, image: bool = False):
     """``(valid, range_m, depth_m, pixels)`` of the rays (see ``measure_kernel.measure_returns``), drawing
     ``2 * noisy + dropout`` uniforms per ray from ``rng`` as the reference does.
@@ -56,16 +56,17 @@ def returns(config: Any, ideal: bool, t: np.ndarray, index: np.ndarray, axial: n
             stream, (count, columns), threads)
     # NumPy's log1p, on the same contiguous negated draws the reference takes it of
     log_term = np.log1p(-uniform[:, 0]) if noisy else None
-    if isinstance(config, DepthCameraConfig):
+    m = measurement
+    if isinstance(m, DepthReturns):
         model = measure_kernel.return_model(
-            depth_camera=True, noise=noisy, dropout=dropout, c0_m=config.axial_noise_c0_m, c1=config.axial_noise_c1,
-            c2_per_m=config.axial_noise_c2_per_m, depth_min_m=config.depth_min_m, depth_max_m=config.depth_max_m,
-            dropout_probability=config.dropout_probability)
+            depth_camera=True, noise=noisy, dropout=dropout, c0_m=m.noise_c0_m, c1=m.noise_c1,
+            c2_per_m=m.noise_c2_per_m, depth_min_m=m.depth_min_m, depth_max_m=m.depth_max_m,
+            dropout_probability=m.dropout_probability)
     else:
         model = measure_kernel.return_model(
-            noise=noisy, quantise=not ideal and config.range_resolution_m > 0.0, dropout=dropout,
-            sigma_m=config.range_noise_sigma_m, step_m=config.range_resolution_m, range_min_m=config.range_min_m,
-            range_max_m=config.range_max_m, dropout_probability=config.dropout_probability)
+            noise=noisy, quantise=not ideal and m.resolution_m > 0.0, dropout=dropout,
+            sigma_m=m.noise_sigma_m, step_m=m.resolution_m, range_min_m=m.range_min_m,
+            range_max_m=m.range_max_m, dropout_probability=m.dropout_probability)
     result = measure_kernel.measure_returns(
         model, np.ascontiguousarray(t, dtype=np.float32), _intp(index),
         None if axial is None else np.ascontiguousarray(axial), uniform, log_term, threads, image=image)

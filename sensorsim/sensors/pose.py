@@ -9,13 +9,20 @@ A :class:`Trajectory` interpolates timestamped poses: positions linearly, orient
 along the shorter arc. Times outside its time range are rejected (an error naming ``time_s``), not
 clamped: a scan that outlasts the trajectory would otherwise be silently frozen in place. Times
 within a few nanoseconds of an end (rounding of ``start + offset`` sums) count as that end.
+
+:class:`TimedPose` is how a pose is written down, in a job file or an HTTP request alike: a
+position, a quaternion (normalised when read) and, in a trajectory, a time. It is the one pose
+model of what comes in; :meth:`TimedPose.pose` and :func:`motion_of` turn what was read into a
+:class:`Pose` or a :class:`Trajectory`.
 """
 
 from __future__ import annotations
 
-from typing import Any, Sequence
+import math
+from typing import Annotated, Any, Sequence
 
 import numpy as np
+from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, field_validator
 
 from sensorsim.errors import InvalidInputError
 
@@ -147,6 +154,10 @@ class Pose:
     def rotate_vectors(self, vectors: np.ndarray) -> np.ndarray:
         """Body-frame directions ``(..., 3)`` to world directions (no translation)."""
         return rotate(self._orientation, np.asarray(vectors, dtype=np.float64))
+
+    def at(self, time_s: float) -> "Pose":
+        """The pose at any time: this one (a sensor standing still), as :meth:`Trajectory.at` answers."""
+        return self
 
     def __repr__(self) -> str:
         return f"Pose(position={self._position.tolist()}, orientation={self._orientation.tolist()})"
@@ -292,3 +303,60 @@ class Trajectory:
 
     def __repr__(self) -> str:
         return f"Trajectory({self._times.shape[0]} poses, {float(self.start_s)!r}..{float(self.end_s)!r} s)"
+
+
+def _as_tuple(value: Any) -> Any:
+    return tuple(value) if isinstance(value, list) else value
+
+
+_Vector3 = Annotated[tuple[float, float, float], BeforeValidator(_as_tuple)]
+_Quaternion = Annotated[tuple[float, float, float, float], BeforeValidator(_as_tuple)]
+
+
+class TimedPose(BaseModel):
+    """A sensor pose as a job file or a request writes it: position in metres and a unit
+    quaternion (x, y, z, w — ROS order) of the sensor's body frame (REP 103: x forward, y left,
+    z up), and its time in a trajectory. Numbers are finite (a quoted number is an error); the
+    quaternion is normalised (its scale may be anything finite), a zero one refused."""
+
+    model_config = ConfigDict(extra="forbid", strict=True, allow_inf_nan=False, frozen=True)
+
+    position: _Vector3 = Field(description="metres, world frame")
+    orientation: _Quaternion = Field(
+        default=(0.0, 0.0, 0.0, 1.0), description="unit quaternion x, y, z, w (ROS order); normalised"
+    )
+    time_s: float | None = Field(None, description="timestamp in a trajectory (seconds)")
+
+    @field_validator("orientation")
+    @classmethod
+    def _unit_quaternion(cls, value: tuple[float, float, float, float]) -> tuple[float, float, float, float]:
+        norm = math.hypot(*value)  # no overflow: (0, 0, 0, 1e300) is the identity
+        if not norm > MIN_QUATERNION_NORM:
+            raise ValueError(f"a zero quaternion is not a rotation, got {list(value)}")
+        x, y, z, w = (c / norm for c in value)
+        return (x, y, z, w)
+
+    def pose(self, *, field: str = "pose") -> Pose:
+        """This pose as a :class:`Pose` (its time, if any, left out)."""
+        return Pose(self.position, self.orientation, field=field)
+
+
+def motion_of(poses: Sequence[TimedPose], *, field: str = "trajectory") -> Pose | Trajectory:
+    """One pose without a time: the :class:`Pose` of a sensor standing still. Otherwise timed
+    poses: their :class:`Trajectory` (every pose needs ``time_s``; errors name ``field[i]``)."""
+    if len(poses) == 1 and poses[0].time_s is None:
+        return poses[0].pose(field="pose")
+    return trajectory_of(poses, field=field)
+
+
+def trajectory_of(poses: Sequence[TimedPose], *, field: str = "trajectory") -> Trajectory:
+    """The :class:`Trajectory` through timed poses; InvalidInputError naming ``field[i].time_s``
+    for a pose without a time."""
+    for index, entry in enumerate(poses):
+        if entry.time_s is None:
+            raise InvalidInputError(f"{field}[{index}].time_s", "every pose of a trajectory needs a time")
+    return Trajectory.from_arrays(
+        np.array([p.time_s for p in poses], dtype=np.float64),
+        np.array([p.position for p in poses], dtype=np.float64),
+        np.array([p.orientation for p in poses]),
+    )

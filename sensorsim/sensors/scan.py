@@ -1,28 +1,38 @@
-"""One scan, orchestrated: config and pose -> BeamSet -> cast (only the outputs needed) -> measurements.
+"""The scan pipeline: plan -> blocks in firing order -> cast -> measure -> records.
 
-No I/O: the CLI, the job runner and the HTTP service write what :func:`scan` returns (or what
-:func:`scan_blocks` yields) wherever they need it. The scene is a parameter: anything with the
-``cast_rays(origins, directions, t_min, t_max, *, outputs, threads)`` of
-:class:`sensorsim.geometry.scene.Scene` (the float64 ``ReferenceScene`` stands in for tests).
+:class:`ScanPipeline` is one scan of one sensor from one pose or trajectory, checked in full when
+it is made (the config, the motion, frame, fields, reflectivity) before any ray is. It then hands
+out the scan in the order the sensor fires: its rays in blocks (:func:`firing_blocks`), each
+block cast (only the outputs the measurement needs) and gated (:class:`CastBlock`: every random
+number drawn), then made into records. The CLI and the job runner take a whole scan
+(:func:`scan`, an image and/or a cloud), the HTTP service takes it block by block
+(:meth:`ScanPipeline.record_blocks`, or :meth:`ScanPipeline.cast_blocks` first and
+:meth:`ScanPipeline.records` later when a file's header must declare the point count); all run
+the same steps. No I/O: callers write what they get wherever they need it. The scene is a
+parameter: anything with the ``cast_rays(origins, directions, t_min, t_max, *, outputs,
+threads)`` of :class:`sensorsim.geometry.scene.Scene` (the float64 ``ReferenceScene`` stands in
+for tests).
 
 Point order. A cloud lists its points in firing order (``firing_order``): a spinning LiDAR
 column by column (time order) and, within a column, ring 0 (lowest) first, as the drivers
 publish them; every other sensor in its BeamSet order (a raster row by row, a rosette point by
-point, a camera's pixels row-major). ``scan_blocks`` cuts that same order into blocks and draws
-random numbers from one generator in that order, so the concatenated blocks equal ``scan``'s
-cloud bit for bit, noise included.
+point, a camera's pixels row-major). Blocks cut that same order and draw random numbers from one
+generator in that order, so the concatenated blocks equal ``scan``'s cloud bit for bit, noise
+included.
 
 Seeds. ``seed`` is an int (or a sequence of ints, as ``numpy.random.default_rng`` takes them:
-a job passes ``[seed, sensor, frame]``), a ``numpy.random.Generator`` used as is, or None for
-fresh OS entropy (not reproducible). ``ideal=True`` draws nothing.
+a job passes ``[seed, sensor, frame]``, the service ``[seed, sweep]``), a
+``numpy.random.Generator`` used as is, or None for fresh OS entropy (not reproducible).
+``ideal=True`` draws nothing.
 """
 
 from __future__ import annotations
 
 import time
-from collections.abc import Iterator, Mapping
+from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass, field
-from typing import Any, Sequence
+from functools import cached_property
+from typing import Any, Protocol, Sequence
 
 import numpy as np
 
@@ -32,20 +42,29 @@ from sensorsim.geometry.hits import RayHits
 from sensorsim.io.cloud import FRAMES, CloudMeta
 from sensorsim.io.image import DepthImage, RangeImage
 from sensorsim.sensors.beams import BeamSet
-from sensorsim.sensors.config import DepthCameraConfig, SpinningLidarConfig, load_sensor
 from sensorsim.sensors.fired_rays import fired_rays, spinning_order
 from sensorsim.sensors.measure import (
     IMAGE_CHANNELS,
+    Returns,
     cast_outputs,
-    measure,
+    cloud_meta,
     measure_image,
+    measure_records,
+    measure_returns,
     optional_fields,
     reflectivity_table,
 )
 from sensorsim.sensors.pose import Pose, Trajectory
-from sensorsim.sensors.sensor_models import make_beams
+from sensorsim.sensors.sensor_models import SensorModel, SensorSpec, make_beams, sensor_model
 
 PRODUCTS = ("cloud", "image")
+
+
+class RayCaster(Protocol):
+    """What the pipeline needs of a scene: ``Scene.cast_rays``."""
+
+    def cast_rays(self, origins: Any, directions: Any, t_min: float = 0.0, t_max: float = ..., *,
+                  outputs: Sequence[str] | None = None, threads: int | None = None) -> RayHits: ...
 
 
 @dataclass(frozen=True)
@@ -114,9 +133,9 @@ def resolve_reflectivity(spec: Any, scene: Any) -> Any:
     return resolved
 
 
-def _products(config: Any, products: Any) -> tuple[str, ...]:
+def _products(model: SensorModel, products: Any) -> tuple[str, ...]:
     if products is None:
-        return ("image",) if isinstance(config, DepthCameraConfig) else ("cloud",)
+        return (model.default_product,)
     wanted = (products,) if isinstance(products, str) else tuple(products)
     unknown = [p for p in wanted if p not in PRODUCTS]
     if unknown or not wanted:
@@ -124,9 +143,10 @@ def _products(config: Any, products: Any) -> tuple[str, ...]:
     return wanted
 
 
-def _prepare(sensor: Any, pose_or_trajectory: Any, reflectivity: Any, scene: Any, frame: str, fields: Any):
-    """Everything checked before a ray is made: the config, the motion, the frame, fields, reflectivity."""
-    config = load_sensor(sensor)
+def _prepare(sensor: Any, pose_or_trajectory: Any, reflectivity: Any, scene: Any, frame: str,
+             fields: Any) -> tuple[SensorModel, Any]:
+    """Everything checked before a ray is made: the sensor, the motion, the frame, fields, reflectivity."""
+    model = sensor_model(sensor)
     if frame not in FRAMES:
         raise InvalidInputError("frame", f"must be one of {', '.join(FRAMES)}, got {frame!r}")
     optional_fields(fields)
@@ -134,7 +154,7 @@ def _prepare(sensor: Any, pose_or_trajectory: Any, reflectivity: Any, scene: Any
         raise InvalidInputError("pose", f"must be a Pose or a Trajectory, got {type(pose_or_trajectory).__name__}")
     reflectivity = resolve_reflectivity(reflectivity, scene)
     reflectivity_table(reflectivity)  # checked before any ray is made
-    return config, reflectivity
+    return model, reflectivity
 
 
 @dataclass(frozen=True)
@@ -164,7 +184,7 @@ def firing_run(beams: BeamSet) -> int:
 def fires_in_beamset_order(beams: BeamSet) -> bool:
     """True when the firing order is the BeamSet's own row-major order (every sensor but a
     spinning head of several rows), so that ``index=None`` means the same rays in the same order."""
-    return not (isinstance(beams.config, SpinningLidarConfig) and beams.shape[0] > 1)
+    return beams.config is None or sensor_model(beams.config).fires_in_beamset_order
 
 
 def firing_blocks(beams: BeamSet, rays_per_block: int, threads: int | None = None) -> Iterator[FiringBlock]:
@@ -208,11 +228,7 @@ def firing_blocks(beams: BeamSet, rays_per_block: int, threads: int | None = Non
         yield FiringBlock(start, stop, order[start:stop], origins, beams.directions[start:stop], run)
 
 
-def _cast(scene: Any, block: FiringBlock, t_max: float, outputs: list[str], threads: Any) -> RayHits:
-    return cast_runs(scene, block.origins, block.directions, block.run, t_max, outputs, threads)
-
-
-def cast_runs(scene: Any, origins: np.ndarray, directions: np.ndarray, run: int, t_max: float, outputs: Any,
+def cast_runs(scene: RayCaster, origins: np.ndarray, directions: np.ndarray, run: int, t_max: float, outputs: Any,
               threads: Any) -> RayHits:
     """``scene.cast_rays(origins, directions, 0, t_max)`` for (R, 3) rays that come in runs of
     ``run`` neighbours (a column's beams in firing order, a row of pixels): passed as a grid of
@@ -228,9 +244,160 @@ def cast_runs(scene: Any, origins: np.ndarray, directions: np.ndarray, run: int,
     return scene.cast_rays(origins, directions, 0.0, t_max, outputs=outputs, threads=threads)
 
 
+@dataclass(frozen=True)
+class CastBlock:
+    """One block of a scan, cast and gated: its rays (``block``, firing order), their hits and
+    their returns (which rays return, every random number drawn). ``count`` is its points
+    without misses; :meth:`ScanPipeline.records` makes its records."""
+
+    block: FiringBlock
+    hits: RayHits
+    returns: Returns
+
+    @property
+    def start(self) -> int:
+        return self.block.start
+
+    @property
+    def stop(self) -> int:
+        return self.block.stop
+
+    @property
+    def count(self) -> int:
+        return self.returns.count
+
+
+class ScanPipeline:
+    """One scan of ``scene`` by ``sensor`` from ``pose_or_trajectory``, planned (see the module docstring).
+
+    sensor : a model, a config, a preset name, a YAML path or a mapping (:func:`sensor_model`).
+    pose_or_trajectory : a Pose (standing still) or a Trajectory covering the scan (motion distortion).
+    frame, fields, ideal, reflectivity, organized : as in :func:`sensorsim.sensors.measure.measure`
+        (``reflectivity`` may also name geometries by ``scene.geometry_names``).
+    seed : see the module docstring. threads : for every native stage, ray generation, cast and
+        measurement alike (default: all cores). start_time_s : scan start on the trajectory's clock.
+
+    Every argument is checked here; the BeamSet is made when first needed (:attr:`beams`), and
+    rays are cast only as blocks are asked for.
+    """
+
+    def __init__(self, scene: RayCaster, sensor: SensorSpec | SensorModel, pose_or_trajectory: Pose | Trajectory, *,
+                 frame: str = "sensor", fields: Any = None, ideal: bool = False, seed: Any = None,
+                 threads: int | None = None, start_time_s: float = 0.0, reflectivity: Any = None,
+                 organized: bool = False):
+        self.model, self.reflectivity = _prepare(sensor, pose_or_trajectory, reflectivity, scene, frame, fields)
+        self.scene = scene
+        self.motion = pose_or_trajectory
+        self.frame = frame
+        self.fields = fields
+        self.ideal = bool(ideal)
+        self.rng = None if ideal else make_rng(seed)
+        self.threads = threads
+        self.start_time_s = start_time_s
+        self.organized = organized
+
+    @cached_property
+    def beams(self) -> BeamSet:
+        """The scan's rays (made once, whole: every block needs its pose)."""
+        return make_beams(self.model, self.motion, self.start_time_s, self.threads)
+
+    def meta(self) -> CloudMeta:
+        """The cloud's metadata: the sensor and its pose at scan start."""
+        return cloud_meta(self.beams, frame=self.frame, scan_start_s=self.start_time_s, config=self.model.config)
+
+    def block_rays(self, about: int) -> int:
+        """About ``about`` rays in whole runs (columns of a spinning head, rows of pixels or of a
+        pattern otherwise); a run longer than that (a rosette's one row) is cut into ``about``."""
+        run = self.model.firing_run
+        return about if run > about else max(1, about // run) * run
+
+    def _cast(self, block: FiringBlock, outputs: list[str]) -> RayHits:
+        return cast_runs(self.scene, block.origins, block.directions, block.run, float(self.beams.range_max_m),
+                         outputs, self.threads)
+
+    def cast_blocks(self, rays_per_block: int, proceed: Callable[[], bool] | None = None) -> Iterator[CastBlock]:
+        """Each block of ``rays_per_block`` rays of the firing order (a spinning head's: whole
+        columns), cast and gated when it is asked for. ``proceed()`` is asked before each block is
+        cast; False ends the scan there (a client that has gone)."""
+        outputs = cast_outputs(self.fields, self.reflectivity)
+        for block in firing_blocks(self.beams, rays_per_block, self.threads):
+            if proceed is not None and not proceed():
+                return
+            hits = self._cast(block, outputs)
+            returns = measure_returns(self.beams, hits, ideal=self.ideal, rng=self.rng, index=block.index,
+                                      threads=self.threads)
+            yield CastBlock(block, hits, returns)
+
+    def records(self, cast: CastBlock) -> np.ndarray:
+        """The cloud records of a cast block (its points in firing order)."""
+        block = cast.block
+        return measure_records(self.beams, cast.hits, cast.returns, frame=self.frame, fields=self.fields,
+                               organized=self.organized, reflectivity=self.reflectivity,
+                               rays=(block.origins, block.directions), threads=self.threads)
+
+    def record_blocks(self, rays_per_block: int, proceed: Callable[[], bool] | None = None) -> Iterator[ScanBlock]:
+        """The cloud, block by block, each block cast and measured when it is asked for."""
+        meta: CloudMeta | None = None
+        for cast in self.cast_blocks(rays_per_block, proceed):
+            if meta is None:
+                meta = self.meta()
+            yield ScanBlock(cloud=self.records(cast), meta=meta, start=cast.start, stop=cast.stop)
+
+    def image(self, *, in_firing_order: bool = True) -> RangeImage | DepthImage:
+        """The scan's image: a depth camera's z-depth, a LiDAR's range image. The rays draw their
+        random numbers in firing order, as :func:`scan` does, or (``in_firing_order=False``) in the
+        image's row-major order, as the service's depth route always has (the two differ only for
+        a spinning head with noise or dropout)."""
+        beams = self.beams
+        outputs = cast_outputs(self.fields, self.reflectivity, intensity=False)
+        if in_firing_order:
+            block = next(firing_blocks(beams, beams.ray_count, self.threads))
+            return self._image(self._cast(block, outputs), block.index)
+        hits = cast_runs(self.scene, beams.origins, beams.directions, beams.shape[1], float(beams.range_max_m),
+                         outputs, self.threads)
+        return self._image(hits, None)
+
+    def _image(self, hits: RayHits, order: np.ndarray | None) -> RangeImage | DepthImage:
+        """``order`` None: the hits are in the BeamSet's order; else the firing order they were cast in."""
+        index = None if order is None or fires_in_beamset_order(self.beams) else order
+        return measure_image(  # index None: the BeamSet's order, which lets the image be written in place
+            self.beams, hits, fields=optional_fields(self.fields, allowed=IMAGE_CHANNELS), ideal=self.ideal,
+            rng=self.rng, reflectivity=self.reflectivity, index=index, scan_start_s=self.start_time_s,
+            threads=self.threads,
+        )
+
+    def result(self, products: Any = None) -> ScanResult:
+        """The whole scan, cast once: the cloud, the image or both (``products``; default the
+        sensor's own, a LiDAR's cloud or a camera's image); ``fields`` are the cloud's optional
+        fields and the image's extra channels alike."""
+        wanted = _products(self.model, products)
+        started = time.perf_counter()
+        beams = self.beams
+        block = next(firing_blocks(beams, beams.ray_count, self.threads))
+        made = time.perf_counter()
+
+        hits = self._cast(block, cast_outputs(self.fields, self.reflectivity, intensity="cloud" in wanted))
+        cast = time.perf_counter()
+
+        cloud, image = None, None
+        rng = self.rng
+        state = rng.bit_generator.state if rng is not None and len(wanted) > 1 else None
+        if "cloud" in wanted:
+            cloud = self.records(CastBlock(block, hits, measure_returns(
+                beams, hits, ideal=self.ideal, rng=rng, index=block.index, threads=self.threads)))
+        if "image" in wanted:
+            if state is not None and rng is not None:
+                rng.bit_generator.state = state  # the image reports the very returns the cloud holds
+            image = self._image(hits, block.index)
+        meta = self.meta()
+        done = time.perf_counter()
+        seconds = {"rays": made - started, "cast": cast - made, "measure": done - cast}
+        return ScanResult(beams=beams, cloud=cloud, meta=meta, image=image, seconds=seconds)
+
+
 def scan(
-    scene: Any,
-    sensor: Any,
+    scene: RayCaster,
+    sensor: SensorSpec | SensorModel,
     pose_or_trajectory: Pose | Trajectory,
     *,
     frame: str = "sensor",
@@ -243,62 +410,20 @@ def scan(
     products: Any = None,
     organized: bool = False,
 ) -> ScanResult:
-    """Scan ``scene`` once with ``sensor`` from ``pose_or_trajectory``.
+    """Scan ``scene`` once with ``sensor`` from ``pose_or_trajectory``: :meth:`ScanPipeline.result`.
 
-    sensor : a config, a preset name, a YAML path or a mapping (``load_sensor``).
-    pose_or_trajectory : a Pose (standing still) or a Trajectory covering the scan (motion distortion).
-    frame, fields, ideal, reflectivity, organized : as in :func:`sensorsim.sensors.measure.measure`
-        (``reflectivity`` may also name geometries by ``scene.geometry_names``).
-    seed : see the module docstring. threads : for every native stage, ray generation, cast and
-        measurement alike (default: all cores).
-    start_time_s : scan start on the trajectory's clock. products : "cloud", "image" or both
-        (default: the cloud for a LiDAR, the image for a depth camera); ``fields`` are the
-        cloud's optional fields and the image's extra channels alike.
+    Arguments as :class:`ScanPipeline`; products : "cloud", "image" or both (default: the cloud
+    for a LiDAR, the image for a depth camera).
     """
-    config, reflectivity = _prepare(sensor, pose_or_trajectory, reflectivity, scene, frame, fields)
-    wanted = _products(config, products)
-    rng = None if ideal else make_rng(seed)
-
-    started = time.perf_counter()
-    beams = make_beams(config, pose_or_trajectory, start_time_s, threads)
-    block = next(firing_blocks(beams, beams.ray_count, threads))
-    order = block.index
-    made = time.perf_counter()
-
-    outputs = cast_outputs(fields, reflectivity, intensity="cloud" in wanted)
-    hits = _cast(scene, block, float(beams.range_max_m), outputs, threads)
-    cast = time.perf_counter()
-
-    cloud, meta, image = None, None, None
-    state = rng.bit_generator.state if rng is not None and len(wanted) > 1 else None
-    if "cloud" in wanted:
-        cloud, meta = measure(
-            beams, hits, config=config, frame=frame, fields=fields, ideal=ideal, rng=rng,
-            reflectivity=reflectivity, index=order, organized=organized, scan_start_s=start_time_s,
-            rays=(block.origins, block.directions), threads=threads,
-        )
-    if "image" in wanted:
-        if state is not None:
-            rng.bit_generator.state = state  # the image reports the very returns the cloud holds
-        image = measure_image(  # index None: the BeamSet's order, which lets the image be written in place
-            beams, hits, config=config, fields=optional_fields(fields, allowed=IMAGE_CHANNELS), ideal=ideal, rng=rng,
-            reflectivity=reflectivity, index=None if fires_in_beamset_order(beams) else order,
-            scan_start_s=start_time_s, threads=threads,
-        )
-    if meta is None:
-        meta = CloudMeta(
-            frame=frame, sensor=str(config.name), scan_start_s=start_time_s,
-            position=tuple(float(v) for v in beams.pose.position),
-            orientation=tuple(float(v) for v in beams.pose.orientation),
-        )
-    done = time.perf_counter()
-    seconds = {"rays": made - started, "cast": cast - made, "measure": done - cast}
-    return ScanResult(beams=beams, cloud=cloud, meta=meta, image=image, seconds=seconds)
+    pipeline = ScanPipeline(scene, sensor, pose_or_trajectory, frame=frame, fields=fields, ideal=ideal, seed=seed,
+                            threads=threads, start_time_s=start_time_s, reflectivity=reflectivity,
+                            organized=organized)
+    return pipeline.result(products)
 
 
 def scan_blocks(
-    scene: Any,
-    sensor: Any,
+    scene: RayCaster,
+    sensor: SensorSpec | SensorModel,
     pose_or_trajectory: Pose | Trajectory,
     *,
     columns_per_block: int = 256,
@@ -314,22 +439,12 @@ def scan_blocks(
     """The cloud of one scan, block by block, each block cast and measured when it is asked for.
 
     A block is ``columns_per_block * rows`` consecutive rays of the firing order: for a spinning
-    LiDAR, exactly ``columns_per_block`` whole columns (the last block may be shorter). The
-    BeamSet is made whole (it is needed for every block's pose); casts and measurements happen
-    per block, so a consumer that stops early saves the rest. Arguments as :func:`scan`; the
-    blocks put together equal ``scan(...).cloud``.
+    LiDAR, exactly ``columns_per_block`` whole columns (the last block may be shorter). Arguments
+    as :func:`scan`; the blocks put together equal ``scan(...).cloud``.
     """
     if isinstance(columns_per_block, bool) or not isinstance(columns_per_block, (int, np.integer)) or columns_per_block < 1:
         raise InvalidInputError("columns_per_block", f"must be a positive integer, got {columns_per_block!r}")
-    config, reflectivity = _prepare(sensor, pose_or_trajectory, reflectivity, scene, frame, fields)
-    rng = None if ideal else make_rng(seed)
-    beams = make_beams(config, pose_or_trajectory, start_time_s, threads)
-    outputs = cast_outputs(fields, reflectivity)
-    for block in firing_blocks(beams, int(columns_per_block) * beams.shape[0], threads):
-        hits = _cast(scene, block, float(beams.range_max_m), outputs, threads)
-        cloud, meta = measure(
-            beams, hits, config=config, frame=frame, fields=fields, ideal=ideal, rng=rng,
-            reflectivity=reflectivity, index=block.index, organized=organized, scan_start_s=start_time_s,
-            rays=(block.origins, block.directions), threads=threads,
-        )
-        yield ScanBlock(cloud=cloud, meta=meta, start=block.start, stop=block.stop)
+    pipeline = ScanPipeline(scene, sensor, pose_or_trajectory, frame=frame, fields=fields, ideal=ideal, seed=seed,
+                            threads=threads, start_time_s=start_time_s, reflectivity=reflectivity,
+                            organized=organized)
+    yield from pipeline.record_blocks(int(columns_per_block) * pipeline.model.shape[0])

@@ -1,11 +1,22 @@
-"""``make_beams``: a sensor config and a pose (or a trajectory) in, the scan's BeamSet out.
+"""Sensor models: one class per kind behind one small typed interface, built from a config by
+:func:`sensor_model`; and :func:`make_beams`, a model and a pose (or a trajectory) in, the
+scan's BeamSet out.
 
-The sensor models (:mod:`~sensorsim.sensors.spinning`, :mod:`~sensorsim.sensors.pattern`,
-:mod:`~sensorsim.sensors.depth_camera`) give rays in the body frame with their firing times; this
-module places them in the world. With a fixed :class:`Pose` every ray starts at its position.
-With a :class:`Trajectory` each ray fires from the pose at ``start_time_s + time_s`` (motion
-distortion); the trajectory is sampled once per distinct firing time (once per column for a
-spinning head without firing offsets, once for a camera), not once per ray. Sensor models never cast rays.
+A config (:mod:`~sensorsim.sensors.config`) is what a sensor *is*, as a YAML file says it; a
+:class:`SensorModel` is what the rest of the code talks to: its beams and firing layout
+(:meth:`~SensorModel.body_rays`, ``shape``, ``fires_in_beamset_order``, ``firing_run``), its
+timing (``scan_duration_s``) and its measurement model (``measurement``: a
+:class:`RangeReturns` or a :class:`DepthReturns`). Nothing outside the sensor layer asks which
+kind a sensor is: it asks its model. A new kind is a config class, a model class and one line
+in ``_MODELS``.
+
+The kinds' rays come from :mod:`~sensorsim.sensors.spinning`, :mod:`~sensorsim.sensors.pattern`
+and :mod:`~sensorsim.sensors.depth_camera` in the body frame with their firing times;
+:func:`make_beams` places them in the world. With a fixed :class:`Pose` every ray starts at its
+position. With a :class:`Trajectory` each ray fires from the pose at ``start_time_s + time_s``
+(motion distortion); the trajectory is sampled once per distinct firing time (once per column
+for a spinning head without firing offsets, once for a camera), not once per ray. Sensor models
+never cast rays.
 
 The body-frame rays of a spinning head or a depth camera depend on its config alone, so the last
 few are kept (``BODY_RAYS_CACHE_BYTES`` in all) for the very config objects they were made from:
@@ -18,37 +29,304 @@ from __future__ import annotations
 import math
 import threading
 from collections import OrderedDict
-from typing import Any
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Literal, Protocol, Union
 
 import numpy as np
 
 from sensorsim.errors import InvalidInputError
 from sensorsim.geometry import ray_rows
+from sensorsim.io.image import Intrinsics
 from sensorsim.sensors import depth_camera, pattern, spinning
 from sensorsim.sensors.beams import BeamSet, SensorFrameRays
-from sensorsim.sensors.config import DepthCameraConfig, PatternLidarConfig, SpinningLidarConfig, load_sensor
+from sensorsim.sensors.config import (
+    DepthCameraConfig,
+    PatternLidarConfig,
+    SensorConfig,
+    SpinningLidarConfig,
+    load_sensor,
+)
 from sensorsim.sensors.pose import Pose, Trajectory, rotation_matrices
-
 
 #: the body-frame rays kept for reuse, in bytes all told (a 128 x 2048 head's are about 12 MB)
 BODY_RAYS_CACHE_BYTES = 64 * 2**20
-_cache: OrderedDict[int, tuple[Any, SensorFrameRays, int]] = OrderedDict()  # id(config) -> (config, rays, bytes)
+_cache: OrderedDict[int, tuple[SensorConfig, SensorFrameRays, int]] = OrderedDict()  # id(config) -> (config, rays, bytes)
 _cache_lock = threading.Lock()
 
+Product = Literal["cloud", "image"]
 
-def sensor_frame_rays(config: Any, start_time_s: float = 0.0) -> SensorFrameRays:
-    """The body-frame rays of any sensor config (``start_time_s`` matters only to a rosette)."""
-    if isinstance(config, PatternLidarConfig):
-        return pattern.sensor_frame_rays(config, start_time_s)
-    if not isinstance(config, (SpinningLidarConfig, DepthCameraConfig)):
+
+# ---------------------------------------------------------------- measurement models
+
+
+@dataclass(frozen=True)
+class RangeReturns:
+    """A LiDAR's measurement: the range along the beam, with Gaussian noise of ``noise_sigma_m``,
+    rounded to ``resolution_m`` (0: not), kept within ``range_min_m .. range_max_m``, each return
+    lost with ``dropout_probability`` (see :mod:`sensorsim.sensors.measure`)."""
+
+    range_min_m: float
+    range_max_m: float
+    resolution_m: float
+    noise_sigma_m: float
+    dropout_probability: float
+
+    @property
+    def noisy(self) -> bool:
+        return self.noise_sigma_m > 0.0
+
+
+@dataclass(frozen=True)
+class DepthReturns:
+    """A depth camera's measurement: the z-depth along the optical axis, with Gaussian noise of
+    ``noise_c0_m + noise_c1 * z + noise_c2_per_m * z**2``, kept within ``depth_min_m ..
+    depth_max_m``, each pixel lost with ``dropout_probability``; ``intrinsics`` go with its image."""
+
+    depth_min_m: float
+    depth_max_m: float
+    noise_c0_m: float
+    noise_c1: float
+    noise_c2_per_m: float
+    dropout_probability: float
+    intrinsics: Intrinsics
+
+    @property
+    def noisy(self) -> bool:
+        return (self.noise_c0_m, self.noise_c1, self.noise_c2_per_m) != (0.0, 0.0, 0.0)
+
+
+Measurement = Union[RangeReturns, DepthReturns]
+
+
+# ---------------------------------------------------------------- the interface
+
+
+class SensorModel(Protocol):
+    """What a sensor of any kind offers the rest of the code.
+
+    config : the validated pydantic config it was built from. name, kind : the config's name and
+        its ``type`` tag. shape : (rows, columns) of its BeamSet (and image). ray_count : rows * columns.
+    scan_duration_s : how long one scan takes (a sweep, a pattern); 0 when every beam fires at
+        once (a global-shutter camera, a flash LiDAR): back-to-back scans then need a frame period.
+    default_product : what a scan of it gives when nobody says ("cloud" for a LiDAR, "image" for a camera).
+    fires_in_beamset_order : its firing order is the BeamSet's row-major order (every kind but a
+        spinning head of several rows, which fires column by column, ring 0 first).
+    firing_run : how many rays come together in the firing order (a spinning head's column, else a
+        row): blocks of whole runs trace fastest, and a spinning head's blocks must be whole runs.
+    measurement : its measurement model. summary : one line's worth of text for listings.
+    """
+
+    @property
+    def config(self) -> SensorConfig: ...
+
+    @property
+    def name(self) -> str: ...
+
+    @property
+    def kind(self) -> str: ...
+
+    @property
+    def shape(self) -> tuple[int, int]: ...
+
+    @property
+    def ray_count(self) -> int: ...
+
+    @property
+    def scan_duration_s(self) -> float: ...
+
+    @property
+    def default_product(self) -> Product: ...
+
+    @property
+    def fires_in_beamset_order(self) -> bool: ...
+
+    @property
+    def firing_run(self) -> int: ...
+
+    @property
+    def measurement(self) -> Measurement: ...
+
+    def body_rays(self, start_time_s: float = 0.0) -> SensorFrameRays:
+        """The body-frame rays of a scan that starts at ``start_time_s`` (read-only arrays)."""
+        ...
+
+    def summary(self) -> tuple[str, str, str]:
+        """(kind, beams, limits) as text: ``("spinning_lidar", "16 ch x 1800 col @ 10 Hz", "0.3-100 m")``."""
+        ...
+
+
+# ---------------------------------------------------------------- the kinds
+
+
+@dataclass(frozen=True, eq=False)
+class _Model:
+    """What every kind shares: the config's name, tag, shape and ray count."""
+
+    config: SensorConfig
+
+    @property
+    def name(self) -> str:
+        return str(self.config.name)
+
+    @property
+    def kind(self) -> str:
+        return str(self.config.type)
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        return self.config.shape
+
+    @property
+    def ray_count(self) -> int:
+        return int(self.config.ray_count)
+
+    @property
+    def fires_in_beamset_order(self) -> bool:
+        return True
+
+    @property
+    def firing_run(self) -> int:
+        return self.shape[1] if self.fires_in_beamset_order else self.shape[0]
+
+
+def _lidar_returns(config: SpinningLidarConfig | PatternLidarConfig) -> RangeReturns:
+    return RangeReturns(
+        range_min_m=config.range_min_m, range_max_m=config.range_max_m, resolution_m=config.range_resolution_m,
+        noise_sigma_m=config.range_noise_sigma_m, dropout_probability=config.dropout_probability,
+    )
+
+
+def _range_text(config: SpinningLidarConfig | PatternLidarConfig) -> str:
+    return f"{config.range_min_m:g}-{config.range_max_m:g} m"
+
+
+@dataclass(frozen=True, eq=False)
+class SpinningLidar(_Model):
+    """A multi-channel head spinning about body +z (:mod:`~sensorsim.sensors.spinning`)."""
+
+    config: SpinningLidarConfig
+
+    @property
+    def scan_duration_s(self) -> float:
+        return float(self.config.scan_duration_s)
+
+    @property
+    def default_product(self) -> Product:
+        return "cloud"
+
+    @property
+    def fires_in_beamset_order(self) -> bool:
+        return self.shape[0] < 2  # several rows fire column by column
+
+    @property
+    def measurement(self) -> RangeReturns:
+        return _lidar_returns(self.config)
+
+    def body_rays(self, start_time_s: float = 0.0) -> SensorFrameRays:
+        return _kept_rays(self.config, lambda: spinning.sensor_frame_rays(self.config))
+
+    def summary(self) -> tuple[str, str, str]:
+        rows, columns = self.shape
+        return ("spinning_lidar", f"{rows} ch x {columns} col @ {self.config.rotation_hz:g} Hz", _range_text(self.config))
+
+
+@dataclass(frozen=True, eq=False)
+class PatternLidar(_Model):
+    """A rosette or raster pattern around body +x (:mod:`~sensorsim.sensors.pattern`)."""
+
+    config: PatternLidarConfig
+
+    @property
+    def scan_duration_s(self) -> float:
+        return float(self.config.scan_duration_s)
+
+    @property
+    def default_product(self) -> Product:
+        return "cloud"
+
+    @property
+    def measurement(self) -> RangeReturns:
+        return _lidar_returns(self.config)
+
+    def body_rays(self, start_time_s: float = 0.0) -> SensorFrameRays:
+        return pattern.sensor_frame_rays(self.config, start_time_s)  # a rosette turns on absolute time
+
+    def summary(self) -> tuple[str, str, str]:
+        kind = self.config.pattern.kind
+        rows, columns = self.shape
+        shape = f"{columns} pts" if kind == "rosette" else f"{rows} x {columns}"
+        return (f"pattern_lidar/{kind}", f"{shape} in {self.config.scan_duration_s:g} s", _range_text(self.config))
+
+
+@dataclass(frozen=True, eq=False)
+class DepthCamera(_Model):
+    """A pinhole camera measuring z-depth, global shutter (:mod:`~sensorsim.sensors.depth_camera`)."""
+
+    config: DepthCameraConfig
+
+    @property
+    def scan_duration_s(self) -> float:
+        return 0.0
+
+    @property
+    def default_product(self) -> Product:
+        return "image"
+
+    @property
+    def measurement(self) -> DepthReturns:
+        config = self.config
+        return DepthReturns(
+            depth_min_m=config.depth_min_m, depth_max_m=config.depth_max_m, noise_c0_m=config.axial_noise_c0_m,
+            noise_c1=config.axial_noise_c1, noise_c2_per_m=config.axial_noise_c2_per_m,
+            dropout_probability=config.dropout_probability, intrinsics=Intrinsics(*config.intrinsics),
+        )
+
+    def body_rays(self, start_time_s: float = 0.0) -> SensorFrameRays:
+        return _kept_rays(self.config, lambda: depth_camera.sensor_frame_rays(self.config))
+
+    def summary(self) -> tuple[str, str, str]:
+        config = self.config
+        return ("depth_camera", f"{config.width_px} x {config.height_px} px, fx {config.intrinsics[0]:.1f}",
+                f"{config.depth_min_m:g}-{config.depth_max_m:g} m")
+
+
+#: config class -> its model class: the one place that knows the kinds
+_MODELS: dict[type, Callable[..., SensorModel]] = {
+    SpinningLidarConfig: SpinningLidar,
+    PatternLidarConfig: PatternLidar,
+    DepthCameraConfig: DepthCamera,
+}
+
+SensorSpec = Union[SensorConfig, str, Path, Mapping[str, object]]
+
+
+def sensor_model(sensor: SensorSpec | SensorModel) -> SensorModel:
+    """The model of a sensor: from a config, or anything :func:`load_sensor` accepts (a preset name,
+    a YAML path, a mapping); a model is returned as is. InvalidInputError naming ``sensor``."""
+    if isinstance(sensor, _Model):
+        return sensor
+    config = load_sensor(sensor)
+    make = _MODELS.get(type(config))
+    if make is None:
         raise InvalidInputError("sensor", f"not a sensor config: {type(config).__name__}")
+    return make(config)
+
+
+def is_sensor_config(value: object) -> bool:
+    """True for a validated config of a kind that has a model (not a name, path or mapping)."""
+    return type(value) in _MODELS
+
+
+def _kept_rays(config: SensorConfig, make: Callable[[], SensorFrameRays]) -> SensorFrameRays:
+    """``make()``'s rays, kept for ``config`` (see the module docstring) and read-only."""
     with _cache_lock:
         entry = _cache.get(id(config))
         if entry is not None and entry[0] is config:  # the config is held, so its id is not reused
             _cache.move_to_end(id(config))
             return entry[1]
-    model = spinning if isinstance(config, SpinningLidarConfig) else depth_camera
-    rays = model.sensor_frame_rays(config)
+    rays = make()
     size = 0
     for array in rays:
         if isinstance(array, np.ndarray):
@@ -64,24 +342,29 @@ def sensor_frame_rays(config: Any, start_time_s: float = 0.0) -> SensorFrameRays
     return rays
 
 
-def make_beams(config: Any, pose_or_trajectory: Pose | Trajectory, start_time_s: float = 0.0,
+def sensor_frame_rays(config: SensorSpec | SensorModel, start_time_s: float = 0.0) -> SensorFrameRays:
+    """The body-frame rays of any sensor (``start_time_s`` matters only to a rosette)."""
+    return sensor_model(config).body_rays(start_time_s)
+
+
+def make_beams(sensor: SensorSpec | SensorModel, pose_or_trajectory: Pose | Trajectory, start_time_s: float = 0.0,
                threads: int | None = None) -> BeamSet:
     """The BeamSet of one scan that starts at ``start_time_s``.
 
-    config             : a sensor config, or anything :func:`load_sensor` accepts (preset name, path, mapping)
+    sensor             : a model, a sensor config, or anything :func:`load_sensor` accepts (preset name, path, mapping)
     pose_or_trajectory : a :class:`Pose` (the sensor stands still) or a :class:`Trajectory` that covers
                          ``start_time_s .. start_time_s + scan duration`` (else InvalidInputError naming ``time_s``)
     start_time_s       : scan start on the trajectory's clock; ``BeamSet.time_s`` counts from it
     threads            : threads that turn a still sensor's rays into the world (default: every core)
     """
-    config = load_sensor(config)
+    model = sensor_model(sensor)
     if isinstance(start_time_s, bool) or not isinstance(start_time_s, (int, float, np.integer, np.floating)):
         raise InvalidInputError("start_time_s", f"must be a number, got {start_time_s!r}")
     start_time_s = float(start_time_s)
     if not math.isfinite(start_time_s):
         raise InvalidInputError("start_time_s", f"must be finite, got {start_time_s!r}")
 
-    rays = sensor_frame_rays(config, start_time_s)
+    rays = model.body_rays(start_time_s)
     count = rays.time_s.shape[0]
     if isinstance(pose_or_trajectory, Pose):
         pose = pose_or_trajectory
@@ -113,6 +396,6 @@ def make_beams(config: Any, pose_or_trajectory: Pose | Trajectory, start_time_s:
         range_max_m=float(rays.range_max_m),
         pose=pose,
         axial_factor=rays.axial_factor,
-        config=config,
+        config=model.config,
         still=isinstance(pose_or_trajectory, Pose),
     )

@@ -8,6 +8,10 @@ memory stays bounded by a block (plus one sweep's beams; a file without misses, 
 sweep, keeps that sweep's cast blocks until its header is out), whatever the number of sweeps;
 between blocks the producer checks the time limit and whether the client is still there.
 
+The scan itself is the sensor layer's pipeline (:class:`sensorsim.sensors.scan.ScanPipeline`,
+the one the CLI and jobs use); this module plans a request, keeps to its limits, and encodes,
+frames and streams what the pipeline hands out.
+
 Output formats:
 
 - ``frames`` (see :mod:`sensorsim.service.framing`): truly incremental; any number of sweeps.
@@ -27,35 +31,27 @@ import math
 import threading
 import time
 from dataclasses import dataclass, field
-from typing import Any, Callable, Iterator, Sequence
+from typing import Callable, Iterator, Sequence
 
 import numpy as np
 
 from sensorsim.errors import InvalidInputError, LimitExceededError, RequestTimeoutError
+from sensorsim.io.cloud import CloudMeta, cloud_dtype
+from sensorsim.io.formats import CLOUD_FORMATS, IMAGE_FORMATS, FileFormat
+from sensorsim.sensors.config import SensorConfig
+from sensorsim.sensors.measure import IMAGE_CHANNELS, optional_fields
+from sensorsim.sensors.pose import Pose, TimedPose, Trajectory, trajectory_of
+from sensorsim.sensors.scan import CastBlock, RayCaster, ScanPipeline
+from sensorsim.sensors.sensor_models import SensorModel, sensor_model
 from sensorsim.service import framing, sensors
+from sensorsim.service.store import SceneStore
 
 #: rays per block (rounded to whole columns)
 BLOCK_RAYS = 65536
 
-#: output formats of a scan, with the file extension and media type of the response
-SCAN_FORMATS: dict[str, tuple[str, str]] = {
-    "frames": ("frames", framing.MEDIA_TYPE),
-    "pcd": ("pcd", "application/x-pcd"),
-    "ply": ("ply", "application/x-ply"),
-    "npy": ("npy", "application/x-npy"),
-    "npz": ("npz", "application/x-npz"),
-    "las": ("las", "application/vnd.las"),
-}
-EXR_MEDIA_TYPE = "image/x-exr"
-
-
-@dataclass(frozen=True)
-class PoseSpec:
-    """A pose as the API received it (already checked finite; quaternion normalised)."""
-
-    position: tuple[float, float, float]
-    orientation: tuple[float, float, float, float]
-    time_s: float | None = None
+#: output formats of a scan: the frames stream, or a cloud file of the format registry
+SCAN_FORMATS: tuple[str, ...] = ("frames", *CLOUD_FORMATS)
+EXR_MEDIA_TYPE = IMAGE_FORMATS["exr"].media_type
 
 
 @dataclass(frozen=True)
@@ -69,13 +65,13 @@ class Limits:
 class Sweep:
     index: int
     start_s: float
-    motion: Any  # a sensor-layer Pose or Trajectory
+    motion: Pose | Trajectory
 
 
 @dataclass
 class ScanPlan:
-    scene: Any
-    config: Any
+    scene: RayCaster
+    config: SensorConfig
     sensor_name: str
     sweeps: list[Sweep]
     dtype: np.dtype
@@ -90,36 +86,43 @@ class ScanPlan:
     started: float = field(default_factory=time.monotonic)
 
     @property
+    def model(self) -> SensorModel:
+        return sensor_model(self.config)
+
+    @property
+    def file_format(self) -> FileFormat | None:
+        """The cloud file format, None for the frames stream."""
+        return CLOUD_FORMATS.get(self.format)
+
+    @property
     def total_rays(self) -> int:
         return self.rays_per_sweep * len(self.sweeps)
 
     @property
     def media_type(self) -> str:
-        return SCAN_FORMATS[self.format][1]
+        file_format = self.file_format
+        return framing.MEDIA_TYPE if file_format is None else file_format.media_type
 
     @property
     def file_name(self) -> str:
-        return f"scan.{SCAN_FORMATS[self.format][0]}"
+        return f"scan.{self.format}"
 
 
 # --------------------------------------------------------------------------------- planning
 
 
 def _motion(
-    poses: Sequence[PoseSpec], config: Any, field_name: str, check_count: Callable[[int], None]
+    poses: Sequence[TimedPose], model: SensorModel, field_name: str, check_count: Callable[[int], None]
 ) -> list[Sweep]:
     """Sweeps of a request: one for a single pose; back-to-back sweeps over a trajectory.
 
     ``check_count(sweeps)`` is called with the number of sweeps before any is made, so that a
     trajectory spanning years is refused by the caller's limits instead of being listed."""
-    from sensorsim.sensors import Pose, Trajectory
-
     if len(poses) == 1 and poses[0].time_s is None:
-        p = poses[0]
         check_count(1)
-        return [Sweep(0, 0.0, Pose(p.position, p.orientation, field="pose"))]
+        return [Sweep(0, 0.0, poses[0].pose(field="pose"))]
     times = np.array([p.time_s for p in poses], dtype=np.float64)
-    duration = _scan_duration(config)
+    duration = model.scan_duration_s
     start, end = float(times[0]), float(times[-1])
     span = end - start
     if not math.isfinite(span):  # each time is finite, their difference overflows
@@ -133,42 +136,29 @@ def _motion(
                 field_name, f"the trajectory spans {span:.6g} s, shorter than one scan of this sensor ({duration:.6g} s)"
             )
     check_count(count)
-    trajectory = Trajectory.from_arrays(
-        times, np.array([p.position for p in poses], dtype=np.float64), np.array([p.orientation for p in poses])
-    )
+    trajectory = trajectory_of(poses, field=field_name)
     if duration <= 0.0:
         return [Sweep(k, float(t), trajectory) for k, t in enumerate(times)]
     return [Sweep(k, start + k * duration, trajectory) for k in range(count)]
 
 
-def _pose_field(poses: Sequence[PoseSpec]) -> str:
+def _pose_field(poses: Sequence[TimedPose]) -> str:
     return "trajectory" if len(poses) > 1 or poses[0].time_s is not None else "pose"
-
-
-def _scan_duration(config: Any) -> float:
-    for name in ("scan_duration_s", "frame_duration_s", "duration_s"):
-        value = getattr(config, name, None)
-        if isinstance(value, (int, float)) and math.isfinite(value):
-            return float(value)
-    return 0.0
 
 
 def cloud_dtype_for(fields: Sequence[str] | None, frame: str) -> np.dtype:
     """The record dtype of a scan (what the sensor layer's ``measure`` makes): the required fields
     (x, y, z, intensity, ring, time) and the optional ones asked for; x, y, z float64 in the world
     frame (float32 loses centimetres there). InvalidInputError ``fields[i]`` for an unknown name."""
-    from sensorsim.io.cloud import cloud_dtype
-    from sensorsim.sensors.measure import optional_fields
-
     return cloud_dtype(optional_fields(fields), xyz=np.float64 if frame == "world" else np.float32)
 
 
 def plan_scan(
-    store: Any,
+    store: SceneStore,
     scene_id: str,
     *,
-    sensor: Any,
-    poses: Sequence[PoseSpec],
+    sensor: str | dict[str, object],
+    poses: Sequence[TimedPose],
     format: str,
     fields: Sequence[str] | None,
     frame: str,
@@ -183,9 +173,9 @@ def plan_scan(
     record = store.get(scene_id)
     if format not in SCAN_FORMATS:
         raise InvalidInputError("format", f"unknown format {format!r}; known: {', '.join(SCAN_FORMATS)}")
-    config = sensors.resolve(sensor)
+    model = sensor_model(sensors.resolve(sensor))
     dtype = cloud_dtype_for(fields, frame)
-    rays = int(config.ray_count)
+    rays = model.ray_count
 
     def check_count(count: int) -> None:
         if format != "frames" and count > 1:
@@ -202,14 +192,15 @@ def plan_scan(
                 value=total,
             )
 
-    if format == "las" and organized:
-        raise InvalidInputError("organized", "LAS cannot hold the NaN points of an organized cloud")
-    sweeps = _motion(poses, config, _pose_field(poses), check_count)
+    file_format = CLOUD_FORMATS.get(format)
+    if file_format is not None and organized and not file_format.organized:
+        raise InvalidInputError("organized", f"{format.upper()} cannot hold the NaN points of an organized cloud")
+    sweeps = _motion(poses, model, _pose_field(poses), check_count)
     scene = store.scene(record.id)
     return ScanPlan(
         scene=scene,
-        config=config,
-        sensor_name=sensor if isinstance(sensor, str) else str(getattr(config, "name", "inline")),
+        config=model.config,
+        sensor_name=sensor if isinstance(sensor, str) else model.name,
         sweeps=sweeps,
         dtype=dtype,
         fields=list(fields) if fields else None,
@@ -241,80 +232,43 @@ class _Clock:
         return True
 
 
-def _block_rays(beams: Any) -> int:
-    """About ``BLOCK_RAYS``, in whole runs: columns of a spinning head, rows of pixels or of a
-    pattern otherwise; a row longer than that (a rosette's one row) is cut into ``BLOCK_RAYS``."""
-    from sensorsim.sensors.scan import firing_run
-
-    run = firing_run(beams)
-    return BLOCK_RAYS if run > BLOCK_RAYS else max(1, BLOCK_RAYS // run) * run
+def _seed(seed: int | None, sweep: int) -> list[int] | None:
+    """One random stream per sweep, so a seed gives the same scan twice (the pipeline draws a
+    fixed number per ray, in block order); no seed: fresh entropy."""
+    return [seed, sweep] if seed is not None else None
 
 
-def _generator(ideal: bool, seed: int | None, sweep: int) -> np.random.Generator | None:
-    """One generator per sweep, drawn from in the same block order every time, so a seed gives the
-    same scan twice (the sensor layer draws a fixed number per ray); no seed: fresh entropy."""
-    if ideal:
-        return None
-    return np.random.default_rng([seed, sweep] if seed is not None else None)
+def _pipeline(plan: ScanPlan, sweep: Sweep) -> ScanPipeline:
+    """The sensor layer's pipeline of one sweep of the plan."""
+    return ScanPipeline(
+        plan.scene, plan.model, sweep.motion, frame=plan.frame, fields=plan.fields, ideal=plan.ideal,
+        seed=_seed(plan.seed, sweep.index), threads=plan.limits.threads, start_time_s=sweep.start_s,
+        organized=plan.organized,
+    )
 
 
-@dataclass
-class _Cast:
-    """One block of a sweep, cast and gated: its rays (firing order), hits and returns."""
-
-    beams: Any
-    block: Any  # sensorsim.sensors.scan.FiringBlock
-    hits: Any
-    returns: Any  # sensorsim.sensors.measure.Returns
+def _counted(casts: Iterator[CastBlock], on_rays: Callable[[int], None]) -> Iterator[CastBlock]:
+    for cast in casts:
+        on_rays(cast.stop - cast.start)
+        yield cast
 
 
-def _sweep_casts(plan: ScanPlan, sweep: Sweep, clock: _Clock, on_rays: Callable[[int], None]) -> Iterator[_Cast]:
+def _sweep_casts(pipeline: ScanPipeline, clock: _Clock, on_rays: Callable[[int], None]) -> Iterator[CastBlock]:
     """Each block of one sweep cast and gated (every random number drawn, in block order);
     stops early when the client has gone."""
-    from sensorsim.sensors import make_beams
-    from sensorsim.sensors.measure import cast_outputs, measure_returns
-    from sensorsim.sensors.scan import cast_runs, firing_blocks
-
-    threads = plan.limits.threads
-    beams = make_beams(plan.config, sweep.motion, sweep.start_s, threads)
-    rng = _generator(plan.ideal, plan.seed, sweep.index)
-    outputs = cast_outputs(plan.fields)
-    for block in firing_blocks(beams, _block_rays(beams), threads):
-        if not clock.check():
-            return
-        hits = cast_runs(
-            plan.scene, block.origins, block.directions, block.run, float(beams.range_max_m), outputs, threads
-        )
-        on_rays(int(block.index.shape[0]))
-        returns = measure_returns(beams, hits, ideal=plan.ideal, rng=rng, index=block.index, threads=threads)
-        yield _Cast(beams, block, hits, returns)
+    return _counted(pipeline.cast_blocks(pipeline.block_rays(BLOCK_RAYS), proceed=clock.check), on_rays)
 
 
-def _records(plan: ScanPlan, sweep: Sweep, cast: _Cast) -> np.ndarray:
-    """The cloud records of one cast block."""
-    from sensorsim.sensors.measure import measure
-
-    block = cast.block
-    records, _ = measure(
-        cast.beams, cast.hits, frame=plan.frame, fields=plan.fields, ideal=plan.ideal, index=block.index,
-        organized=plan.organized, scan_start_s=sweep.start_s, returns=cast.returns,
-        rays=(block.origins, block.directions), threads=plan.limits.threads,
-    )
-    return records
-
-
-def _sweep_blocks(plan: ScanPlan, sweep: Sweep, clock: _Clock, on_rays: Callable[[int], None]) -> Iterator[np.ndarray]:
+def _sweep_blocks(pipeline: ScanPipeline, clock: _Clock, on_rays: Callable[[int], None]) -> Iterator[np.ndarray]:
     """The records of each block of one sweep, each block measured as soon as it is cast."""
-    for cast in _sweep_casts(plan, sweep, clock, on_rays):
-        yield _records(plan, sweep, cast)
+    for block in pipeline.record_blocks(pipeline.block_rays(BLOCK_RAYS), proceed=clock.check):
+        on_rays(block.stop - block.start)
+        yield block.cloud
 
 
-def _cloud_meta(plan: ScanPlan, sweep: Sweep) -> Any:
+def _cloud_meta(plan: ScanPlan, sweep: Sweep) -> CloudMeta:
     """The cloud metadata of a sweep: the sensor pose at its start (known before any ray is made)."""
-    from sensorsim.io.cloud import CloudMeta
-    from sensorsim.sensors import Pose
-
-    pose = sweep.motion if isinstance(sweep.motion, Pose) else sweep.motion.at(sweep.start_s)
+    pose = sweep.motion.at(sweep.start_s)
     return CloudMeta(
         frame=plan.frame,
         sensor=plan.sensor_name,
@@ -336,10 +290,11 @@ def scan_chunks(
     """
     stop = stop or threading.Event()
     clock = _Clock(plan, stop)
-    if plan.format == "frames":
+    file_format = plan.file_format
+    if file_format is None:
         yield from _frames(plan, clock, on_rays)
     else:
-        yield from _file(plan, clock, on_rays)
+        yield from _file(plan, file_format, clock, on_rays)
 
 
 def _frames(plan: ScanPlan, clock: _Clock, on_rays: Callable[[int], None]) -> Iterator[bytes]:
@@ -348,12 +303,12 @@ def _frames(plan: ScanPlan, clock: _Clock, on_rays: Callable[[int], None]) -> It
         "version": framing.VERSION,
         "dtype": [list(item) for item in plan.dtype.descr],
         "itemsize": plan.dtype.itemsize,
-        "fields": list(plan.dtype.names),
+        "fields": list(plan.dtype.names or ()),
         "sensor": plan.sensor_name,
         "frame": plan.frame,
         "sweeps": len(plan.sweeps),
         "rays_per_sweep": plan.rays_per_sweep,
-        "shape": list(plan.config.shape),
+        "shape": list(plan.model.shape),
         "organized": plan.organized,
         "ideal": plan.ideal,
     }
@@ -362,7 +317,7 @@ def _frames(plan: ScanPlan, clock: _Clock, on_rays: Callable[[int], None]) -> It
     try:
         for sweep in plan.sweeps:
             announced = False
-            for records in _sweep_blocks(plan, sweep, clock, on_rays):
+            for records in _sweep_blocks(_pipeline(plan, sweep), clock, on_rays):
                 if not announced:
                     meta = _cloud_meta(plan, sweep)
                     yield framing.json_frame(
@@ -385,66 +340,47 @@ def _frames(plan: ScanPlan, clock: _Clock, on_rays: Callable[[int], None]) -> It
     )
 
 
-def _file(plan: ScanPlan, clock: _Clock, on_rays: Callable[[int], None]) -> Iterator[bytes]:
+def _file(plan: ScanPlan, file_format: FileFormat, clock: _Clock, on_rays: Callable[[int], None]) -> Iterator[bytes]:
     sweep = plan.sweeps[0]
     if not clock.check():  # past the time limit already (planning took it): a JSON 504, not a cut file
         return
-    if plan.format == "las":
-        from sensorsim.io.las import las_chunks
-
-        collected = list(_sweep_blocks(plan, sweep, clock, on_rays))
+    assert file_format.chunks is not None, "every cloud format streams"
+    pipeline = _pipeline(plan, sweep)
+    meta = _cloud_meta(plan, sweep)
+    if file_format.needs_every_point:
+        # The header needs every point (LAS: the bounds): the whole sweep is measured first.
+        collected = list(_sweep_blocks(pipeline, clock, on_rays))
         if clock.stop.is_set() or not collected:
             return
-        yield from las_chunks(iter(collected), plan.dtype, _cloud_meta(plan, sweep))
+        yield from file_format.chunks(iter(collected), plan.dtype, sum(len(b) for b in collected), meta)
         return
-    meta = _cloud_meta(plan, sweep)
     if plan.organized:
         # One record per ray: the header is known from the plan and leaves before any ray is cast.
         count = plan.rays_per_sweep
-        blocks = _sweep_blocks(plan, sweep, clock, on_rays)
+        blocks = _sweep_blocks(pipeline, clock, on_rays)
     else:
         # The header declares the point count: every block is cast and gated first (the count
         # is known then), and the records are made block by block as the body streams.
-        casts = list(_sweep_casts(plan, sweep, clock, on_rays))
+        casts = list(_sweep_casts(pipeline, clock, on_rays))
         if clock.stop.is_set() or not casts:
             return
-        count = sum(cast.returns.count for cast in casts)
-        blocks = _records_of(plan, sweep, casts)
-    yield from _encode(plan.format, blocks, plan.dtype, count, meta)
+        count = sum(cast.count for cast in casts)
+        blocks = _records_of(pipeline, casts)
+    yield from file_format.chunks(blocks, plan.dtype, count, meta)
 
 
-def _records_of(plan: ScanPlan, sweep: Sweep, casts: list[_Cast]) -> Iterator[np.ndarray]:
+def _records_of(pipeline: ScanPipeline, casts: list[CastBlock]) -> Iterator[np.ndarray]:
     """The records of cast blocks, in order; each block's hits are let go once its records are made."""
     casts.reverse()
     while casts:
-        yield _records(plan, sweep, casts.pop())
-
-
-def _encode(fmt: str, blocks: Iterator[np.ndarray], dtype: np.dtype, count: int, meta: Any) -> Iterator[bytes]:
-    if fmt == "pcd":
-        from sensorsim.io.pcd import pcd_chunks
-
-        return pcd_chunks(blocks, dtype, count, meta)
-    if fmt == "ply":
-        from sensorsim.io.ply import ply_chunks
-
-        return ply_chunks(blocks, dtype, count, meta)
-    if fmt == "npy":
-        from sensorsim.io.npz import npy_chunks
-
-        return npy_chunks(blocks, dtype, count)
-    if fmt == "npz":
-        from sensorsim.io.npz import npz_chunks
-
-        return npz_chunks(blocks, dtype, count, meta)
-    raise InvalidInputError("format", f"unknown format {fmt!r}")
+        yield pipeline.records(casts.pop())
 
 
 # --------------------------------------------------------------------------------- depth
 
 
 def depth_exr(
-    store: Any, scene_id: str, *, sensor: Any, poses: Sequence[PoseSpec], limits: Limits,
+    store: SceneStore, scene_id: str, *, sensor: str | dict[str, object], poses: Sequence[TimedPose], limits: Limits,
     fields: Sequence[str] | None = None, ideal: bool = False, seed: int | None = None,
     on_rays: Callable[[int], None] = lambda n: None,
 ) -> bytes:
@@ -452,21 +388,16 @@ def depth_exr(
     range image (rows = channels, row 0 the highest elevation). NaN where there is no return.
 
     Blocking: call it off the event loop."""
-    from sensorsim.io.exr import exr_bytes
-    from sensorsim.sensors import make_beams
-    from sensorsim.sensors.scan import cast_runs
-    from sensorsim.sensors.measure import IMAGE_CHANNELS, cast_outputs, measure_image, optional_fields
-
     record = store.get(scene_id)
-    config = sensors.resolve(sensor)
+    model = sensor_model(sensors.resolve(sensor))
 
     def one_frame(count: int) -> None:
         if count > 1:
             raise InvalidInputError("trajectory", f"a depth image is one frame; this trajectory makes {count}")
 
-    sweeps = _motion(poses, config, _pose_field(poses), one_frame)
+    sweeps = _motion(poses, model, _pose_field(poses), one_frame)
     optional_fields(fields, allowed=IMAGE_CHANNELS)  # an unknown channel is a 422 before any work
-    rays = int(config.ray_count)
+    rays = model.ray_count
     if rays > limits.max_rays_per_request:
         raise LimitExceededError(
             "sensor", f"the image casts {rays} rays, more than the limit of {limits.max_rays_per_request}",
@@ -475,16 +406,11 @@ def depth_exr(
     scene = store.scene(record.id)
     started = time.monotonic()
     sweep = sweeps[0]
-    beams = make_beams(config, sweep.motion, sweep.start_s, limits.threads)
-    outputs = cast_outputs(fields, intensity=bool(fields) and "intensity" in fields)
-    hits = cast_runs(  # the BeamSet's own layout: rows of columns
-        scene, beams.origins, beams.directions, beams.shape[1], float(beams.range_max_m), outputs, limits.threads
-    )
+    pipeline = ScanPipeline(scene, model, sweep.motion, fields=fields, ideal=ideal, seed=_seed(seed, 0),
+                            threads=limits.threads, start_time_s=sweep.start_s)
+    # the image's rays draw in its row-major order, as this route always has (see ScanPipeline.image)
+    image = pipeline.image(in_firing_order=False)
     on_rays(rays)
-    if time.monotonic() - started > limits.request_timeout_s:
+    if time.monotonic() - started > limits.request_timeout_s:  # one frame: checked once it is measured
         raise RequestTimeoutError("request", f"the image took longer than the time limit of {limits.request_timeout_s:g} s")
-    image = measure_image(
-        beams, hits, fields=fields, ideal=ideal, rng=_generator(ideal, seed, 0), scan_start_s=sweep.start_s,
-        threads=limits.threads,
-    )
-    return exr_bytes(image, limits.threads)
+    return IMAGE_FORMATS["exr"].bytes_function()(image, limits.threads)

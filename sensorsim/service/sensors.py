@@ -9,48 +9,35 @@ from __future__ import annotations
 
 import logging
 import re
-from typing import Any
 
-from sensorsim.errors import FeatureUnavailableError, InvalidInputError, NotFoundError
+from sensorsim.errors import InvalidInputError, NotFoundError
+from sensorsim.sensors import SensorConfig, list_presets, load_sensor
+from sensorsim.sensors.sensor_models import sensor_model
 
 log = logging.getLogger("sensorsim.sensors")
 
 PRESET_NAME = re.compile(r"^[a-z0-9][a-z0-9_-]{0,63}$")
 
 
-def sensor_layer() -> Any:
-    """The ``sensorsim.sensors`` module, or FeatureUnavailableError (501) if it is not installed."""
-    try:
-        import sensorsim.sensors as layer
-    except ImportError as error:
-        raise FeatureUnavailableError("sensor", f"the sensor layer is not available in this installation ({error})") from None
-    return layer
+def describe(config: SensorConfig) -> dict[str, object]:
+    """Summary of a config: type, rays per scan, image shape, scan duration (0 for a sensor whose
+    beams all fire at once), and the config itself (JSON)."""
+    model = sensor_model(config)
+    return {
+        "type": model.kind,
+        "rays_per_scan": model.ray_count,
+        "shape": list(model.shape),
+        "scan_duration_s": model.scan_duration_s,
+        "config": config.model_dump(mode="json"),
+    }
 
 
-def preset_names() -> list[str]:
-    return list(sensor_layer().list_presets())
-
-
-def describe(config: Any) -> dict:
-    """Summary of a config: type, rays per scan, image shape, and the config itself (JSON)."""
-    summary: dict[str, Any] = {"type": getattr(config, "type", type(config).__name__)}
-    for key, attribute in (("rays_per_scan", "ray_count"), ("shape", "shape"), ("scan_duration_s", "scan_duration_s")):
-        try:
-            value = getattr(config, attribute)
-        except Exception:  # a property that does not apply to this kind
-            continue
-        summary[key] = list(value) if isinstance(value, tuple) else value
-    summary["config"] = config.model_dump(mode="json")
-    return summary
-
-
-def list_sensors() -> list[dict]:
+def list_sensors() -> list[dict[str, object]]:
     """Every preset that loads, with its summary (a preset that fails to load is logged and left out)."""
-    layer = sensor_layer()
     result = []
-    for name in layer.list_presets():
+    for name in list_presets():
         try:
-            config = layer.load_sensor(name)
+            config = load_sensor(name)
         except InvalidInputError as error:
             log.warning("preset does not load", extra={"fields": {"preset": name, "error": str(error)}})
             continue
@@ -58,29 +45,25 @@ def list_sensors() -> list[dict]:
     return result
 
 
-def preset(name: Any, *, field: str = "name") -> Any:
+def preset(name: object, *, field: str = "name") -> SensorConfig:
     """The validated config of preset ``name`` (InvalidInputError for a malformed name,
     NotFoundError for an unknown one)."""
-    layer = sensor_layer()
     if not isinstance(name, str) or not PRESET_NAME.match(name):
         raise InvalidInputError(field, f"a preset name is lower-case letters, digits, '_' and '-', got {name!r}")
-    names = layer.list_presets()
+    names = list_presets()
     if name not in names:
         raise NotFoundError(field, f"unknown sensor preset {name!r} (presets: {', '.join(names) or 'none'})")
-    return layer.load_sensor(name)  # parsed once per process (the sensor layer keeps presets)
+    return load_sensor(name)  # parsed once per process (the sensor layer keeps presets)
 
 
-def resolve(spec: Any, *, field: str = "sensor") -> Any:
+def resolve(spec: object, *, field: str = "sensor") -> SensorConfig:
     """A validated sensor config from a preset name or an inline mapping; errors name
     ``sensor`` or ``sensor.<key path>``."""
     if isinstance(spec, str):
         return preset(spec, field=field)
     if isinstance(spec, dict):
-        layer = sensor_layer()
         try:
-            return layer.load_sensor(spec)
+            return load_sensor(spec)
         except InvalidInputError as error:
-            inner = error.field
-            qualified = inner if inner == field or inner.startswith(field + ".") else f"{field}.{inner}"
-            raise InvalidInputError(qualified, error.message) from None
+            raise error.under(field) from None
     raise InvalidInputError(field, f"must be a preset name or a config mapping, got {type(spec).__name__}")

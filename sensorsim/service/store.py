@@ -44,6 +44,8 @@ from typing import Any, Iterator
 import numpy as np
 
 from sensorsim.errors import InvalidInputError, LimitExceededError, NotFoundError
+from sensorsim.geometry.loading import load_meshes
+from sensorsim.geometry.scene import Scene
 from sensorsim.service.formats import MESH_FORMATS, SNIFF_BYTES, format_from_name, sniff_format
 from sensorsim.service.scene_cache import LruCache
 
@@ -322,9 +324,6 @@ class SceneStore:
 
     def _build(self, path: Path, fmt: str, label: str) -> tuple[Any, dict]:
         """(built Scene, {names, vertices, bounds}) of a mesh file; raises as ``commit`` does."""
-        from sensorsim.geometry.loading import load_meshes
-        from sensorsim.geometry.scene import Scene
-
         with open(path, "rb") as handle:
             # the reader names the client's file in messages, never the server's path
             meshes = load_meshes(_LabelledFile(handle, label), file_type=fmt)

@@ -14,6 +14,7 @@ from sensorsim.api.compute import ComputePool, Lane
 from sensorsim.api.deps import ComputeDep, MetricsDep, SettingsDep, StoreDep
 from sensorsim.api.errors import domain_error_response
 from sensorsim.api.schemas import ERRORS, DepthRequest, PoseIn, ScanRequest
+from sensorsim.api.settings import Settings
 from sensorsim.errors import SensorsimError
 from sensorsim.service import framing, scans
 
@@ -38,11 +39,7 @@ A client that hangs up stops the work after the block being cast.
 """
 
 
-def _poses(body: Any) -> list[scans.PoseSpec]:
-    return [scans.PoseSpec(tuple(p.position), tuple(p.orientation), p.time_s) for p in body.poses()]
-
-
-def _limits(settings: Any) -> scans.Limits:
+def _limits(settings: Settings) -> scans.Limits:
     return scans.Limits(
         max_rays_per_request=settings.max_rays_per_request,
         request_timeout_s=settings.request_timeout_s,
@@ -128,7 +125,7 @@ async def scan(
 ) -> Response:
     plan = await pool.run(
         scans.plan_scan, store, scene_id,
-        sensor=body.sensor, poses=_poses(body), format=body.format, fields=body.fields, frame=body.frame,
+        sensor=body.sensor, poses=body.poses(), format=body.format, fields=body.fields, frame=body.frame,
         organized=body.organized, ideal=body.ideal, seed=body.seed, limits=_limits(settings),
     )
     stop = threading.Event()
@@ -158,7 +155,7 @@ async def depth(
     scene_id: str, body: DepthRequest, store: StoreDep, settings: SettingsDep, metrics: MetricsDep, pool: ComputeDep
 ) -> Response:
     data = await pool.run(
-        scans.depth_exr, store, scene_id, sensor=body.sensor, poses=_poses(body), limits=_limits(settings),
+        scans.depth_exr, store, scene_id, sensor=body.sensor, poses=body.poses(), limits=_limits(settings),
         fields=body.fields, ideal=body.ideal, seed=body.seed, on_rays=metrics.rays_cast.inc,
     )
     return Response(
