@@ -6,6 +6,10 @@ import argparse
 import sys
 import time
 
+from sensorsim.jobs import load_job, run_job
+from sensorsim.jobs.progress import Progress
+from sensorsim.jobs.runner import summary
+
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("job", metavar="JOB.yaml", help="the job file (examples in configs/jobs/)")
@@ -14,10 +18,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from sensorsim.jobs import load_job, run_job
-    from sensorsim.jobs.progress import Progress
-    from sensorsim.jobs.runner import summary
-
     job = load_job(args.job)
     if args.dry_run:
         for frame in job.frames:

@@ -12,9 +12,19 @@ import time
 
 from sensorsim.commands.arguments import name_list, non_negative_float, numbers, positive_int, renamed, seed
 from sensorsim.errors import InvalidInputError
+from sensorsim.io.formats import CLOUD_FORMATS, IMAGE_FORMATS, FileFormat
+from sensorsim.jobs.outputs import product_of, write_result
+from sensorsim.jobs.scenes import check_scene_spec, open_scene
+from sensorsim.sensors import Pose, load_sensor
+from sensorsim.sensors.measure import optional_fields
+from sensorsim.sensors.scan import scan
 
 #: options whose value may start with "-" (a negative coordinate)
 NEGATIVE_VALUE_OPTIONS = ("--pose",)
+
+
+def _extensions(formats: dict[str, FileFormat]) -> str:
+    return " ".join(f.extension for f in formats.values())
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -25,7 +35,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--pose", required=True, type=numbers, metavar="x,y,z[,qx,qy,qz,qw]",
                         help="sensor position (m) and orientation quaternion (ROS order x,y,z,w; default identity)")
     parser.add_argument("--out", required=True, metavar="FILE",
-                        help="output file: .pcd .ply .las .npy .npz (points) or .exr (depth / range image)")
+                        help=f"output file: {_extensions(CLOUD_FORMATS)} (points) or {_extensions(IMAGE_FORMATS)} "
+                             "(depth / range image)")
     parser.add_argument("--ideal", action="store_true", help="no noise, dropout or range quantisation (ground truth)")
     parser.add_argument("--seed", type=seed, default=0, help="seed of the random effects (default 0)")
     parser.add_argument("--frame", choices=("sensor", "world"), default="sensor",
@@ -39,12 +50,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from sensorsim.jobs.outputs import product_of, write_result
-    from sensorsim.jobs.scenes import check_scene_spec, open_scene
-    from sensorsim.sensors import Pose, load_sensor
-    from sensorsim.sensors.measure import optional_fields
-    from sensorsim.sensors.scan import scan
-
     product = product_of(args.out, "--out")
     try:
         config = load_sensor(args.sensor)

@@ -43,28 +43,22 @@ from typing import Any, Literal, Union
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from sensorsim.errors import InvalidInputError
+from sensorsim.jobs.outputs import product_of
+from sensorsim.jobs.runner import Frame, plan_frames
+from sensorsim.jobs.scenes import check_scene_spec, scene_path
+from sensorsim.sensors.config import SensorConfig, invalid_input, load_sensor, read_yaml
+from sensorsim.sensors.measure import optional_fields, reflectivity_table
+from sensorsim.sensors.pose import Pose, TimedPose, Trajectory, trajectory_of
 
 PLACEHOLDERS = ("sensor", "frame", "time")
-_IDENTITY = [0.0, 0.0, 0.0, 1.0]
 
 
 class _Model(BaseModel):
     model_config = ConfigDict(extra="forbid", strict=True, allow_inf_nan=False, frozen=True)
 
 
-class PoseEntry(_Model):
-    position: list[float] = Field(min_length=3, max_length=3, description="metres, world frame")
-    orientation: list[float] = Field(
-        default=_IDENTITY, min_length=4, max_length=4, description="unit quaternion x, y, z, w (ROS order)"
-    )
-
-
-class TimedPoseEntry(PoseEntry):
-    time_s: float
-
-
 class TrajectoryEntry(_Model):
-    poses: list[TimedPoseEntry] = Field(min_length=2)
+    poses: list[TimedPose] = Field(min_length=2, description="timed poses (time_s each)")
     frame_period_s: float | None = Field(default=None, gt=0.0, description="time between frame starts")
     max_frames: int | None = Field(default=None, ge=1, description="at most this many frames per sensor")
 
@@ -80,7 +74,7 @@ class JobFile(_Model):
 
     scene: str = Field(min_length=1)
     sensors: list[SensorEntry] = Field(min_length=1)
-    poses: list[PoseEntry] | None = Field(default=None, min_length=1)
+    poses: list[TimedPose] | None = Field(default=None, min_length=1, description="poses without time_s")
     trajectory: TrajectoryEntry | None = None
     output: str | None = Field(default=None, min_length=1)
     seed: int = Field(default=0, ge=0)
@@ -99,7 +93,7 @@ class JobSensor:
     """One sensor of a job: the name ``{sensor}`` stands for, its config, its output pattern."""
 
     name: str
-    config: Any
+    config: SensorConfig
     output: str
     key: str  # where it is in the file, "sensors[i]"
 
@@ -110,8 +104,8 @@ class Job:
 
     scene: str  # builtin:NAME or a mesh path
     sensors: tuple[JobSensor, ...]
-    poses: tuple[Any, ...] | None  # sensorsim.sensors.Pose
-    trajectory: Any  # sensorsim.sensors.Trajectory or None
+    poses: tuple[Pose, ...] | None
+    trajectory: Trajectory | None
     frame_period_s: float | None
     max_frames: int | None
     seed: int
@@ -121,14 +115,12 @@ class Job:
     reflectivity: Any
     threads: int | None
     source: Path | None = None
-    frames: tuple[Any, ...] = field(default=())
+    frames: tuple[Frame, ...] = field(default=())
 
 
 def load_job(source: Any, *, base_dir: str | Path | None = None) -> Job:
     """A :class:`Job` from a YAML file path or a mapping (``base_dir``: what relative paths are
     relative to, default the file's folder or the current directory). InvalidInputError on any problem."""
-    from sensorsim.sensors.config import read_yaml
-
     path = None
     if isinstance(source, (str, Path)):
         path = Path(source)
@@ -150,12 +142,8 @@ def load_job(source: Any, *, base_dir: str | Path | None = None) -> Job:
     try:
         model = JobFile.model_validate(data)
     except ValidationError as error:
-        from sensorsim.sensors.config import invalid_input
-
         raise invalid_input(error, data, path.name if path else None, root="job") from None
     job = _resolve(model, base, path)
-    from sensorsim.jobs.runner import plan_frames
-
     return replace(job, frames=tuple(plan_frames(job)))
 
 
@@ -196,12 +184,6 @@ def _normalise(data: dict) -> dict:
 
 
 def _resolve(model: JobFile, base: Path, path: Path | None) -> Job:
-    from sensorsim.jobs.outputs import product_of
-    from sensorsim.jobs.scenes import check_scene_spec, scene_path
-    from sensorsim.sensors import Pose, Trajectory
-    from sensorsim.sensors.config import load_sensor
-    from sensorsim.sensors.measure import optional_fields, reflectivity_table
-
     scene = scene_path(model.scene, base)
     check_scene_spec(scene, "scene")
     fields = optional_fields(model.fields, key="fields")
@@ -219,8 +201,7 @@ def _resolve(model: JobFile, base: Path, path: Path | None) -> Job:
         try:
             config = load_sensor(spec)
         except InvalidInputError as error:
-            inner = "" if error.field == "sensor" else f".{error.field}"
-            raise InvalidInputError(f"{key}{inner}", error.message) from None
+            raise error.under(key, replacing="sensor") from None
         if entry.name is not None:
             name = entry.name
         elif isinstance(entry.sensor, str) and spec == entry.sensor:
@@ -245,15 +226,13 @@ def _resolve(model: JobFile, base: Path, path: Path | None) -> Job:
     trajectory = None
     period = max_frames = None
     if model.poses is not None:
-        poses = tuple(Pose(p.position, p.orientation, field=f"poses[{i}]") for i, p in enumerate(model.poses))
-    else:
-        entries = model.trajectory.poses
-        for i, p in enumerate(entries):
-            Pose(p.position, p.orientation, field=f"trajectory.poses[{i}]")  # names the entry on a bad value
+        for i, p in enumerate(model.poses):
+            if p.time_s is not None:
+                raise InvalidInputError(f"poses[{i}].time_s", "poses have no time; give timed poses as a trajectory")
+        poses = tuple(p.pose(field=f"poses[{i}]") for i, p in enumerate(model.poses))
+    elif model.trajectory is not None:
         try:
-            trajectory = Trajectory.from_arrays(
-                [p.time_s for p in entries], [p.position for p in entries], [p.orientation for p in entries]
-            )
+            trajectory = trajectory_of(model.trajectory.poses, field="trajectory.poses")
         except InvalidInputError as error:
             numbered = re.fullmatch(r"trajectory\.times_s\[(\d+)\]", error.field)
             key = f"trajectory.poses[{numbered.group(1)}].time_s" if numbered else "trajectory.poses"

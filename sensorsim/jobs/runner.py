@@ -16,9 +16,17 @@ import math
 from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Callable
+from typing import TYPE_CHECKING, Callable, Protocol
 
 from sensorsim.errors import InvalidInputError
+from sensorsim.jobs.outputs import product_of, write_result
+from sensorsim.jobs.scenes import open_scene
+from sensorsim.sensors.pose import Pose, Trajectory
+from sensorsim.sensors.scan import scan
+from sensorsim.sensors.sensor_models import sensor_model
+
+if TYPE_CHECKING:  # the job model plans its frames with this module: imported for types only
+    from sensorsim.jobs.model import Job, JobSensor
 
 
 @dataclass(frozen=True)
@@ -28,16 +36,15 @@ class Frame:
     sensor_index: int
     index: int
     start_time_s: float
-    motion: Any  # a Pose or the job's Trajectory
+    motion: Pose | Trajectory  # a Pose or the job's Trajectory
     path: str
 
 
-def _duration(config: Any) -> float:
-    duration = getattr(config, "scan_duration_s", 0.0)
-    return float(duration) if isinstance(duration, (int, float)) and math.isfinite(duration) else 0.0
+class Progress(Protocol):
+    def advance(self, note: str) -> None: ...
 
 
-def plan_frames(job: Any) -> list[Frame]:
+def plan_frames(job: Job) -> list[Frame]:
     """Every frame of ``job`` (a :class:`~sensorsim.jobs.model.Job`) in the order they run.
 
     Raises InvalidInputError for a trajectory shorter than a scan, a camera on a trajectory
@@ -50,7 +57,8 @@ def plan_frames(job: Any) -> list[Frame]:
                 frames.append(Frame(sensor_index, index, 0.0, pose, _fill(sensor, index, 0.0)))
             continue
         trajectory = job.trajectory
-        duration = _duration(sensor.config)
+        assert trajectory is not None, "a job has poses or a trajectory (load_job checks)"
+        duration = sensor_model(sensor.config).scan_duration_s
         period = job.frame_period_s or duration
         if period <= 0.0:
             raise InvalidInputError(
@@ -77,22 +85,18 @@ def plan_frames(job: Any) -> list[Frame]:
     return frames
 
 
-def _fill(sensor: Any, index: int, start: float) -> str:
+def _fill(sensor: JobSensor, index: int, start: float) -> str:
     return sensor.output.format(sensor=sensor.name, frame=index, time=start)
 
 
 def run_job(
-    job: Any,
+    job: Job,
     *,
-    progress: Any = None,
+    progress: Progress | None = None,
     on_frame: Callable[[Frame, int], None] | None = None,
 ) -> list[tuple[Path, int]]:
     """Runs every frame of ``job``: opens the scene once, scans, writes. Returns ``(path, points)``
     per file (points: valid pixels for an image). ``progress`` has ``advance(note)``."""
-    from sensorsim.jobs.outputs import product_of, write_result
-    from sensorsim.jobs.scenes import open_scene
-    from sensorsim.sensors.scan import scan
-
     scene = open_scene(job.scene, threads=job.threads)
     written = []
     for frame in job.frames:

@@ -11,6 +11,8 @@ from pathlib import Path
 from typing import Any
 
 from sensorsim.errors import InvalidInputError
+from sensorsim.geometry.scene import Scene
+from sensorsim.scenes import SCENES
 
 BUILTIN_PREFIX = "builtin:"
 #: builtin scene name -> triangles_target (seed 0)
@@ -39,17 +41,13 @@ def check_scene_spec(spec: Any, key: str = "scene") -> None:
         raise InvalidInputError(key, f"no such mesh file: {spec}")
 
 
-def open_scene(spec: str, *, threads: int | None = None, key: str = "scene") -> Any:
+def open_scene(spec: str, *, threads: int | None = None, key: str = "scene") -> Scene:
     """The :class:`~sensorsim.geometry.scene.Scene` of ``spec`` (a path or ``builtin:NAME``).
 
     Every problem (unknown builtin, missing or unreadable file) is an InvalidInputError naming ``key``.
     """
-    from sensorsim.geometry.scene import Scene
-
     check_scene_spec(spec, key)
     if spec.startswith(BUILTIN_PREFIX):
-        from sensorsim.scenes import SCENES
-
         name = spec[len(BUILTIN_PREFIX) :]
         mesh = SCENES[name](BUILTIN_SCENES[name], 0)
         scene = Scene(mesh.vertices, mesh.faces, threads=threads)
