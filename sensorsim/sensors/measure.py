@@ -74,7 +74,7 @@ from __future__ import annotations
 import math
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Union
 
 import numpy as np
 
@@ -103,6 +103,12 @@ _NORMAL_FIELDS = ("normal_x", "normal_y", "normal_z")
 
 #: The implementations of the model a caller may choose (see "Engines" above).
 ENGINES = ("auto", "native", "numpy")
+
+#: What ``fields`` may be: None, a comma-separated string, or names (see :func:`optional_fields`).
+Fields = Union[str, Iterable[str], None]
+
+#: What ``reflectivity`` may be (see :func:`reflectivity_table`); a scan may also name geometries (str keys).
+Reflectivity = Union[float, Mapping[Union[int, str], float], Sequence[float], np.ndarray, None]
 
 
 # ---------------------------------------------------------------- what to ask for

@@ -32,7 +32,7 @@ import time
 from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass, field
 from functools import cached_property
-from typing import Any, Protocol, Sequence
+from typing import Protocol, Sequence, Union
 
 import numpy as np
 
@@ -45,6 +45,8 @@ from sensorsim.sensors.beams import BeamSet
 from sensorsim.sensors.fired_rays import fired_rays, spinning_order
 from sensorsim.sensors.measure import (
     IMAGE_CHANNELS,
+    Fields,
+    Reflectivity,
     Returns,
     cast_outputs,
     cloud_meta,
@@ -59,11 +61,17 @@ from sensorsim.sensors.sensor_models import SensorModel, SensorSpec, make_beams,
 
 PRODUCTS = ("cloud", "image")
 
+#: What ``seed`` may be (see the module docstring).
+Seed = Union[int, Sequence[int], np.random.Generator, None]
+
+#: What ``products`` may be: "cloud", "image", both, or None for the sensor's own.
+Products = Union[str, Sequence[str], None]
+
 
 class RayCaster(Protocol):
     """What the pipeline needs of a scene: ``Scene.cast_rays``."""
 
-    def cast_rays(self, origins: Any, directions: Any, t_min: float = 0.0, t_max: float = ..., *,
+    def cast_rays(self, origins: np.ndarray, directions: np.ndarray, t_min: float = 0.0, t_max: float = ..., *,
                   outputs: Sequence[str] | None = None, threads: int | None = None) -> RayHits: ...
 
 
@@ -104,7 +112,7 @@ def firing_order(beams: BeamSet) -> np.ndarray:
     return fired.order if fired is not None else spinning_order(*beams.shape)
 
 
-def make_rng(seed: Any) -> np.random.Generator:
+def make_rng(seed: Seed) -> np.random.Generator:
     """The generator of a scan (see the module docstring for what ``seed`` may be)."""
     if isinstance(seed, np.random.Generator):
         return seed
@@ -116,12 +124,12 @@ def make_rng(seed: Any) -> np.random.Generator:
     return np.random.default_rng(seed)
 
 
-def resolve_reflectivity(spec: Any, scene: Any) -> Any:
+def resolve_reflectivity(spec: Reflectivity, scene: RayCaster) -> Reflectivity:
     """``spec`` with geometry names (str keys) turned into ids via ``scene.geometry_names``."""
     if not isinstance(spec, Mapping) or not any(isinstance(key, str) and key != "default" for key in spec):
         return spec
     names = list(getattr(scene, "geometry_names", None) or [])
-    resolved: dict[Any, Any] = {}
+    resolved: dict[Union[int, str], float] = {}
     for key, value in spec.items():
         if isinstance(key, str) and key != "default":
             if key not in names:
@@ -133,7 +141,7 @@ def resolve_reflectivity(spec: Any, scene: Any) -> Any:
     return resolved
 
 
-def _products(model: SensorModel, products: Any) -> tuple[str, ...]:
+def _products(model: SensorModel, products: Products) -> tuple[str, ...]:
     if products is None:
         return (model.default_product,)
     wanted = (products,) if isinstance(products, str) else tuple(products)
@@ -143,8 +151,8 @@ def _products(model: SensorModel, products: Any) -> tuple[str, ...]:
     return wanted
 
 
-def _prepare(sensor: Any, pose_or_trajectory: Any, reflectivity: Any, scene: Any, frame: str,
-             fields: Any) -> tuple[SensorModel, Any]:
+def _prepare(sensor: SensorSpec | SensorModel, pose_or_trajectory: Pose | Trajectory, reflectivity: Reflectivity,
+             scene: RayCaster, frame: str, fields: Fields) -> tuple[SensorModel, Reflectivity]:
     """Everything checked before a ray is made: the sensor, the motion, the frame, fields, reflectivity."""
     model = sensor_model(sensor)
     if frame not in FRAMES:
@@ -228,8 +236,8 @@ def firing_blocks(beams: BeamSet, rays_per_block: int, threads: int | None = Non
         yield FiringBlock(start, stop, order[start:stop], origins, beams.directions[start:stop], run)
 
 
-def cast_runs(scene: RayCaster, origins: np.ndarray, directions: np.ndarray, run: int, t_max: float, outputs: Any,
-              threads: Any) -> RayHits:
+def cast_runs(scene: RayCaster, origins: np.ndarray, directions: np.ndarray, run: int, t_max: float,
+              outputs: Sequence[str] | None, threads: int | None) -> RayHits:
     """``scene.cast_rays(origins, directions, 0, t_max)`` for (R, 3) rays that come in runs of
     ``run`` neighbours (a column's beams in firing order, a row of pixels): passed as a grid of
     such runs, which the native scene traces in tiles of neighbours. The results are flat (R,),
@@ -282,8 +290,8 @@ class ScanPipeline:
     """
 
     def __init__(self, scene: RayCaster, sensor: SensorSpec | SensorModel, pose_or_trajectory: Pose | Trajectory, *,
-                 frame: str = "sensor", fields: Any = None, ideal: bool = False, seed: Any = None,
-                 threads: int | None = None, start_time_s: float = 0.0, reflectivity: Any = None,
+                 frame: str = "sensor", fields: Fields = None, ideal: bool = False, seed: Seed = None,
+                 threads: int | None = None, start_time_s: float = 0.0, reflectivity: Reflectivity = None,
                  organized: bool = False):
         self.model, self.reflectivity = _prepare(sensor, pose_or_trajectory, reflectivity, scene, frame, fields)
         self.scene = scene
@@ -366,7 +374,7 @@ class ScanPipeline:
             threads=self.threads,
         )
 
-    def result(self, products: Any = None) -> ScanResult:
+    def result(self, products: Products = None) -> ScanResult:
         """The whole scan, cast once: the cloud, the image or both (``products``; default the
         sensor's own, a LiDAR's cloud or a camera's image); ``fields`` are the cloud's optional
         fields and the image's extra channels alike."""
@@ -401,13 +409,13 @@ def scan(
     pose_or_trajectory: Pose | Trajectory,
     *,
     frame: str = "sensor",
-    fields: Any = None,
+    fields: Fields = None,
     ideal: bool = False,
-    seed: Any = None,
+    seed: Seed = None,
     threads: int | None = None,
     start_time_s: float = 0.0,
-    reflectivity: Any = None,
-    products: Any = None,
+    reflectivity: Reflectivity = None,
+    products: Products = None,
     organized: bool = False,
 ) -> ScanResult:
     """Scan ``scene`` once with ``sensor`` from ``pose_or_trajectory``: :meth:`ScanPipeline.result`.
@@ -428,12 +436,12 @@ def scan_blocks(
     *,
     columns_per_block: int = 256,
     frame: str = "sensor",
-    fields: Any = None,
+    fields: Fields = None,
     ideal: bool = False,
-    seed: Any = None,
+    seed: Seed = None,
     threads: int | None = None,
     start_time_s: float = 0.0,
-    reflectivity: Any = None,
+    reflectivity: Reflectivity = None,
     organized: bool = False,
 ) -> Iterator[ScanBlock]:
     """The cloud of one scan, block by block, each block cast and measured when it is asked for.
