@@ -13,7 +13,8 @@ import pytest
 
 from sensorsim.errors import InvalidInputError
 from sensorsim.geometry.reference import ReferenceScene
-from sensorsim.sensors import BeamSet, Pose, Trajectory, load_sensor, make_beams, validate_sensor
+from sensorsim.sensors import BeamSet, Pose, Trajectory, list_presets, load_sensor, make_beams, validate_sensor
+from sensorsim.sensors.sensor_models import DepthReturns, RangeReturns, is_sensor_config, sensor_model
 
 STREET = Pose([0.0, 0.0, 1.8])
 
@@ -265,3 +266,33 @@ def test_raster_pattern_grid():
     np.testing.assert_allclose(azimuth[0], 60.0 - 7.5 - 15.0 * np.arange(8), atol=1e-12)  # left (+y) first
     assert np.all(np.diff(beams.time_s) > 0) and beams.time_s.max() < 0.05
     assert np.all(_by_row(beams, beams.ring)[:, 0] == [4, 3, 2, 1, 0])
+
+
+# ---------------------------------------------------------------- sensor models
+
+
+@pytest.mark.parametrize("name", list_presets())
+def test_every_preset_has_a_model_of_its_kind_from_one_factory(name):
+    config = load_sensor(name)
+    model = sensor_model(config)
+    assert model.config is config and sensor_model(model) is model and sensor_model(name).config is config
+    assert model.kind == config.type and model.name == config.name
+    assert model.shape == config.shape and model.ray_count == config.ray_count
+    spinning = config.type == "spinning_lidar"
+    camera = config.type == "depth_camera"
+    assert model.default_product == ("image" if camera else "cloud")
+    assert model.fires_in_beamset_order is not (spinning and model.shape[0] > 1)
+    assert model.firing_run == (model.shape[1] if model.fires_in_beamset_order else model.shape[0])
+    assert (model.scan_duration_s == 0.0) is camera
+    assert isinstance(model.measurement, DepthReturns if camera else RangeReturns)
+    rays = model.body_rays()
+    assert rays.shape == model.shape and rays.directions.shape == (model.ray_count, 3)
+    kind, beams, limits = model.summary()
+    assert kind.startswith(config.type) and beams and limits.endswith(" m")
+
+
+def test_a_model_is_made_only_from_a_sensor():
+    with pytest.raises(InvalidInputError) as error:
+        sensor_model(42)
+    assert error.value.field == "sensor"
+    assert not is_sensor_config({"type": "depth_camera"}) and is_sensor_config(load_sensor("realsense_d435"))

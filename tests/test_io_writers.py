@@ -26,6 +26,8 @@ from sensorsim.io import (
     write_cloud,
     write_image,
 )
+from sensorsim.io import formats
+from sensorsim.io.formats import CLOUD_FORMATS, FORMATS, IMAGE_FORMATS
 from sensorsim.io.las import LasStreamWriter, las_chunks, write_las
 from sensorsim.io.npz import NpyStreamWriter, NpzStreamWriter, npy_chunks, npz_chunks
 from sensorsim.io.pcd import PcdStreamWriter, pcd_chunks
@@ -539,3 +541,40 @@ def test_extra_fields_are_carried_after_the_known_ones(tmp_path):
     assert np.array_equal(pc.pc_data["reflectivity"], np.arange(8))
     write_cloud(tmp_path / "extra.las", cloud, sensor_meta())
     assert np.array_equal(laspy.read(tmp_path / "extra.las").reflectivity, np.arange(8))
+
+
+# ---------------------------------------------------------------- the format registry
+
+
+def test_one_registry_names_every_format_its_product_media_type_and_writers():
+    assert list(FORMATS) == ["pcd", "ply", "las", "npy", "npz", "exr"]
+    assert set(CLOUD_FORMATS) | set(IMAGE_FORMATS) == set(FORMATS) and set(IMAGE_FORMATS) == {"exr"}
+    for file_format in FORMATS.values():
+        assert file_format.extension == "." + file_format.name and "/" in file_format.media_type
+        assert callable(file_format.writer_function())
+        assert (file_format.chunks is not None) == (file_format.product == "cloud")
+    assert not FORMATS["las"].organized and FORMATS["las"].needs_every_point
+    assert formats.named(".PCD") is FORMATS["pcd"] and formats.of_path("out/a.Npz") is FORMATS["npz"]
+    assert FORMATS["exr"].bytes_function() is not None
+
+
+@pytest.mark.parametrize("path", ["scan.xyz", "scan"])
+def test_the_registry_refuses_an_unknown_extension_naming_the_key(path):
+    with pytest.raises(InvalidInputError) as error:
+        formats.of_path(path, key="--out")
+    assert error.value.field == "--out" and ".pcd" in error.value.message
+    with pytest.raises(InvalidInputError) as error:
+        formats.named("xyz")
+    assert error.value.field == "format"
+
+
+def test_every_cloud_format_streams_the_bytes_it_writes_whole(tmp_path):
+    cloud = scan(7, optional=("range",))
+    meta = sensor_meta()
+    for name, file_format in CLOUD_FORMATS.items():
+        if name == "las":
+            continue  # its header holds the day it is written
+        path = tmp_path / f"a.{name}"
+        write_cloud(path, cloud, meta)
+        streamed = b"".join(file_format.chunks([cloud[:3], cloud[3:]], cloud.dtype, 7, meta))
+        assert streamed == path.read_bytes(), name

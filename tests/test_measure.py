@@ -551,3 +551,35 @@ def test_a_still_sensor_measures_what_a_trajectory_standing_at_its_pose_does(del
     xyz = lambda c: np.stack([c["x"], c["y"], c["z"]], axis=1).astype(np.float64)  # noqa: E731
     ulp = np.spacing(np.abs(xyz(a)).astype(np.float32)).astype(np.float64)
     assert np.all(np.abs(xyz(a) - xyz(b)) <= 2 * ulp + 1e-9)
+
+
+def test_the_pipeline_cast_first_and_measured_later_gives_the_scan_s_cloud(delft_scenes, delft_pose):
+    from sensorsim.sensors.scan import ScanPipeline
+
+    scene = delft_scenes[0]
+    config = _noisy_vlp16(0.2)
+    whole = scan(scene, config, delft_pose, seed=5, fields=["range"]).cloud
+    pipeline = ScanPipeline(scene, config, delft_pose, seed=5, fields=["range"])
+    assert pipeline.block_rays(5000) == 312 * 16  # whole columns of the head
+    casts = list(pipeline.cast_blocks(pipeline.block_rays(5000)))  # every random number drawn here
+    assert [c.start for c in casts] == list(range(0, config.ray_count, 312 * 16))
+    assert sum(cast.count for cast in casts) == whole.shape[0]
+    assert np.concatenate([pipeline.records(cast) for cast in casts]).tobytes() == whole.tobytes()
+
+    casts_made = []
+
+    class Counting:
+        def cast_rays(self, *args, **kwargs):
+            casts_made.append(1)
+            return scene.cast_rays(*args, **kwargs)
+
+    asked = []
+
+    def proceed() -> bool:
+        asked.append(1)
+        return len(asked) < 3  # the client leaves after two blocks
+
+    stopped = ScanPipeline(Counting(), config, delft_pose, seed=5, fields=["range"])
+    blocks = list(stopped.record_blocks(16 * 100, proceed=proceed))
+    assert len(blocks) == 2 and len(casts_made) == 2 and len(asked) == 3
+    assert np.concatenate([b.cloud for b in blocks]).tobytes() == whole[: sum(b.cloud.shape[0] for b in blocks)].tobytes()

@@ -10,10 +10,12 @@ import math
 
 import numpy as np
 import pytest
+from pydantic import ValidationError
 from scipy.spatial.transform import Rotation, Slerp
 
 from sensorsim.errors import InvalidInputError
 from sensorsim.sensors import Pose, PoseArray, Trajectory
+from sensorsim.sensors.pose import TimedPose, motion_of, trajectory_of
 
 
 def _yaw(angle_rad: float) -> list[float]:
@@ -161,3 +163,45 @@ def test_from_arrays_validates_and_normalises():
     with pytest.raises(InvalidInputError) as caught:
         Trajectory.from_arrays([0, 1], [[0, 0, 0], [1, 1, 1]], [[0, 0, 0, 1], [0, 0, 0, 0]])
     assert caught.value.field == "trajectory.orientations[1]"
+
+
+# ---------------------------------------------------------------- the pose model of files and requests
+
+
+def test_a_timed_pose_normalises_a_quaternion_of_any_finite_scale():
+    for scale in (1e-8, 1.0, 1e200):
+        entry = TimedPose.model_validate({"position": [1, 2, 3], "orientation": [0.0, 0.0, scale, scale]})
+        assert entry.orientation == pytest.approx((0.0, 0.0, math.sqrt(0.5), math.sqrt(0.5)), rel=1e-15)
+        pose = entry.pose()
+        assert isinstance(pose, Pose) and pose.position.tolist() == [1.0, 2.0, 3.0]
+    assert TimedPose(position=(0, 0, 0)).orientation == (0.0, 0.0, 0.0, 1.0)
+
+
+@pytest.mark.parametrize(
+    ("data", "location"),
+    [
+        ({"position": [0, 0]}, ("position", 2)),
+        ({"position": [0, 0, "1"]}, ("position", 2)),
+        ({"position": [0, 0, float("nan")]}, ("position", 2)),
+        ({"position": [0, 0, 0], "orientation": [0, 0, 0, 0]}, ("orientation",)),
+        ({"position": [0, 0, 0], "orientation": [0, float("inf"), 0, 1]}, ("orientation", 1)),
+        ({"position": [0, 0, 0], "time_s": float("nan")}, ("time_s",)),
+        ({"position": [0, 0, 0], "colour": "red"}, ("colour",)),
+    ],
+)
+def test_a_timed_pose_refuses_bad_values_where_they_are(data, location):
+    with pytest.raises(ValidationError) as error:
+        TimedPose.model_validate(data)
+    assert error.value.errors()[0]["loc"] == location
+
+
+def test_timed_poses_become_a_pose_or_a_trajectory():
+    still = motion_of([TimedPose(position=(1, 0, 0))])
+    assert isinstance(still, Pose) and still.position.tolist() == [1.0, 0.0, 0.0]
+    timed = [TimedPose(position=(0, 0, 0), time_s=0.0), TimedPose(position=(2, 0, 0), time_s=1.0)]
+    moving = motion_of(timed)
+    assert isinstance(moving, Trajectory) and moving.at(0.5).position.tolist() == [1.0, 0.0, 0.0]
+    assert still.at(123.0) is still  # a still pose answers for any time, as a trajectory does
+    with pytest.raises(InvalidInputError) as error:
+        trajectory_of([timed[0], TimedPose(position=(1, 0, 0))], field="trajectory.poses")
+    assert error.value.field == "trajectory.poses[1].time_s"

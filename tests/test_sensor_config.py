@@ -368,3 +368,17 @@ def test_a_shared_preset_cannot_be_changed_in_place():
     assert isinstance(dumped["channels"], list) and isinstance(dumped["channels"][0], dict)
     rosette = load_sensor("livox_mid40")
     assert isinstance(rosette.pattern.rotor_frequencies_hz, tuple)
+
+
+def test_an_error_placed_under_a_prefix_keeps_its_class_message_and_details():
+    from sensorsim.errors import InvalidInputError, LimitExceededError
+
+    inner = InvalidInputError("channels[3].elevation_deg", "must be <= 90")
+    moved = inner.under("sensors[1]", replacing="sensor")
+    assert type(moved) is InvalidInputError and moved.field == "sensors[1].channels[3].elevation_deg"
+    assert moved.message == inner.message and str(moved) == "sensors[1].channels[3].elevation_deg: must be <= 90"
+    assert InvalidInputError("sensor", "unknown").under("sensors[0]", replacing="sensor").field == "sensors[0]"
+    assert InvalidInputError("[2]", "bad").under("poses").field == "poses[2]"
+    assert InvalidInputError("sensor.range_max_m", "bad").under("sensor").field == "sensor.range_max_m"
+    limit = LimitExceededError("rays", "too many", limit=10, value=20).under("request")
+    assert (type(limit), limit.field, limit.limit, limit.value) == (LimitExceededError, "request.rays", 10, 20)

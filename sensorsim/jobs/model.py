@@ -234,7 +234,9 @@ def _resolve(model: JobFile, base: Path, path: Path | None) -> Job:
         try:
             trajectory = trajectory_of(model.trajectory.poses, field="trajectory.poses")
         except InvalidInputError as error:
-            numbered = re.fullmatch(r"trajectory\.times_s\[(\d+)\]", error.field)
+            if error.field and error.field.startswith("trajectory.poses"):
+                raise  # names the pose already
+            numbered = re.fullmatch(r"trajectory\.times_s\[(\d+)\]", error.field or "")
             key = f"trajectory.poses[{numbered.group(1)}].time_s" if numbered else "trajectory.poses"
             raise InvalidInputError(key, error.message) from None
         period = model.trajectory.frame_period_s
