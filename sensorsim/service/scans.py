@@ -247,16 +247,12 @@ def _pipeline(plan: ScanPlan, sweep: Sweep) -> ScanPipeline:
     )
 
 
-def _counted(casts: Iterator[CastBlock], on_rays: Callable[[int], None]) -> Iterator[CastBlock]:
-    for cast in casts:
-        on_rays(cast.stop - cast.start)
-        yield cast
-
-
 def _sweep_casts(pipeline: ScanPipeline, clock: _Clock, on_rays: Callable[[int], None]) -> Iterator[CastBlock]:
     """Each block of one sweep cast and gated (every random number drawn, in block order);
     stops early when the client has gone."""
-    return _counted(pipeline.cast_blocks(pipeline.block_rays(BLOCK_RAYS), proceed=clock.check), on_rays)
+    for cast in pipeline.cast_blocks(pipeline.block_rays(BLOCK_RAYS), proceed=clock.check):
+        on_rays(cast.stop - cast.start)
+        yield cast
 
 
 def _sweep_blocks(pipeline: ScanPipeline, clock: _Clock, on_rays: Callable[[int], None]) -> Iterator[np.ndarray]:
@@ -267,7 +263,8 @@ def _sweep_blocks(pipeline: ScanPipeline, clock: _Clock, on_rays: Callable[[int]
 
 
 def _cloud_meta(plan: ScanPlan, sweep: Sweep) -> CloudMeta:
-    """The cloud metadata of a sweep: the sensor pose at its start (known before any ray is made)."""
+    """The cloud metadata of a sweep: the sensor pose at its start (known before any ray is made)
+    and the sensor as the request named it (a preset's name, not its config's)."""
     pose = sweep.motion.at(sweep.start_s)
     return CloudMeta(
         frame=plan.frame,
