@@ -19,7 +19,7 @@ model of what comes in; :meth:`TimedPose.pose` and :func:`motion_of` turn what w
 from __future__ import annotations
 
 import math
-from typing import Annotated, Any, Sequence
+from typing import Annotated, Any, Sequence, overload
 
 import numpy as np
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, field_validator
@@ -268,6 +268,12 @@ class Trajectory:
     @property
     def end_s(self) -> float:
         return float(self._times[-1])
+
+    @overload
+    def at(self, time_s: float) -> Pose: ...
+
+    @overload
+    def at(self, time_s: np.ndarray | Sequence[float]) -> PoseArray: ...
 
     def at(self, time_s: Any) -> Pose | PoseArray:
         """The pose at a time (a :class:`Pose`) or at an array of times (a :class:`PoseArray` of that length)."""
