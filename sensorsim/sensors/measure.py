@@ -85,7 +85,7 @@ from sensorsim.io.cloud import FRAMES, OPTIONAL_FIELDS, REQUIRED_FIELDS, CloudMe
 from sensorsim.io.image import DepthImage, ImageMeta, RangeImage
 from sensorsim.sensors import measure_native
 from sensorsim.sensors.beams import BeamSet
-from sensorsim.sensors.sensor_models import DepthReturns, Measurement, SensorModel, is_sensor_config, sensor_model
+from sensorsim.sensors.sensor_models import Measurement, SensorModel, is_sensor_config, sensor_model
 
 #: Reflectivity of a geometry that no mapping names (a mid-grey Lambertian surface).
 DEFAULT_REFLECTIVITY = 0.5
@@ -233,7 +233,7 @@ def _model_of(beams: BeamSet, config: Any) -> SensorModel:
     if not is_sensor_config(config):
         raise InvalidInputError("config", f"must be a sensor config (the BeamSet has none), got {type(config).__name__}")
     model = sensor_model(config)
-    if isinstance(model.measurement, DepthReturns) != (beams.axial_factor is not None):
+    if (model.measurement.image_kind == "depth") != (beams.axial_factor is not None):
         raise InvalidInputError("config", "a depth camera config needs a depth camera's BeamSet, and a LiDAR's a LiDAR's")
     return model
 
@@ -347,27 +347,10 @@ def _returns(beams: BeamSet, hits: Any, measurement: Measurement, index: np.ndar
         return Returns(index=index, valid=valid, range_m=range_m, depth_m=depth, pixels=pixels)
     t = _hit_array(hits, "t_hit", count).astype(np.float64)  # a copy; inf on a miss
     normal, dropout_u = _draws(m, ideal, rng, count)
-    depth = None
-    # A miss stays inf (or becomes NaN: inf times a zero draw); both fail the gate below.
+    axial = None if beams.axial_factor is None else beams.axial_factor[index]
+    # A miss stays inf (or becomes NaN: inf times a zero draw); both fail the gate.
     with np.errstate(invalid="ignore"):
-        if isinstance(m, DepthReturns):
-            axial = beams.axial_factor[index]
-            depth = t
-            depth *= axial
-            if normal is not None:
-                sigma = m.noise_c0_m + depth * (m.noise_c1 + m.noise_c2_per_m * depth)
-                depth += sigma * normal
-            valid = (depth >= m.depth_min_m) & (depth <= m.depth_max_m)
-            range_m = depth / axial
-        else:
-            range_m = t
-            if normal is not None:
-                range_m += m.noise_sigma_m * normal
-            if not ideal and m.resolution_m > 0.0:
-                step = m.resolution_m
-                np.round(range_m / step, out=range_m)
-                range_m *= step
-            valid = (range_m >= m.range_min_m) & (range_m <= m.range_max_m)
+        valid, range_m, depth = m.gate(t, axial, normal, ideal)
     if dropout_u is not None:
         valid &= dropout_u >= m.dropout_probability
     return Returns(index=index, valid=valid, range_m=range_m, depth_m=depth)
@@ -671,7 +654,7 @@ def measure_image(
     engine = _engine(engine, hits)
     threads = thread_count(threads)
     returns = _returns(beams, hits, measurement, index, bool(ideal), rng, engine, threads, image=True)
-    depth = isinstance(measurement, DepthReturns)
+    depth = measurement.image_kind == "depth"
     if engine == "native":
         image, channels = _native_image(beams, hits, depth, returns, channels_wanted, reflectivity, in_order, threads)
     else:
@@ -684,10 +667,8 @@ def measure_image(
         position=tuple(float(v) for v in pose.position),
         orientation=tuple(float(v) for v in pose.orientation),
     )
-    if isinstance(measurement, DepthReturns):
-        meta = ImageMeta(kind="depth", intrinsics=measurement.intrinsics, **common)
-        return DepthImage(image.reshape(shape), meta, channels)
-    return RangeImage(image.reshape(shape), ImageMeta(kind="range", **common), channels)
+    meta = ImageMeta(kind=measurement.image_kind, intrinsics=measurement.intrinsics, **common)
+    return (DepthImage if depth else RangeImage)(image.reshape(shape), meta, channels)
 
 
 def _channel_fill(name: str) -> tuple[Any, Any]:

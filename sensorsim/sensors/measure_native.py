@@ -24,7 +24,7 @@ import numpy as np
 from sensorsim.geometry import measure_kernel
 from sensorsim.sensors.beams import BeamSet
 from sensorsim.sensors.fired_rays import fired_slice
-from sensorsim.sensors.sensor_models import DepthReturns, Measurement
+from sensorsim.sensors.sensor_models import Measurement
 
 #: The hits' dtypes the kernel reads (what ``Scene.cast_rays`` gives).
 HIT_DTYPES = {"t_hit": np.float32, "primitive_normals": np.float32, "primitive_ids": np.int32, "geometry_ids": np.int32}
@@ -56,17 +56,7 @@ def returns(measurement: Measurement, ideal: bool, t: np.ndarray, index: np.ndar
             stream, (count, columns), threads)
     # NumPy's log1p, on the same contiguous negated draws the reference takes it of
     log_term = np.log1p(-uniform[:, 0]) if noisy else None
-    m = measurement
-    if isinstance(m, DepthReturns):
-        model = measure_kernel.return_model(
-            depth_camera=True, noise=noisy, dropout=dropout, c0_m=m.noise_c0_m, c1=m.noise_c1,
-            c2_per_m=m.noise_c2_per_m, depth_min_m=m.depth_min_m, depth_max_m=m.depth_max_m,
-            dropout_probability=m.dropout_probability)
-    else:
-        model = measure_kernel.return_model(
-            noise=noisy, quantise=not ideal and m.resolution_m > 0.0, dropout=dropout,
-            sigma_m=m.noise_sigma_m, step_m=m.resolution_m, range_min_m=m.range_min_m,
-            range_max_m=m.range_max_m, dropout_probability=m.dropout_probability)
+    model = measure_kernel.return_model(**measurement.kernel_parameters(noise=noisy, dropout=dropout, ideal=ideal))
     result = measure_kernel.measure_returns(
         model, np.ascontiguousarray(t, dtype=np.float32), _intp(index),
         None if axial is None else np.ascontiguousarray(axial), uniform, log_term, threads, image=image)
