@@ -14,7 +14,8 @@ import pytest
 from sensorsim.errors import InvalidInputError
 from sensorsim.geometry.reference import ReferenceScene
 from sensorsim.sensors import BeamSet, Pose, Trajectory, list_presets, load_sensor, make_beams, validate_sensor
-from sensorsim.sensors.sensor_models import DepthReturns, RangeReturns, is_sensor_config, sensor_model
+from sensorsim.sensors.return_models import DepthReturns, RangeReturns
+from sensorsim.sensors.sensor_models import is_sensor_config, sensor_model
 
 STREET = Pose([0.0, 0.0, 1.8])
 

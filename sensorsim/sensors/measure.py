@@ -85,7 +85,8 @@ from sensorsim.io.cloud import FRAMES, OPTIONAL_FIELDS, REQUIRED_FIELDS, CloudMe
 from sensorsim.io.image import DepthImage, ImageMeta, RangeImage
 from sensorsim.sensors import measure_native
 from sensorsim.sensors.beams import BeamSet
-from sensorsim.sensors.sensor_models import Measurement, SensorModel, is_sensor_config, sensor_model
+from sensorsim.sensors.return_models import Measurement
+from sensorsim.sensors.sensor_models import SensorModel, is_sensor_config, sensor_model
 
 #: Reflectivity of a geometry that no mapping names (a mid-grey Lambertian surface).
 DEFAULT_REFLECTIVITY = 0.5

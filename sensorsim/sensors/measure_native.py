@@ -24,7 +24,7 @@ import numpy as np
 from sensorsim.geometry import measure_kernel
 from sensorsim.sensors.beams import BeamSet
 from sensorsim.sensors.fired_rays import fired_slice
-from sensorsim.sensors.sensor_models import Measurement
+from sensorsim.sensors.return_models import Measurement
 
 #: The hits' dtypes the kernel reads (what ``Scene.cast_rays`` gives).
 HIT_DTYPES = {"t_hit": np.float32, "primitive_normals": np.float32, "primitive_ids": np.int32, "geometry_ids": np.int32}

@@ -6,7 +6,8 @@ A config (:mod:`~sensorsim.sensors.config`) is what a sensor *is*, as a YAML fil
 :class:`SensorModel` is what the rest of the code talks to: its beams and firing layout
 (:meth:`~SensorModel.body_rays`, ``shape``, ``fires_in_beamset_order``, ``firing_run``), its
 timing (``scan_duration_s``) and its measurement model (``measurement``: a
-:class:`RangeReturns` or a :class:`DepthReturns`). Nothing outside the sensor layer asks which
+:class:`~sensorsim.sensors.return_models.RangeReturns` or
+:class:`~sensorsim.sensors.return_models.DepthReturns`). Nothing outside the sensor layer asks which
 kind a sensor is: it asks its model. A new kind is a config class, a model class and one line
 in ``_MODELS``.
 
@@ -32,7 +33,7 @@ from collections import OrderedDict
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import ClassVar, Literal, Protocol, Union
+from typing import Literal, Protocol, Union
 
 import numpy as np
 
@@ -49,6 +50,7 @@ from sensorsim.sensors.config import (
     load_sensor,
 )
 from sensorsim.sensors.pose import Pose, Trajectory, rotation_matrices
+from sensorsim.sensors.return_models import DepthReturns, Measurement, RangeReturns
 
 #: the body-frame rays kept for reuse, in bytes all told (a 128 x 2048 head's are about 12 MB)
 BODY_RAYS_CACHE_BYTES = 64 * 2**20
@@ -56,95 +58,6 @@ _cache: OrderedDict[int, tuple[SensorConfig, SensorFrameRays, int]] = OrderedDic
 _cache_lock = threading.Lock()
 
 Product = Literal["cloud", "image"]
-
-
-# ---------------------------------------------------------------- measurement models
-
-
-@dataclass(frozen=True)
-class RangeReturns:
-    """A LiDAR's measurement: the range along the beam, with Gaussian noise of ``noise_sigma_m``,
-    rounded to ``resolution_m`` (0: not), kept within ``range_min_m .. range_max_m``, each return
-    lost with ``dropout_probability`` (see :mod:`sensorsim.sensors.measure`). Its image is a
-    range image."""
-
-    range_min_m: float
-    range_max_m: float
-    resolution_m: float
-    noise_sigma_m: float
-    dropout_probability: float
-
-    image_kind: ClassVar[Literal["range", "depth"]] = "range"
-    intrinsics: ClassVar[Intrinsics | None] = None
-
-    @property
-    def noisy(self) -> bool:
-        return self.noise_sigma_m > 0.0
-
-    def gate(self, t: np.ndarray, axial: np.ndarray | None, normal: np.ndarray | None,
-             ideal: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
-        """``(valid, range_m, None)`` of rays cast ``t`` far (float64, written over), with their
-        standard normal draws (None: no noise); the NumPy reference of the native kernel."""
-        range_m = t
-        if normal is not None:
-            range_m += self.noise_sigma_m * normal
-        if not ideal and self.resolution_m > 0.0:
-            step = self.resolution_m
-            np.round(range_m / step, out=range_m)
-            range_m *= step
-        valid = (range_m >= self.range_min_m) & (range_m <= self.range_max_m)
-        return valid, range_m, None
-
-    def kernel_parameters(self, *, noise: bool, dropout: bool, ideal: bool) -> dict[str, float | bool]:
-        """The native kernel's ``ReturnModel`` of this measurement (src/core/measure.h)."""
-        return dict(noise=noise, quantise=not ideal and self.resolution_m > 0.0, dropout=dropout,
-                    sigma_m=self.noise_sigma_m, step_m=self.resolution_m, range_min_m=self.range_min_m,
-                    range_max_m=self.range_max_m, dropout_probability=self.dropout_probability)
-
-
-@dataclass(frozen=True)
-class DepthReturns:
-    """A depth camera's measurement: the z-depth along the optical axis, with Gaussian noise of
-    ``noise_c0_m + noise_c1 * z + noise_c2_per_m * z**2``, kept within ``depth_min_m ..
-    depth_max_m``, each pixel lost with ``dropout_probability``; ``intrinsics`` go with its image."""
-
-    depth_min_m: float
-    depth_max_m: float
-    noise_c0_m: float
-    noise_c1: float
-    noise_c2_per_m: float
-    dropout_probability: float
-    intrinsics: Intrinsics
-
-    image_kind: ClassVar[Literal["range", "depth"]] = "depth"
-
-    @property
-    def noisy(self) -> bool:
-        return (self.noise_c0_m, self.noise_c1, self.noise_c2_per_m) != (0.0, 0.0, 0.0)
-
-    def gate(self, t: np.ndarray, axial: np.ndarray | None, normal: np.ndarray | None,
-             ideal: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
-        """``(valid, range_m, depth_m)`` of pixels cast ``t`` far (float64, written over) whose rays
-        make ``axial`` cosines with the optical axis, with their standard normal draws (None: no
-        noise); the NumPy reference of the native kernel."""
-        if axial is None:
-            raise InvalidInputError("beams", "a depth camera's BeamSet has axial factors")
-        depth = t
-        depth *= axial
-        if normal is not None:
-            sigma = self.noise_c0_m + depth * (self.noise_c1 + self.noise_c2_per_m * depth)
-            depth += sigma * normal
-        valid = (depth >= self.depth_min_m) & (depth <= self.depth_max_m)
-        return valid, depth / axial, depth
-
-    def kernel_parameters(self, *, noise: bool, dropout: bool, ideal: bool) -> dict[str, float | bool]:
-        """The native kernel's ``ReturnModel`` of this measurement (src/core/measure.h)."""
-        return dict(depth_camera=True, noise=noise, dropout=dropout, c0_m=self.noise_c0_m, c1=self.noise_c1,
-                    c2_per_m=self.noise_c2_per_m, depth_min_m=self.depth_min_m, depth_max_m=self.depth_max_m,
-                    dropout_probability=self.dropout_probability)
-
-
-Measurement = Union[RangeReturns, DepthReturns]
 
 
 # ---------------------------------------------------------------- the interface
