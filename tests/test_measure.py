@@ -16,7 +16,8 @@ from sensorsim.errors import InvalidInputError
 from sensorsim.geometry.reference import ReferenceScene
 from sensorsim.sensors import Pose, Trajectory, load_sensor, make_beams
 from sensorsim.sensors.measure import cast_outputs, measure, measure_image
-from sensorsim.sensors.scan import firing_order, scan, scan_blocks
+from sensorsim.sensors.firing import firing_order
+from sensorsim.sensors.scan import scan, scan_blocks
 
 #: A street of the Delft block: a Road object's surface, open sky above, facades on both sides
 #: (found once by casting down at random points and keeping road hits with buildings around).
@@ -476,7 +477,7 @@ def test_measure_from_returns_made_first_equals_measure_in_one_step(delft_scenes
 
 def test_measure_with_the_rays_as_cast_equals_measure_gathering_them(delft_scenes, delft_pose):
     from sensorsim.sensors.measure import measure_records, measure_returns
-    from sensorsim.sensors.scan import cast_runs, firing_blocks
+    from sensorsim.sensors.firing import cast_runs, firing_blocks
 
     scene = delft_scenes[0]
     beams = make_beams("velodyne_vlp16", delft_pose)
@@ -493,7 +494,7 @@ def test_measure_with_the_rays_as_cast_equals_measure_gathering_them(delft_scene
 
 @pytest.mark.parametrize("sensor", ["velodyne_vlp16", "ouster_os1_128", "realsense_d435"])
 def test_firing_blocks_hold_the_firing_order_and_its_rays(sensor):
-    from sensorsim.sensors.scan import firing_blocks
+    from sensorsim.sensors.firing import firing_blocks
 
     yaw = Pose([3.0, -2.0, 1.5], [0.0, 0.0, np.sin(0.3), np.cos(0.3)])
     beams = make_beams(sensor, yaw)

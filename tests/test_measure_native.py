@@ -19,7 +19,7 @@ from sensorsim.geometry.reference import ReferenceScene
 from sensorsim.scenes import street
 from sensorsim.sensors import Pose, Trajectory, load_sensor, make_beams
 from sensorsim.sensors.measure import measure, measure_image, measure_records, measure_returns
-from sensorsim.sensors.scan import firing_blocks, firing_order
+from sensorsim.sensors.firing import firing_blocks, firing_order
 
 CLOUD_FIELDS = ["range", "primitive_id", "geometry_id", "return_number", "number_of_returns", "normal",
                 "incidence_deg"]

@@ -13,12 +13,9 @@ parameter: anything with the ``cast_rays(origins, directions, t_min, t_max, *, o
 threads)`` of :class:`sensorsim.geometry.scene.Scene` (the float64 ``ReferenceScene`` stands in
 for tests).
 
-Point order. A cloud lists its points in firing order (``firing_order``): a spinning LiDAR
-column by column (time order) and, within a column, ring 0 (lowest) first, as the drivers
-publish them; every other sensor in its BeamSet order (a raster row by row, a rosette point by
-point, a camera's pixels row-major). Blocks cut that same order and draw random numbers from one
-generator in that order, so the concatenated blocks equal ``scan``'s cloud bit for bit, noise
-included.
+Point order. A cloud lists its points in firing order (see :mod:`sensorsim.sensors.firing`).
+Blocks cut that same order and draw random numbers from one generator in that order, so the
+concatenated blocks equal ``scan``'s cloud bit for bit, noise included.
 
 Seeds. ``seed`` is an int (or a sequence of ints, as ``numpy.random.default_rng`` takes them:
 a job passes ``[seed, sensor, frame]``, the service ``[seed, sweep]``), a
@@ -32,17 +29,22 @@ import time
 from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass, field
 from functools import cached_property
-from typing import Protocol, Sequence, Union
+from typing import Sequence, Union
 
 import numpy as np
 
 from sensorsim.errors import InvalidInputError
-from sensorsim.geometry import ray_rows
 from sensorsim.geometry.hits import RayHits
 from sensorsim.io.cloud import FRAMES, CloudMeta
 from sensorsim.io.image import DepthImage, RangeImage
 from sensorsim.sensors.beams import BeamSet
-from sensorsim.sensors.fired_rays import fired_rays, spinning_order
+from sensorsim.sensors.firing import (
+    FiringBlock,
+    RayCaster,
+    cast_runs,
+    fires_in_beamset_order,
+    firing_blocks,
+)
 from sensorsim.sensors.measure import (
     IMAGE_CHANNELS,
     Fields,
@@ -66,13 +68,6 @@ Seed = Union[int, Sequence[int], np.random.Generator, None]
 
 #: What ``products`` may be: "cloud", "image", both, or None for the sensor's own.
 Products = Union[str, Sequence[str], None]
-
-
-class RayCaster(Protocol):
-    """What the pipeline needs of a scene: ``Scene.cast_rays``."""
-
-    def cast_rays(self, origins: np.ndarray, directions: np.ndarray, t_min: float = 0.0, t_max: float = ..., *,
-                  outputs: Sequence[str] | None = None, threads: int | None = None) -> RayHits: ...
 
 
 @dataclass(frozen=True)
@@ -101,15 +96,6 @@ class ScanBlock:
     meta: CloudMeta
     start: int
     stop: int
-
-
-def firing_order(beams: BeamSet) -> np.ndarray:
-    """(R,) intp: the BeamSet's ray indices in the order a cloud lists them (see the module
-    docstring). A spinning head's is the read-only one kept with its config's fired rays."""
-    if fires_in_beamset_order(beams):
-        return np.arange(beams.ray_count, dtype=np.intp)
-    fired = fired_rays(beams)
-    return fired.order if fired is not None else spinning_order(*beams.shape)
 
 
 def make_rng(seed: Seed) -> np.random.Generator:
@@ -163,93 +149,6 @@ def _prepare(sensor: SensorSpec | SensorModel, pose_or_trajectory: Pose | Trajec
     reflectivity = resolve_reflectivity(reflectivity, scene)
     reflectivity_table(reflectivity)  # checked before any ray is made
     return model, reflectivity
-
-
-@dataclass(frozen=True)
-class FiringBlock:
-    """Firing-order positions ``start .. stop - 1`` of a scan and their rays, ready to cast.
-
-    index : (n,) intp BeamSet ray of each position (``firing_order(beams)[start:stop]``).
-    origins, directions : (n, 3) float64 C-contiguous, those rays in that order.
-    run : neighbours that come together (a column's beams, a row's pixels), for :func:`cast_runs`.
-    """
-
-    start: int
-    stop: int
-    index: np.ndarray
-    origins: np.ndarray
-    directions: np.ndarray
-    run: int
-
-
-def firing_run(beams: BeamSet) -> int:
-    """How many neighbours come together in the firing order: a spinning head's column (its
-    rows), else a row of the pattern or image. Blocks of whole runs trace fastest."""
-    rows, columns = beams.shape
-    return columns if fires_in_beamset_order(beams) else rows
-
-
-def fires_in_beamset_order(beams: BeamSet) -> bool:
-    """True when the firing order is the BeamSet's own row-major order (every sensor but a
-    spinning head of several rows), so that ``index=None`` means the same rays in the same order."""
-    return beams.config is None or sensor_model(beams.config).fires_in_beamset_order
-
-
-def firing_blocks(beams: BeamSet, rays_per_block: int, threads: int | None = None) -> Iterator[FiringBlock]:
-    """The firing order in consecutive blocks of ``rays_per_block`` rays (the last may be shorter),
-    each with its rays copied out in that order (on ``threads`` threads; default every core).
-
-    A spinning head's firing order is its BeamSet's columns with the rows bottom-up, so a block of
-    whole columns is a gathered copy of the row-major arrays (``rays_per_block`` must be a
-    multiple of the rows); every other sensor fires in BeamSet order, and its blocks are slices.
-    A still sensor's origins are its one position, repeated."""
-    rows, columns = beams.shape
-    order = firing_order(beams)
-    run = firing_run(beams)
-    if not fires_in_beamset_order(beams):  # run == rows
-        if rays_per_block % rows:
-            raise ValueError(f"a block of a spinning head is whole columns: {rays_per_block} rays is not a multiple of {rows}")
-        step = rays_per_block // rows
-        # A still head's world directions are its body-frame ones turned by the pose (make_beams),
-        # row by row: turning the fired body-frame rows gives the same rows in firing order.
-        fired = fired_rays(beams) if beams.still else None
-        for c0 in range(0, columns, step):
-            c1 = min(columns, c0 + step)
-            index = order[c0 * rows : c1 * rows]
-            if beams.still:
-                origins = ray_rows.repeat_row(beams.pose.position, index.shape[0], threads)
-            else:
-                origins = ray_rows.take_rows(beams.origins, index, threads)
-            if fired is not None:
-                directions = ray_rows.rotate_rows(fired.directions[c0 * rows : c1 * rows],
-                                                  beams.pose.rotation_matrix.T, threads)
-            else:
-                directions = ray_rows.take_rows(beams.directions, index, threads)
-            yield FiringBlock(c0 * rows, c1 * rows, index, origins, directions, run)
-        return
-    for start in range(0, beams.ray_count, rays_per_block):
-        stop = min(beams.ray_count, start + rays_per_block)
-        if beams.still:
-            origins = ray_rows.repeat_row(beams.pose.position, stop - start, threads)
-        else:
-            origins = np.ascontiguousarray(beams.origins[start:stop])
-        yield FiringBlock(start, stop, order[start:stop], origins, beams.directions[start:stop], run)
-
-
-def cast_runs(scene: RayCaster, origins: np.ndarray, directions: np.ndarray, run: int, t_max: float,
-              outputs: Sequence[str] | None, threads: int | None) -> RayHits:
-    """``scene.cast_rays(origins, directions, 0, t_max)`` for (R, 3) rays that come in runs of
-    ``run`` neighbours (a column's beams in firing order, a row of pixels): passed as a grid of
-    such runs, which the native scene traces in tiles of neighbours. The results are flat (R,),
-    and the same as for the rays passed flat."""
-    count = int(origins.shape[0])
-    if run > 1 and count % run == 0 and count // run > 1:
-        hits = scene.cast_rays(
-            origins.reshape(-1, run, 3), directions.reshape(-1, run, 3), 0.0, t_max, outputs=outputs, threads=threads
-        )
-        return RayHits(*(None if a is None else a.reshape((count,) + a.shape[2:]) for a in (
-            hits.t_hit, hits.primitive_ids, hits.geometry_ids, hits.primitive_uvs, hits.primitive_normals)))
-    return scene.cast_rays(origins, directions, 0.0, t_max, outputs=outputs, threads=threads)
 
 
 @dataclass(frozen=True)

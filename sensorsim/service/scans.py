@@ -41,7 +41,8 @@ from sensorsim.io.formats import CLOUD_FORMATS, IMAGE_FORMATS, FileFormat
 from sensorsim.sensors.config import SensorConfig
 from sensorsim.sensors.measure import IMAGE_CHANNELS, optional_fields
 from sensorsim.sensors.pose import Pose, TimedPose, Trajectory, trajectory_of
-from sensorsim.sensors.scan import CastBlock, RayCaster, ScanPipeline
+from sensorsim.sensors.firing import RayCaster
+from sensorsim.sensors.scan import CastBlock, ScanPipeline
 from sensorsim.sensors.sensor_models import SensorModel, sensor_model
 from sensorsim.service import framing, sensors
 from sensorsim.service.store import SceneStore
