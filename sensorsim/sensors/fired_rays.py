@@ -1,6 +1,6 @@
 """A spinning head's body-frame rays in firing order, kept per config object.
 
-A spinning head fires column by column, ring 0 first (see "Point order" in
+A spinning head fires column by column, ring 0 first (see
 :mod:`sensorsim.sensors.firing`), while its BeamSet is stored row-major like a range image, so
 reading a per-ray array in firing order jumps a whole image row from one ray to the next. These
 copies depend on the config alone, so they are made once per config object from the body-frame
