@@ -16,7 +16,8 @@ from sensorsim.errors import InvalidInputError
 from sensorsim.geometry.reference import ReferenceScene
 from sensorsim.sensors import Pose, Trajectory, load_sensor, make_beams
 from sensorsim.sensors.measure import cast_outputs, measure, measure_image
-from sensorsim.sensors.scan import firing_order, scan, scan_blocks
+from sensorsim.sensors.firing import firing_order
+from sensorsim.sensors.scan import scan, scan_blocks
 
 #: A street of the Delft block: a Road object's surface, open sky above, facades on both sides
 #: (found once by casting down at random points and keeping road hits with buildings around).
@@ -456,7 +457,7 @@ def _noisy_vlp16(dropout: float):
 
 
 def test_measure_from_returns_made_first_equals_measure_in_one_step(delft_scenes, delft_pose):
-    from sensorsim.sensors.measure import measure_returns
+    from sensorsim.sensors.measure import measure_records, measure_returns
 
     scene = delft_scenes[0]
     config = _noisy_vlp16(0.2)
@@ -466,34 +467,34 @@ def test_measure_from_returns_made_first_equals_measure_in_one_step(delft_scenes
     direct, _ = measure(beams, hits, rng=np.random.default_rng(4), index=index, fields=["range", "normal"])
     returns = measure_returns(beams, hits, rng=np.random.default_rng(4), index=index)
     assert returns.count == direct.shape[0] and 0 < returns.count < beams.ray_count
-    rng = np.random.default_rng(99)  # not drawn from: the returns hold every draw
-    state = rng.bit_generator.state
-    later, _ = measure(beams, hits, rng=rng, index=index, fields=["range", "normal"], returns=returns)
-    assert later.tobytes() == direct.tobytes() and rng.bit_generator.state == state
+    later = measure_records(beams, hits, returns, fields=["range", "normal"])  # draws nothing: no generator
+    assert later.tobytes() == direct.tobytes()
+    first_block = firing_order(beams)[:160]
     with pytest.raises(InvalidInputError) as error:
-        measure(beams, hits, ideal=True, returns=returns)  # made for the firing order, not row-major
-    assert error.value.field == "returns"
+        measure_records(beams, scene.cast_rays(beams.origins[first_block], beams.directions[first_block]), returns)
+    assert error.value.field == "returns"  # made for every ray, given the hits of a block
 
 
 def test_measure_with_the_rays_as_cast_equals_measure_gathering_them(delft_scenes, delft_pose):
-    from sensorsim.sensors.scan import cast_runs, firing_blocks
+    from sensorsim.sensors.measure import measure_records, measure_returns
+    from sensorsim.sensors.firing import cast_runs, firing_blocks
 
     scene = delft_scenes[0]
     beams = make_beams("velodyne_vlp16", delft_pose)
     for block in firing_blocks(beams, 97 * 16):
         hits = cast_runs(scene, block.origins, block.directions, block.run, beams.range_max_m, None, 1)
-        given, _ = measure(beams, hits, ideal=True, index=block.index, fields=["range", "normal"],
-                           rays=(block.origins, block.directions))
+        returns = measure_returns(beams, hits, ideal=True, index=block.index)
+        given = measure_records(beams, hits, returns, fields=["range", "normal"], rays=(block.origins, block.directions))
         gathered, _ = measure(beams, hits, ideal=True, index=block.index, fields=["range", "normal"])
         assert given.tobytes() == gathered.tobytes()
     with pytest.raises(InvalidInputError) as error:
-        measure(beams, hits, ideal=True, index=block.index, rays=(block.origins[1:], block.directions))
+        measure_records(beams, hits, returns, rays=(block.origins[1:], block.directions))
     assert error.value.field == "rays"
 
 
 @pytest.mark.parametrize("sensor", ["velodyne_vlp16", "ouster_os1_128", "realsense_d435"])
 def test_firing_blocks_hold_the_firing_order_and_its_rays(sensor):
-    from sensorsim.sensors.scan import firing_blocks
+    from sensorsim.sensors.firing import firing_blocks
 
     yaw = Pose([3.0, -2.0, 1.5], [0.0, 0.0, np.sin(0.3), np.cos(0.3)])
     beams = make_beams(sensor, yaw)
@@ -551,3 +552,35 @@ def test_a_still_sensor_measures_what_a_trajectory_standing_at_its_pose_does(del
     xyz = lambda c: np.stack([c["x"], c["y"], c["z"]], axis=1).astype(np.float64)  # noqa: E731
     ulp = np.spacing(np.abs(xyz(a)).astype(np.float32)).astype(np.float64)
     assert np.all(np.abs(xyz(a) - xyz(b)) <= 2 * ulp + 1e-9)
+
+
+def test_the_pipeline_cast_first_and_measured_later_gives_the_scan_s_cloud(delft_scenes, delft_pose):
+    from sensorsim.sensors.scan import ScanPipeline
+
+    scene = delft_scenes[0]
+    config = _noisy_vlp16(0.2)
+    whole = scan(scene, config, delft_pose, seed=5, fields=["range"]).cloud
+    pipeline = ScanPipeline(scene, config, delft_pose, seed=5, fields=["range"])
+    assert pipeline.block_rays(5000) == 312 * 16  # whole columns of the head
+    casts = list(pipeline.cast_blocks(pipeline.block_rays(5000)))  # every random number drawn here
+    assert [c.start for c in casts] == list(range(0, config.ray_count, 312 * 16))
+    assert sum(cast.count for cast in casts) == whole.shape[0]
+    assert np.concatenate([pipeline.records(cast) for cast in casts]).tobytes() == whole.tobytes()
+
+    casts_made = []
+
+    class Counting:
+        def cast_rays(self, *args, **kwargs):
+            casts_made.append(1)
+            return scene.cast_rays(*args, **kwargs)
+
+    asked = []
+
+    def proceed() -> bool:
+        asked.append(1)
+        return len(asked) < 3  # the client leaves after two blocks
+
+    stopped = ScanPipeline(Counting(), config, delft_pose, seed=5, fields=["range"])
+    blocks = list(stopped.record_blocks(16 * 100, proceed=proceed))
+    assert len(blocks) == 2 and len(casts_made) == 2 and len(asked) == 3
+    assert np.concatenate([b.cloud for b in blocks]).tobytes() == whole[: sum(b.cloud.shape[0] for b in blocks)].tobytes()
