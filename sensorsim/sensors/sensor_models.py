@@ -163,10 +163,10 @@ def _range_text(config: SpinningLidarConfig | PatternLidarConfig) -> str:
 
 
 @dataclass(frozen=True, eq=False)
-class SpinningLidar(_Model):
-    """A multi-channel head spinning about body +z (:mod:`~sensorsim.sensors.spinning`)."""
+class _Lidar(_Model):
+    """What the LiDAR kinds share: a sweep that takes time, a cloud, range returns."""
 
-    config: SpinningLidarConfig
+    config: SpinningLidarConfig | PatternLidarConfig
 
     @property
     def scan_duration_s(self) -> float:
@@ -177,12 +177,19 @@ class SpinningLidar(_Model):
         return "cloud"
 
     @property
-    def fires_in_beamset_order(self) -> bool:
-        return self.shape[0] < 2  # several rows fire column by column
-
-    @property
     def measurement(self) -> RangeReturns:
         return _lidar_returns(self.config)
+
+
+@dataclass(frozen=True, eq=False)
+class SpinningLidar(_Lidar):
+    """A multi-channel head spinning about body +z (:mod:`~sensorsim.sensors.spinning`)."""
+
+    config: SpinningLidarConfig
+
+    @property
+    def fires_in_beamset_order(self) -> bool:
+        return self.shape[0] < 2  # several rows fire column by column
 
     def body_rays(self, start_time_s: float = 0.0) -> SensorFrameRays:
         return _kept_rays(self.config, lambda: spinning.sensor_frame_rays(self.config))
@@ -193,22 +200,10 @@ class SpinningLidar(_Model):
 
 
 @dataclass(frozen=True, eq=False)
-class PatternLidar(_Model):
+class PatternLidar(_Lidar):
     """A rosette or raster pattern around body +x (:mod:`~sensorsim.sensors.pattern`)."""
 
     config: PatternLidarConfig
-
-    @property
-    def scan_duration_s(self) -> float:
-        return float(self.config.scan_duration_s)
-
-    @property
-    def default_product(self) -> Product:
-        return "cloud"
-
-    @property
-    def measurement(self) -> RangeReturns:
-        return _lidar_returns(self.config)
 
     def body_rays(self, start_time_s: float = 0.0) -> SensorFrameRays:
         return pattern.sensor_frame_rays(self.config, start_time_s)  # a rosette turns on absolute time
