@@ -526,13 +526,14 @@ def test_body_frame_rays_are_made_once_per_config_object_and_kept_within_their_b
 
     one = sum(a.nbytes for a in first if isinstance(a, np.ndarray))
     monkeypatch.setattr(sensor_models, "BODY_RAYS_CACHE_BYTES", int(2.5 * one))
-    monkeypatch.setattr(sensor_models, "_cache", type(sensor_models._cache)())
+    sensor_models.clear_body_rays_cache()
     configs = [load_sensor(config.model_dump()) for _ in range(5)]  # held, so no id is reused
-    for each in configs:
-        sensor_models.sensor_frame_rays(each)
-    kept = sensor_models._cache
-    assert len(kept) == 2 and sum(size for _, _, size in kept.values()) <= int(2.5 * one)
-    assert [id(entry[0]) for entry in kept.values()] == [id(c) for c in configs[-2:]]  # the newest stay
+    made = [sensor_models.sensor_frame_rays(each) for each in configs]
+    # a budget of two and a half: the two newest are kept (the same objects come back), the older
+    # three are made anew (asked newest first, so that a re-made one evicts nothing still to be asked)
+    again = [sensor_models.sensor_frame_rays(each) is first for each, first in zip(configs[::-1], made[::-1])]
+    assert again == [True, True, False, False, False]
+    sensor_models.clear_body_rays_cache()
 
 
 def test_a_still_sensor_measures_what_a_trajectory_standing_at_its_pose_does(delft_scenes, delft_pose):

@@ -274,6 +274,12 @@ def is_sensor_config(value: object) -> bool:
     return type(value) in _MODELS
 
 
+def clear_body_rays_cache() -> None:
+    """Forgets the kept body-frame rays (and releases the configs they were kept for)."""
+    with _cache_lock:
+        _cache.clear()
+
+
 def _kept_rays(config: SensorConfig, make: Callable[[], SensorFrameRays]) -> SensorFrameRays:
     """``make()``'s rays, kept for ``config`` (see the module docstring) and read-only."""
     with _cache_lock:
