@@ -2,7 +2,7 @@
 
 Every case states its expected behaviour in a comment above it. "The truth" is the float64
 reference engine with exact rational arithmetic for the rays it cannot decide
-(sensorsim.bench.exact.decide); "the float inputs" are the float32 vertices and rays the native
+(sensorsim.testing.exact.decide); "the float inputs" are the float32 vertices and rays the native
 scene really traces (its anchored frame, ray.h's rounding). Where a case is sensitive to the
 rounding of the inputs, a ray counts as undetermined when the exact answer on the float inputs
 differs from the exact answer on the double inputs, or when it passes closer to an edge than
@@ -30,7 +30,7 @@ import trimesh
 from conftest import DATA
 from sensorsim import Scene
 from sensorsim.bench import numerics_cases as cases
-from sensorsim.bench.exact import decide, exact_pairs, filtered_pairs
+from sensorsim.testing.exact import decide, exact_pairs, filtered_pairs
 from sensorsim.bench.numerics import case_truth, cast_kernel, native_float_rays, row_for
 from sensorsim.geometry.reference import ReferenceScene
 

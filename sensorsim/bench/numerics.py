@@ -134,7 +134,7 @@ def cast_kernel(case, kernel: str | None, offset_m: float, threads: int | None =
 def case_truth(case, engine_primitive_ids: list):
     """The truth of ``case`` on its float64 geometry (exact.decide); the same at every offset,
     since the moves are exact. Raises if a ray from inside a closed case is not hit."""
-    from sensorsim.bench.exact import decide
+    from sensorsim.testing.exact import decide
     from sensorsim.geometry.reference import ReferenceScene
 
     reference = ReferenceScene(case.vertices, case.faces)
