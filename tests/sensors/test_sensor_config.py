@@ -27,9 +27,10 @@ from sensorsim.sensors import (
     validate_sensor,
 )
 
-CONFIGS = Path(__file__).resolve().parents[1] / "configs"
+CONFIGS = Path(__file__).resolve().parents[2] / "configs"
 ALL_YAML = sorted(list(CONFIGS.rglob("*.yaml")) + list(CONFIGS.rglob("*.yml")))
 SENSOR_YAML = [path for path in ALL_YAML if path.parent.name == "sensors"]
+assert SENSOR_YAML, f"no sensor presets under {CONFIGS}: the parametrized tests would have nothing to check"
 REQUIRED_PRESETS = {
     "velodyne_vlp16",
     "velodyne_hdl32e",
@@ -337,7 +338,7 @@ def test_tune_allocator_applies_on_glibc_and_leaves_glibc_variables_to_the_user(
     import subprocess
     import sys
 
-    root = Path(__file__).resolve().parents[1]
+    root = Path(__file__).resolve().parents[2]
     script = "from sensorsim.allocator import tune_allocator; print(tune_allocator())"
 
     def tuned(**extra):

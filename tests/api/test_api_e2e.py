@@ -16,6 +16,8 @@ from api_support import ServerProcess, direct_open, room_obj, running_server
 
 from sensorsim.client import ApiError, Client
 
+pytestmark = pytest.mark.server
+
 
 
 def requests_answered(url: str) -> dict:
@@ -41,6 +43,7 @@ def rays_cast(url: str) -> float:
     return 0.0
 
 
+@pytest.mark.slow
 def test_start_upload_scan_restart_scan(tmp_path):
     data = tmp_path / "data"
     with running_server(data) as server:
@@ -68,6 +71,7 @@ def test_start_upload_scan_restart_scan(tmp_path):
         assert np.array_equal(again, points)  # same scene, same rays, same bits
 
 
+@pytest.mark.slow
 def test_several_workers_serve_and_log(tmp_path):
     data = tmp_path / "data"
     with running_server(data, env={"SENSORSIM_WORKERS": "2"}) as server:
@@ -101,6 +105,7 @@ def _start_upload(port: int, total: int, sent: int) -> socket.socket:
     return sock
 
 
+@pytest.mark.slow
 def test_sigkill_during_an_upload_leaves_no_half_scene(tmp_path):
     data = tmp_path / "data"
     server = ServerProcess(data).start()

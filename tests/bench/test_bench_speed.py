@@ -13,6 +13,8 @@ import pytest
 from sensorsim.bench import engines
 from sensorsim.cli import main
 
+pytestmark = pytest.mark.bench
+
 FOUND_ANCHORS = [name for name in engines.ANCHORS if importlib.util.find_spec(engines.ANCHOR_MODULES[name]) is not None]
 
 
@@ -32,6 +34,7 @@ def quick_run(tmp_path_factory):
     return out
 
 
+@pytest.mark.slow
 def test_quick_run_prints_both_tables_and_writes_json(quick_run, capsys):
     arguments = ["bench", "speed", "--quick", "--repeat", "1", *_anchor_arguments(), "--json", str(quick_run)]
     code = main(arguments)
@@ -101,6 +104,7 @@ def test_unknown_names_are_rejected_by_the_parser(capsys):
     assert "moon" in capsys.readouterr().err
 
 
+@pytest.mark.slow
 def test_several_thread_counts_run_the_table_at_each(tmp_path, capsys):
     if not _core_built():
         pytest.skip("needs sensorsim._core")

@@ -14,12 +14,15 @@ import pytest
 from sensorsim.bench import service
 from sensorsim.cli import main
 
+pytestmark = [pytest.mark.bench, pytest.mark.server]
+
 pytest.importorskip("pypcd4")
 
 # The test's own copy of the mesh (the installed package has no tests/ beside it).
-DELFT = str(Path(__file__).parent / "data" / "delft.obj")
+DELFT = str(Path(__file__).resolve().parents[1] / "data" / "delft.obj")
 
 
+@pytest.mark.slow
 def test_quick_run_passes_every_check(capsys):
     code = main(["bench", "service", "--quick", "--mesh", DELFT])
     printed = capsys.readouterr().out
@@ -34,6 +37,7 @@ def test_quick_run_passes_every_check(capsys):
     assert " 0 failed" in printed
 
 
+@pytest.mark.slow
 def test_a_failing_check_makes_the_exit_code_non_zero(monkeypatch, capsys):
     # a small run whose PCD point threshold cannot be met (by either PCD body)
     monkeypatch.setattr(service, "QUICK", service.Plan(repeat=1, poses=(2, 3), concurrent=2, duration_s=0.2))

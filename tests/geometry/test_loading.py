@@ -20,7 +20,7 @@ import trimesh
 from sensorsim.errors import InvalidInputError
 from sensorsim.geometry.loading import LoadedMesh, load_meshes
 
-DATA = Path(__file__).resolve().parent / "data"
+DATA = Path(__file__).resolve().parents[1] / "data"
 
 
 def random_mesh(seed: int, triangles: int = 40, vertices: int = 25, offset=(0.0, 0.0, 0.0)) -> trimesh.Trimesh:

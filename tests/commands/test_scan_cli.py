@@ -26,9 +26,10 @@ from sensorsim.errors import InvalidInputError
 from sensorsim.jobs import load_job
 from sensorsim.sensors import list_presets, load_sensor
 
-ROOT = Path(__file__).resolve().parents[1]
-DATA = Path(__file__).resolve().parent / "data"
+ROOT = Path(__file__).resolve().parents[2]
+DATA = ROOT / "tests" / "data"
 JOBS = sorted((ROOT / "configs" / "jobs").glob("*.yaml"))
+assert JOBS and DATA.is_dir(), f"the example jobs and the test data are not where this file expects them ({ROOT})"
 #: A street of the Delft block, the sensor 1.8 m above its road (see test_measure.py)
 DELFT_POSE = "84927.82,447597.52,2.264"
 

@@ -346,6 +346,7 @@ def test_signed_zero_components_give_bit_identical_results(box):
                     assert_bit_identical(scene.cast_rays(oo[None], dd[None]), reference_hit, f"o={oo} d={dd}: ")
 
 
+@pytest.mark.slow
 def test_origins_exactly_on_bounding_box_planes():
     # A 3 x 3 x 3 lattice of unit cubes 2 m apart: the BVH's boxes lie on the cubes' faces.
     # Rays start exactly on those planes and run along them (d_x = 0: the slab test meets

@@ -27,7 +27,7 @@ import pytest
 from sensorsim.bench import engines, rays
 from sensorsim.bench.speed import EngineError, EngineProcess
 
-pytestmark = pytest.mark.bench
+pytestmark = [pytest.mark.bench, pytest.mark.anchors]
 
 REQUIRED = os.environ.get("SENSORSIM_REQUIRE_ANCHORS") == "1"
 

@@ -8,10 +8,14 @@ from __future__ import annotations
 
 import importlib.util
 import json
-from pathlib import Path
+
+import pytest
+from conftest import DATA
 
 from sensorsim.cli import main
 from sensorsim.geometry.scene import KERNELS
+
+pytestmark = pytest.mark.bench
 
 FIELDS = (
     "kernel", "scene", "offset_m", "rays", "leaks", "false_hits", "wrong_primitive_rate",
@@ -19,8 +23,9 @@ FIELDS = (
 )
 
 
+@pytest.mark.slow
 def test_quick_run_writes_json_and_chart_and_prints_the_table(tmp_path, capsys):
-    delft = Path(__file__).resolve().parent / "data" / "delft.obj"
+    delft = DATA / "delft.obj"
     arguments = ["bench", "numerics", "--out", str(tmp_path), "--quick", "--repeat", "1", "--delft", str(delft)]
     assert main(arguments) == 0
     printed = capsys.readouterr().out

@@ -26,7 +26,7 @@ from sensorsim.errors import InvalidInputError
 from sensorsim.geometry.trimesh_engine import RayMeshIntersector, attach
 
 LOCATION_TOL = 1e-5
-DATA = Path(__file__).resolve().parent / "data"
+DATA = Path(__file__).resolve().parents[1] / "data"
 
 
 # ------------------------------------------------------------------------------- meshes and rays
