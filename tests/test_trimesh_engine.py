@@ -162,9 +162,14 @@ def _check_id_types(index_tri, index_ray):
     assert index_tri.ndim == 1 and index_tri.shape == index_ray.shape
 
 
-def _check_locations(locations, count):
+def _check_locations(locations, count, intersector=None):
+    """(count, 3) float64, also when empty, as trimesh's embree engine; trimesh's r-tree engine
+    returns (0,) when no triangle was near a ray and (0, 3) when some were but none was hit."""
     assert locations.dtype == np.float64
-    assert locations.shape == ((count, 3) if count else (0,))
+    if count == 0 and isinstance(intersector, TrimeshIntersector):
+        assert locations.shape in ((0,), (0, 3))
+    else:
+        assert locations.shape == (count, 3)
 
 
 # ------------------------------------------------------------------------------- hits
@@ -285,10 +290,10 @@ def test_empty_input_shapes(engine):
     assert index_tri.shape == (0,)
     index_tri, index_ray, locations = intersector.intersects_id(none, none, return_locations=True)
     _check_id_types(index_tri, index_ray)
-    _check_locations(locations, 0)
+    _check_locations(locations, 0, intersector)
     locations, index_ray, index_tri = intersector.intersects_location(none, none)
     _check_id_types(index_tri, index_ray)
-    _check_locations(locations, 0)
+    _check_locations(locations, 0, intersector)
     first = intersector.intersects_first(none, none)
     assert first.dtype == np.int64 and first.shape == (0,)
     hit = intersector.intersects_any(none, none)
@@ -308,10 +313,10 @@ def test_all_miss_shapes(engine, multiple_hits):
     index_tri, index_ray, locations = intersector.intersects_id(
         origins, directions, multiple_hits=multiple_hits, return_locations=True
     )
-    _check_locations(locations, 0)
+    _check_locations(locations, 0, intersector)
     locations, index_ray, index_tri = intersector.intersects_location(origins, directions, multiple_hits=multiple_hits)
     _check_id_types(index_tri, index_ray)
-    _check_locations(locations, 0)
+    _check_locations(locations, 0, intersector)
     np.testing.assert_array_equal(intersector.intersects_first(origins, directions), [-1, -1, -1])
     np.testing.assert_array_equal(intersector.intersects_any(origins, directions), [False, False, False])
 
@@ -409,10 +414,12 @@ def test_max_hits(ours):
         keep = np.concatenate([np.flatnonzero(all_ray == r)[:cap] for r in np.unique(all_ray)])
         np.testing.assert_array_equal(ray, all_ray[keep])
         np.testing.assert_array_equal(tri, all_tri[keep])
-    default = intersector.intersects_id(origins, directions)  # the default cap is 20
-    twenty = intersector.intersects_id(origins, directions, max_hits=20)
-    np.testing.assert_array_equal(default[0], twenty[0])
-    np.testing.assert_array_equal(default[1], twenty[1])
+    # the default cap is 100, as trimesh's embree engine: a ray through 120 stacked triangles
+    stack = np.array([[[0.0, 0.0, z], [1.0, 0.0, z], [0.0, 1.0, z]] for z in 0.01 * np.arange(120)])
+    stack = trimesh.Trimesh(stack.reshape(-1, 3), np.arange(360).reshape(-1, 3), process=False)
+    through = ([[0.2, 0.2, -1.0]], [[0.0, 0.0, 1.0]])
+    assert len(ours(stack).intersects_id(*through)[0]) == 100
+    np.testing.assert_array_equal(ours(stack).intersects_id(*through, max_hits=None)[0], np.arange(120))
     for bad in (0, -1, 2.5, True):
         with pytest.raises(InvalidInputError) as caught:
             intersector.intersects_id(origins, directions, max_hits=bad)
@@ -503,3 +510,77 @@ def test_city_scene_far_from_origin_agrees_with_trimesh(ours, city):
         np.testing.assert_allclose(got, want, rtol=0, atol=LOCATION_TOL)
         several += len(got) > 2
     assert several >= 5 and len(index_ray) > 50, (several, len(index_ray))
+
+
+# ------------------------------------------------------------------------------- as trimesh's embree engine
+
+
+def test_a_lazily_built_primitive_is_read_on_first_query():
+    """trimesh's primitives make their ray engine in their constructor, before they have
+    vertices: the intersector must not read the mesh until it is asked something."""
+    pytest.importorskip("sensorsim._core", reason="the native core is not built")
+    box = trimesh.primitives.Box(extents=(2.0, 2.0, 2.0))
+    intersector = RayMeshIntersector(box)  # reads nothing yet
+    locations, index_ray, _ = intersector.intersects_location([[0.0, 0.0, -5.0]], [[0.0, 0.0, 1.0]])
+    np.testing.assert_allclose(locations[:, 2], [-1.0, 1.0], atol=1e-9)
+    np.testing.assert_array_equal(index_ray, [0, 0])
+
+
+def test_embree_constructor_arguments():
+    mesh = mesh_of("box")
+    for intersector in (
+        RayMeshIntersector(mesh, scale_to_box=False),
+        RayMeshIntersector(geometry=mesh, scale_to_box=np.bool_(True)),
+        RayMeshIntersector(mesh, True),
+    ):
+        assert intersector.mesh is mesh
+    assert RayMeshIntersector(mesh, scale_to_box=False).scale_to_box is False
+    for bad in ("yes", 1, None):
+        with pytest.raises(InvalidInputError) as caught:
+            RayMeshIntersector(mesh, scale_to_box=bad)
+        assert caught.value.field == "scale_to_box" and repr(bad) in str(caught.value)
+    with pytest.raises(InvalidInputError) as caught:
+        RayMeshIntersector(mesh, geometry=mesh)
+    assert caught.value.field == "geometry"
+    for bad in (None, object(), np.zeros((3, 3))):
+        with pytest.raises(InvalidInputError) as caught:
+            RayMeshIntersector(bad)
+        assert caught.value.field == "mesh" and type(bad).__name__ in str(caught.value)
+
+
+def test_a_malformed_mesh_is_refused_on_first_query():
+    from types import SimpleNamespace
+
+    intersector = RayMeshIntersector(SimpleNamespace(vertices=np.zeros((4, 2)), faces=[[0, 1, 2]]))
+    with pytest.raises(InvalidInputError) as caught:
+        intersector.intersects_any([[0.0, 0.0, 0.0]], [[0.0, 0.0, 1.0]])
+    assert caught.value.field == "mesh.vertices" and "(4, 2)" in str(caught.value)
+    intersector = RayMeshIntersector(SimpleNamespace(vertices=np.zeros((3, 3)), faces=[[0, 1, 3]]))
+    with pytest.raises(InvalidInputError) as caught:
+        intersector.intersects_first([[0.0, 0.0, 0.0]], [[0.0, 0.0, 1.0]])
+    assert caught.value.field == "mesh.faces"
+
+
+def test_install_makes_it_trimeshs_embree_engine():
+    import sys
+
+    import trimesh.ray
+
+    from sensorsim.geometry import trimesh_engine
+
+    before = (trimesh.ray.has_embree, trimesh.ray.__dict__.get("ray_pyembree"), sys.modules.get("trimesh.ray.ray_pyembree"))
+    trimesh_engine.install()
+    try:
+        trimesh_engine.install()  # twice is once
+        assert trimesh.ray.has_embree
+        from trimesh.ray.ray_pyembree import RayMeshIntersector as Installed
+
+        assert Installed is RayMeshIntersector
+        assert isinstance(trimesh.creation.icosphere().ray, RayMeshIntersector)
+        assert isinstance(trimesh.primitives.Box().ray, RayMeshIntersector)
+        assert isinstance(trimesh.creation.icosphere(use_embree=False).ray, TrimeshIntersector)
+    finally:
+        trimesh_engine.uninstall()
+    after = (trimesh.ray.has_embree, trimesh.ray.__dict__.get("ray_pyembree"), sys.modules.get("trimesh.ray.ray_pyembree"))
+    assert after[0] == before[0] and after[1] is before[1] and after[2] is before[2]
+    assert not isinstance(trimesh.creation.icosphere().ray, RayMeshIntersector)

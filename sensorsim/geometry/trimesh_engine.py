@@ -1,10 +1,21 @@
 """A trimesh ray engine backed by a sensorsim Scene.
 
-``RayMeshIntersector(mesh)`` answers the queries of ``trimesh.ray.ray_triangle.RayMeshIntersector``
+``RayMeshIntersector(mesh)`` answers the queries of trimesh's ray engines
 (``intersects_id``, ``intersects_location``, ``intersects_first``, ``intersects_any``,
 ``contains_points``) with the same argument names and the same return types, dtypes and shapes,
-empty results included (an empty ``locations`` is float64 of shape ``(0,)``, as trimesh returns
-it). Plug it into a mesh with :func:`attach`; ``mesh.contains(points)`` and friends then use it.
+empty results included: an empty ``locations`` is float64 of shape ``(0, 3)``, as trimesh's
+embree engine returns it (its r-tree engine returns ``(0,)`` or ``(0, 3)`` depending on why
+nothing was hit). Plug it into one mesh with :func:`attach`, or make it trimesh's embree engine
+for every mesh made afterwards with :func:`install`; ``mesh.contains(points)`` and friends then
+use it.
+
+It takes the constructor arguments of trimesh's embree engine,
+``RayMeshIntersector(geometry, scale_to_box=True)``. ``scale_to_box`` is checked and kept but
+changes nothing: embree scales a mesh to a box of about 100 units because it casts in float32
+world coordinates, whereas sensorsim's Scene stores vertices relative to the centre of their
+bounds and recomputes distances in double, and the re-cast step below is already relative to the
+mesh's size. The mesh is not read until the first query, because trimesh's primitives
+(``trimesh.primitives.Box()``) make their ``ray`` before they have vertices.
 
 How it differs from trimesh's own engines, on purpose:
 
@@ -15,7 +26,8 @@ How it differs from trimesh's own engines, on purpose:
   direction (``scale``: the diagonal of the mesh's bounding box), so two surfaces closer than
   that along a ray count once. A re-cast that finds the same triangle again, or a hit behind the
   new origin, is rounding in the engine: the step doubles (up to 12 times) and the hit is not
-  counted. ``max_hits`` caps the hits per ray (``None``: no cap).
+  counted. ``max_hits`` caps the hits per ray (default 100, as trimesh's embree engine;
+  ``None``: no cap).
 - A ray through an edge shared by two triangles reports one of them (the engine is
   watertight), where the r-tree engine reports both in ``intersects_id``.
 - Hit locations are the ray's intersection with the hit triangle's plane, computed in float64
@@ -29,6 +41,8 @@ when a trimesh mesh's content hash changes). An engine passed in is used as give
 
 from __future__ import annotations
 
+import sys
+import types
 from types import SimpleNamespace
 from typing import Any
 
@@ -36,7 +50,7 @@ import numpy as np
 
 from sensorsim.errors import InvalidInputError
 
-__all__ = ["RayMeshIntersector", "attach"]
+__all__ = ["RayMeshIntersector", "attach", "install", "uninstall"]
 
 #: The re-cast step past a hit: max(_OFFSET_FLOOR, _OFFSET_FACTOR * bounding-box diagonal).
 _OFFSET_FACTOR = 1e-6
@@ -46,6 +60,9 @@ _MAX_STUCK = 12
 #: Below this |cos| between a ray and the hit triangle's normal, the plane intersection is
 #: ill-conditioned and the engine's own distance is used for the location.
 _GRAZING_COS = 1e-9
+
+#: trimesh's embree engine's default cap on hits per ray in ``intersects_id``.
+_DEFAULT_MAX_HITS = 100
 
 _EMPTY_INT = np.zeros(0, dtype=np.int64)
 
@@ -84,14 +101,29 @@ class _MeshState:
 class RayMeshIntersector:
     """trimesh's ray queries on a mesh, answered by a sensorsim Scene.
 
-    mesh : a ``trimesh.Trimesh`` (or any object with ``vertices`` (N, 3) and ``faces`` (M, 3)).
+    mesh : a ``trimesh.Trimesh`` (or any object with ``vertices`` (N, 3) and ``faces`` (M, 3)),
+        read on the first query, not here. ``geometry=`` is the same argument under the name
+        trimesh's embree engine gives it.
+    scale_to_box : bool, trimesh's embree engine's argument; accepted and kept, no effect (see
+        the module's docstring).
     engine : an already-built Scene-like object (``cast_rays``, ``test_occlusions``) holding
         exactly ``mesh.faces`` as one geometry; default: a ``sensorsim.Scene`` of the mesh.
     """
 
-    def __init__(self, mesh: Any, engine: Any = None):
-        if not (hasattr(mesh, "vertices") and hasattr(mesh, "faces")):
-            raise InvalidInputError("mesh", f"must have vertices and faces, got {type(mesh).__name__}")
+    def __init__(self, mesh: Any = None, scale_to_box: bool = True, *, engine: Any = None, geometry: Any = None):
+        if geometry is not None:
+            if mesh is not None:
+                raise InvalidInputError("geometry", "is another name for mesh: pass one of them, not both")
+            mesh = geometry
+        # a declared attribute, not a read one: a trimesh primitive computes its vertices lazily
+        # and has none yet while its constructor makes its ray engine
+        missing = [name for name in ("vertices", "faces") if not _declares(mesh, name)]
+        if missing:
+            raise InvalidInputError(
+                "mesh", f"must have vertices and faces, got {type(mesh).__name__} without {' and '.join(missing)}"
+            )
+        if not isinstance(scale_to_box, (bool, np.bool_)):
+            raise InvalidInputError("scale_to_box", f"must be True or False, got {scale_to_box!r}")
         if engine is not None:
             for method in ("cast_rays", "test_occlusions"):
                 if not callable(getattr(engine, method, None)):
@@ -102,6 +134,7 @@ class RayMeshIntersector:
                     "engine", f"must hold the mesh as its only geometry, got {count} geometries"
                 )
         self.mesh = mesh
+        self.scale_to_box = bool(scale_to_box)
         self._engine = engine
         self._key: Any = None
         self._state: _MeshState | None = None
@@ -133,7 +166,7 @@ class RayMeshIntersector:
         ray_origins: Any,
         ray_directions: Any,
         multiple_hits: bool = True,
-        max_hits: int | None = 20,
+        max_hits: int | None = _DEFAULT_MAX_HITS,
         return_locations: bool = False,
     ):
         """Triangles hit by each ray.
@@ -144,8 +177,8 @@ class RayMeshIntersector:
         return_locations : also return the hit points.
 
         Returns ``index_tri (h,) int64, index_ray (h,) int64`` and, with ``return_locations``,
-        ``locations (h, 3) float64`` (``(0,)`` when nothing was hit, as trimesh). Hits are
-        ordered by ray, then by distance along the ray.
+        ``locations (h, 3) float64`` (``(0, 3)`` when nothing was hit). Hits are ordered by
+        ray, then by distance along the ray.
         """
         origins, directions = _rays(ray_origins, ray_directions)
         cap = _max_hits(max_hits)
@@ -207,7 +240,7 @@ class RayMeshIntersector:
 
         if not found_ray or sum(len(r) for r in found_ray) == 0:
             if return_locations:
-                return _EMPTY_INT.copy(), _EMPTY_INT.copy(), np.zeros(0, dtype=np.float64)
+                return _EMPTY_INT.copy(), _EMPTY_INT.copy(), np.zeros((0, 3), dtype=np.float64)
             return _EMPTY_INT.copy(), _EMPTY_INT.copy()
         index_tri = np.concatenate(found_tri)
         index_ray = np.concatenate(found_ray)
@@ -304,6 +337,58 @@ def attach(mesh: Any, engine: Any = None) -> RayMeshIntersector:
     intersector = RayMeshIntersector(mesh, engine=engine)
     mesh.ray = intersector
     return intersector
+
+
+#: What :func:`install` replaced, for :func:`uninstall`: (trimesh.ray's ray_pyembree attribute,
+#: sys.modules' entry, has_embree); None while not installed.
+_replaced: tuple[Any, Any, bool] | None = None
+_EMBREE_MODULE = "trimesh.ray.ray_pyembree"
+
+
+def install() -> None:
+    """Make this adapter trimesh's embree engine, for the rest of the process.
+
+    Afterwards ``trimesh.ray.has_embree`` is True and ``trimesh.ray.ray_pyembree`` (the
+    attribute and the importable module) holds this :class:`RayMeshIntersector`, so every mesh
+    made from then on with trimesh's default ``use_embree=True`` casts with sensorsim; meshes
+    made before keep the engine they have. trimesh's own ``ray_pyembree`` (it needs ``embreex``)
+    is set aside, not imported. Calling it twice is the same as once; :func:`uninstall` undoes it.
+    """
+    global _replaced
+    import trimesh.ray
+
+    if _replaced is not None:
+        return
+    module = types.ModuleType(_EMBREE_MODULE, "trimesh's embree engine, answered by sensorsim (trimesh_engine.install).")
+    module.RayMeshIntersector = RayMeshIntersector
+    _replaced = (trimesh.ray.__dict__.get("ray_pyembree"), sys.modules.get(_EMBREE_MODULE), trimesh.ray.has_embree)
+    trimesh.ray.ray_pyembree = module
+    sys.modules[_EMBREE_MODULE] = module
+    trimesh.ray.has_embree = True
+
+
+def uninstall() -> None:
+    """Put back trimesh's embree engine (or its absence) as :func:`install` found it."""
+    global _replaced
+    import trimesh.ray
+
+    if _replaced is None:
+        return
+    attribute, entry, has_embree = _replaced
+    trimesh.ray.ray_pyembree = attribute
+    if entry is None:
+        sys.modules.pop(_EMBREE_MODULE, None)
+    else:
+        sys.modules[_EMBREE_MODULE] = entry
+    trimesh.ray.has_embree = has_embree
+    _replaced = None
+
+
+def _declares(mesh: Any, name: str) -> bool:
+    """Whether ``mesh`` has attribute ``name`` without reading it (a property is not run)."""
+    if mesh is None:
+        return False
+    return name in getattr(mesh, "__dict__", {}) or hasattr(type(mesh), name)
 
 
 def _content_key(mesh: Any) -> Any:
