@@ -584,3 +584,21 @@ def test_install_makes_it_trimeshs_embree_engine():
     after = (trimesh.ray.has_embree, trimesh.ray.__dict__.get("ray_pyembree"), sys.modules.get("trimesh.ray.ray_pyembree"))
     assert after[0] == before[0] and after[1] is before[1] and after[2] is before[2]
     assert not isinstance(trimesh.creation.icosphere().ray, RayMeshIntersector)
+
+
+@pytest.mark.parametrize("scale", [1e-4, 0.1, 0.3, 1.0, 7.7, 123.4, 1e4, 1e8])
+def test_a_ray_starting_on_the_surface_hits_it(ours, scale):
+    """trimesh's test_embree_duplicate_hits (it runs only where embreex is installed): from a
+    vertex on the top of a box, straight down, exactly two hits. Without the back-off, the Scene's
+    float32 rounding put the top face behind the origin at scales 0.1, 0.3 and 123.4."""
+    mesh = trimesh.creation.box().subdivide().subdivide()
+    mesh.apply_scale(scale)
+    intersector = ours(mesh)
+    origin, down = [[0.0, 0.0, scale / 2.0]], [[0.0, 0.0, -1.0]]
+    index_tri, _, locations = intersector.intersects_id(origin, down, return_locations=True)
+    assert len(index_tri) == 2, (scale, index_tri)
+    np.testing.assert_allclose(locations[:, 2], [scale / 2.0, -scale / 2.0], rtol=1e-12, atol=0)
+    assert intersector.intersects_first(origin, down)[0] == index_tri[0]
+    assert intersector.intersects_any(origin, down)[0]
+    # and a ray nudged off the surface by 1e-6 of the box's size, pointing away, misses
+    assert not intersector.intersects_any([[0.0, 0.0, scale / 2.0 * (1 + 2e-6)]], [[0.0, 0.0, 1.0]])[0]

@@ -28,6 +28,12 @@ How it differs from trimesh's own engines, on purpose:
   new origin, is rounding in the engine: the step doubles (up to 12 times) and the hit is not
   counted. ``max_hits`` caps the hits per ray (default 100, as trimesh's embree engine;
   ``None``: no cap).
+- Every query starts a ray ``2**-21 * h`` behind its origin (``h``: half the diagonal of the
+  mesh's bounding box), so a surface through the origin is hit whatever way the Scene rounded it:
+  the Scene stores vertices in float32 relative to the centre of the bounds, which moves a
+  surface by up to about ``2**-24 * h``, and a ray starting on it then sees it at ``t`` a little
+  below 0 or not at all. Surfaces at most that far behind the origin count as at the origin
+  (trimesh's r-tree engine takes hits up to ``1e-6 / |direction|`` behind it).
 - A ray through an edge shared by two triangles reports one of them (the engine is
   watertight), where the r-tree engine reports both in ``intersects_id``.
 - Hit locations are the ray's intersection with the hit triangle's plane, computed in float64
@@ -57,6 +63,9 @@ _OFFSET_FACTOR = 1e-6
 _OFFSET_FLOOR = 1e-8
 #: Consecutive step doublings a ray stuck on a hit gets before it is dropped.
 _MAX_STUCK = 12
+#: How far behind its origin every ray starts, as a fraction of half the bounding-box diagonal:
+#: eight float32 ulps at the mesh's extent, above the Scene's rounding of its vertices.
+_BACK_OFF_FACTOR = 2.0**-21
 #: Below this |cos| between a ray and the hit triangle's normal, the plane intersection is
 #: ill-conditioned and the engine's own distance is used for the location.
 _GRAZING_COS = 1e-9
@@ -96,6 +105,7 @@ class _MeshState:
             diagonal = 0.0
         scale = diagonal if np.isfinite(diagonal) and diagonal > 0 else 1.0
         self.step = max(_OFFSET_FLOOR, _OFFSET_FACTOR * scale)
+        self.back_off = _BACK_OFF_FACTOR * scale / 2.0
 
 
 class RayMeshIntersector:
@@ -195,7 +205,7 @@ class RayMeshIntersector:
         found_tri: list[np.ndarray] = []
         found_ray: list[np.ndarray] = []
         found_loc: list[np.ndarray] = []
-        position = origins.copy()
+        position = origins - state.back_off * unit
         live = np.flatnonzero(usable)
         last = np.full(count, -1, dtype=np.int64)
         hits_so_far = np.zeros(count, dtype=np.int64)
@@ -266,7 +276,8 @@ class RayMeshIntersector:
         origins, directions = _rays(ray_origins, ray_directions)
         result = np.full(len(origins), -1, dtype=np.int64)
         if len(origins):
-            triangles, _ = self._closest(self._current(), origins, directions)
+            state = self._current()
+            triangles, _ = self._closest(state, _backed_off(state, origins, directions), directions)
             result[:] = triangles
         return result
 
@@ -275,7 +286,8 @@ class RayMeshIntersector:
         origins, directions = _rays(ray_origins, ray_directions)
         if not len(origins):
             return np.zeros(0, dtype=bool)
-        occluded = self._current().engine.test_occlusions(origins, directions)
+        state = self._current()
+        occluded = state.engine.test_occlusions(_backed_off(state, origins, directions), directions)
         return np.asarray(occluded, dtype=bool).reshape(-1)
 
     def contains_points(self, points: Any) -> np.ndarray:
@@ -397,6 +409,15 @@ def _content_key(mesh: Any) -> Any:
         return hash(mesh)
     except TypeError:
         return id(mesh)
+
+
+def _backed_off(state: _MeshState, origins: np.ndarray, directions: np.ndarray) -> np.ndarray:
+    """The origins moved ``state.back_off`` against their directions (unchanged where a direction
+    is zero or not finite: those rays miss anyway)."""
+    length = np.linalg.norm(directions, axis=1, keepdims=True)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        unit = np.where(np.isfinite(length) & (length > 0), directions / length, 0.0)
+    return origins - state.back_off * unit
 
 
 def _rays(ray_origins: Any, ray_directions: Any) -> tuple[np.ndarray, np.ndarray]:
