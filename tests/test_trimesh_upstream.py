@@ -31,7 +31,7 @@ import trimesh
 HERE = Path(__file__).resolve().parent
 FILES = ("tests/test_ray.py", "tests/test_ray_upstream.py")
 REQUIRED = os.environ.get("SENSORSIM_REQUIRE_TRIMESH_TESTS") == "1"
-#: what trimesh_upstream/generic.py starts the reason of a skip for a missing model with
+#: what the reason of a skip for a missing model holds (trimesh_upstream/generic.py's MISSING)
 MISSING = "not in trimesh's source distribution:"
 
 
@@ -53,8 +53,8 @@ def _sdist(version: str) -> Path:
     if archive.is_file():
         return archive
     folder.mkdir(parents=True, exist_ok=True)
-    command = [sys.executable, "-m", "pip", "download", "--quiet", "--no-binary", ":all:", "--no-deps",
-               f"trimesh=={version}", "-d", str(folder)]  # fmt: skip
+    command = [sys.executable, "-m", "pip", "download", "--quiet", "--no-binary", ":all:", "--no-deps"]
+    command += [f"trimesh=={version}", "-d", str(folder)]
     try:
         done = subprocess.run(command, capture_output=True, text=True, timeout=600)
     except subprocess.TimeoutExpired:
@@ -84,10 +84,8 @@ def test_trimeshs_ray_tests_pass_with_the_adapter(tmp_path):
     version = trimesh.__version__
     _unpack(_sdist(version), version, tmp_path)
     report = tmp_path / "report.xml"
-    done = subprocess.run(
-        [sys.executable, "-m", "pytest", *FILES, "-q", "-rs", "-p", "no:cacheprovider", f"--junitxml={report}"],
-        cwd=tmp_path, capture_output=True, text=True, timeout=1800,
-    )  # fmt: skip
+    command = [sys.executable, "-m", "pytest", *FILES, "-q", "-rs", "-p", "no:cacheprovider", f"--junitxml={report}"]
+    done = subprocess.run(command, cwd=tmp_path, capture_output=True, text=True, timeout=1800)
     if not report.is_file():
         pytest.fail(f"trimesh's ray tests did not run (exit {done.returncode}):\n{done.stdout[-4000:]}\n{done.stderr[-2000:]}")
 
