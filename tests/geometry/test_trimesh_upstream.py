@@ -12,7 +12,7 @@ those files are skipped, unless ``SENSORSIM_TRIMESH_CHECKOUT`` names a trimesh c
 has them. Every other outcome than a pass, or such a skip, fails this test.
 
 If the download fails, this test is skipped, or fails when ``SENSORSIM_REQUIRE_TRIMESH_TESTS=1``.
-Select it alone with ``pytest tests/test_trimesh_upstream.py`` (about half a minute).
+Select it alone with ``pytest tests/geometry/test_trimesh_upstream.py`` (about half a minute).
 """
 
 from __future__ import annotations
@@ -79,6 +79,7 @@ def _unpack(archive: Path, version: str, into: Path) -> None:
     (into / "pytest.ini").write_text("[pytest]\n")  # their rootdir: none of sensorsim's options
 
 
+@pytest.mark.slow
 def test_trimeshs_ray_tests_pass_with_the_adapter(tmp_path):
     pytest.importorskip("sensorsim._core", reason="the native core is not built")
     version = trimesh.__version__
