@@ -13,6 +13,17 @@ range_max_m: 200.0
 range_resolution_m: 0.004
 # Manual: range accuracy +/-2 cm (0.5-200 m), used as the 1-sigma noise: approximate.
 range_noise_sigma_m: 0.02
+# Echoes and detection (off: set physics.enabled to true to simulate them; ideal scans never do).
+# No divergence: the manual read gives none, so one ray per beam (subrays 1). Dual mode: Hesai's
+# last + strongest, the second strongest when they coincide (QT128C2X manual p. 34; assumed for the
+# Pandar64). Detection calibrated to the manual's 200 m at 10 %; the detection probability 0.9 and
+# false-alarm rate 1e-4 at that point are ASSUMED (Ouster's figures; the manual gives none).
+physics:
+  enabled: false
+  subrays: 1
+  return_mode: strongest
+  dual: last_strongest
+  detection: {range_m: 200.0, reflectivity: 0.1, probability: 0.9, false_alarm_rate: 1.0e-4}
 # APPROXIMATE channel table, channel 1 (top) first: the manual's layout (five coarse channels at
 # +15, +11, +8, +5, +3; a fine band from +2 to -6 in 1/6 deg steps; ten coarse channels below,
 # down to -25) with rounded design values. The manual's design azimuth offsets (a few degrees per

@@ -23,3 +23,17 @@ range_max_m: 260.0
 range_resolution_m: 0.001
 # Datasheet range precision: 2 cm (1 sigma at 20 m).
 range_noise_sigma_m: 0.02
+# Beam footprint, echoes and detection (off: set physics.enabled to true to simulate them; ideal
+# scans never do). Divergence 0.03 deg horizontal x 0.28 deg vertical (Livox Mid series manual,
+# Table 1.2.1) = 0.524 x 4.887 mrad. Echo separation 0.6 m = c * 4 ns / 2 for the 4 ns pulse of
+# HELIOS++'s Mid-40 definition (APPROXIMATE). The Mid-40 reports one return: no dual mode.
+# Detection calibrated to the manual's 90 m at 10 % (100 klx) with its false-alarm ratio < 0.01 %
+# (1e-4); detection probability 0.9 ASSUMED. The model then gives 127.3 m at 20 % (manual: 130 m)
+# and 254.6 m at 80 % (manual: 260 m).
+physics:
+  enabled: false
+  divergence_mrad: {horizontal: 0.524, vertical: 4.887}
+  subrays: 19
+  echo_separation_m: 0.6
+  return_mode: strongest
+  detection: {range_m: 90.0, reflectivity: 0.1, probability: 0.9, false_alarm_rate: 1.0e-4}

@@ -16,6 +16,24 @@ range_resolution_m: 0.012
 # The SNR 100 figure is used for every return: approximate, noise that grows as the return weakens
 # is not modelled.
 range_noise_sigma_m: 0.03
+# Beam footprint, echoes and detection (off: set physics.enabled to true to simulate them; ideal
+# scans never do). Divergence 0.18 deg FWHM (datasheet, 128 channels) = 3.14 mrad, x 1.6986 for
+# the full 1/e^2 width: 5.34 mrad. Echo separation 0.9 m = c * 6 ns / 2 for the 6 ns pulse of
+# Isaac Sim's OS1 REV7 profile (APPROXIMATE for the first generation). Dual mode: the two
+# strongest (Ouster "Return Order" documentation, Rev 7 firmware; first-generation firmware has
+# one return). Detection: 0.8-40 m at 10 % (datasheet), false-alarm rate 1e-4 ("false positive
+# rate of 1/10,000", datasheet), detection probability 0.9 (Ouster's Rev 7 figure): SNR_ref 5.0006,
+# and 80 % targets reach 113.1 m (datasheet: 120 m). Range sigma against SNR: the datasheet's
+# repeatability table (SNR 12: 10 cm, 100: 3 cm, > 250: 1.5 cm), read on the detection's SNR.
+physics:
+  enabled: false
+  divergence_mrad: 5.34
+  subrays: 19
+  echo_separation_m: 0.9
+  return_mode: strongest
+  dual: strongest_second
+  detection: {range_m: 40.0, reflectivity: 0.1, probability: 0.9, false_alarm_rate: 1.0e-4}
+  range_sigma_snr: [[12.0, 0.10], [100.0, 0.03], [250.0, 0.015]]
 # APPROXIMATE beam table: evenly spaced between the datasheet's extreme angles, top beam first
 # (Ouster numbers channel 0 at the top). Each unit reports its own beam_altitude_angles and
 # beam_azimuth_angles (a stagger of a few degrees) from its intrinsic calibration; load those for

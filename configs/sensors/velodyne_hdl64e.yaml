@@ -21,6 +21,22 @@ range_max_m: 120.0
 range_resolution_m: 0.002
 # Datasheet accuracy < 2 cm (1 sigma), used as the 1-sigma noise.
 range_noise_sigma_m: 0.02
+# Beam footprint, echoes and detection (off: set physics.enabled to true to simulate them; ideal
+# scans never do). Divergence 2 mrad FWHM = 3.4 mrad full 1/e^2 (HELIOS++ scanner definition,
+# citing "Static Calibration and Analysis of the Velodyne HDL-64E S2"). Echo separation 1 m: the
+# VLS-128 manual's figure (section 6.2.3), APPROXIMATE here. Dual mode: Velodyne's strongest + last
+# (VLP-16/VLP-32C manuals section 9; assumed for this head). Detection calibrated to the
+# datasheet's 50 m at ~10 % (pavement); the detection probability 0.9 and false-alarm rate 1e-4
+# at that point are ASSUMED (Ouster's figures; Velodyne publishes none). The model then gives
+# 80 % targets 141 m, beyond the datasheet's 120 m on cars and foliage.
+physics:
+  enabled: false
+  divergence_mrad: 3.4
+  subrays: 19
+  echo_separation_m: 1.0
+  return_mode: strongest
+  dual: strongest_last
+  detection: {range_m: 50.0, reflectivity: 0.1, probability: 0.9, false_alarm_rate: 1.0e-4}
 # Channels 0-31: upper block, top to bottom; 32-63: lower block, top to bottom. No firing offsets:
 # the lasers of a column are taken to fire at its start (the real blocks fire in sequence).
 channels:

@@ -17,6 +17,19 @@ range_resolution_m: 0.002
 # Datasheet: range accuracy up to +/-3 cm (typical). Used as the 1-sigma noise: approximate, the
 # datasheet states a typical bound, not a standard deviation.
 range_noise_sigma_m: 0.03
+# Beam footprint, echoes and detection (off: set physics.enabled to true to simulate them; ideal
+# scans never do). Divergence 3.0 mrad horizontal x 1.5 mrad vertical (full 1/e^2): the VLP-16
+# constants of RobotecGPULidar's multi-return test. Echo separation 1 m: the VLS-128 manual's
+# figure (section 6.2.3), APPROXIMATE for the VLP-16, whose manual gives none. Dual mode:
+# strongest + last, the second strongest when they coincide (VLP-16 user manual section 9). No
+# detection model: the datasheet's "up to 100 m" names no reflectivity.
+physics:
+  enabled: false
+  divergence_mrad: {horizontal: 3.0, vertical: 1.5}
+  subrays: 19
+  echo_separation_m: 1.0
+  return_mode: strongest
+  dual: strongest_last
 # Channels in laser id (firing) order. Each of the 16 lasers fires 2.304 us after the previous one
 # within a firing sequence (user manual, laser timing). The user manual's vertical correction
 # (a few mm of vertical offset per laser) is not modelled: every beam starts at the body origin.

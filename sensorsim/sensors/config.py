@@ -83,6 +83,130 @@ def _check_ray_count(count: int, key: str, what: str) -> None:
         raise _Problem(key, f"{what} = {count} rays per scan, more than MAX_RAYS_PER_SCAN ({MAX_RAYS_PER_SCAN})")
 
 
+# ---------------------------------------------------------------- LiDAR physics (beam, echoes, detection)
+
+#: Sub-ray counts of the footprint layout: rings k = 0 .. Q - 1 of floor(2 pi k) rays (1 at k = 0),
+#: HELIOS++'s counts (physics note 1.2) for Q = 1 .. 5 (see :mod:`sensorsim.sensors.footprint`).
+SUBRAY_COUNTS = (1, 7, 19, 37, 62)
+
+#: What ``physics.return_mode`` may be; ``dual`` is the sensor's own dual mode (``physics.dual``).
+RETURN_MODES = ("strongest", "first", "last", "dual")
+
+#: The vendors' dual modes: Velodyne strongest + last, Hesai last + strongest, Ouster the two strongest.
+DUAL_MODES = ("strongest_last", "last_strongest", "strongest_second")
+
+
+class DivergenceConfig(_Model):
+    """A beam's full 1/e^2 divergence across (``horizontal``, along the head's spin) and along
+    (``vertical``, toward the body z axis) the scan direction, milliradians."""
+
+    horizontal: float = Field(ge=0.0, description="full 1/e^2 divergence, horizontal, mrad")
+    vertical: float = Field(ge=0.0, description="full 1/e^2 divergence, vertical, mrad")
+
+
+class DetectionConfig(_Model):
+    """The detection model's calibration: the datasheet's "range at reflectivity" figure.
+
+    A Lambertian target of ``reflectivity`` filling the beam head-on at ``range_m`` is detected
+    with ``probability``; the detector's threshold gives ``false_alarm_rate`` on noise alone.
+    ``extinction_per_m`` is the two-way atmosphere's alpha (0: the clear air datasheets are taken
+    in). See :mod:`sensorsim.sensors.detection` for the formulas.
+    """
+
+    range_m: float = Field(gt=0.0, description="datasheet range at the reference reflectivity, metres")
+    reflectivity: float = Field(gt=0.0, le=1.0, description="reference reflectivity of that figure, 0..1")
+    probability: float = Field(default=0.9, gt=0.0, lt=1.0, description="detection probability at that point")
+    false_alarm_rate: float = Field(default=1e-4, gt=0.0, lt=0.5, description="threshold's false-alarm probability")
+    extinction_per_m: float = Field(default=0.0, ge=0.0, description="atmospheric extinction alpha, 1/m")
+
+
+def _round_beam(value: Any) -> Any:
+    """One number for ``divergence_mrad`` is a round beam: the same both ways."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        return value
+    if not math.isfinite(value) or value < 0.0:
+        raise ValueError(f"must be a finite number >= 0 (a full angle in mrad), got {value!r}")
+    return {"horizontal": float(value), "vertical": float(value)}
+
+
+class PhysicsConfig(_Model):
+    """A LiDAR's beam footprint, echoes and detection (off unless ``enabled``; ``ideal`` always
+    turns it off). Presets carry their datasheet figures with ``enabled: false``, so that a scan
+    of a preset is today's unless asked for more.
+
+    divergence_mrad : full 1/e^2 divergence, one number for a round beam or ``{horizontal,
+        vertical}``; needed when ``subrays > 1``.
+    subrays : rays that sample the footprint (``SUBRAY_COUNTS``); 1 casts the beam's axis alone.
+    echo_separation_m : sub-ray hits closer in range than this merge into one echo.
+    return_mode : what the sensor reports per beam (``RETURN_MODES``); ``dual`` needs ``dual``.
+    dual : the sensor's dual mode (``DUAL_MODES``), or None when it has none.
+    detection : the detection model's calibration, or None for every echo detected.
+    range_sigma_snr : ``[[snr, sigma_m], ...]``, the range noise against the detection's SNR
+        (log-log interpolated, increasing SNR); None keeps ``range_noise_sigma_m``. Needs ``detection``.
+    """
+
+    enabled: bool = True
+    divergence_mrad: Annotated[DivergenceConfig | None, BeforeValidator(_round_beam)] = None
+    subrays: int = 1
+    echo_separation_m: float = Field(default=1.0, gt=0.0, description="minimum range between two echoes, metres")
+    return_mode: str = "strongest"
+    dual: str | None = None
+    detection: DetectionConfig | None = None
+    range_sigma_snr: _Tuple[_Tuple[float]] | None = None
+
+    @field_validator("subrays")
+    @classmethod
+    def _subrays(cls, value: int) -> int:
+        if value not in SUBRAY_COUNTS:
+            raise ValueError(f"must be one of {', '.join(map(str, SUBRAY_COUNTS))} (rings of the footprint), got {value!r}")
+        return value
+
+    @field_validator("return_mode")
+    @classmethod
+    def _return_mode(cls, value: str) -> str:
+        if value not in RETURN_MODES:
+            raise ValueError(f"must be one of {', '.join(RETURN_MODES)}, got {value!r}")
+        return value
+
+    @field_validator("dual")
+    @classmethod
+    def _dual(cls, value: str | None) -> str | None:
+        if value is not None and value not in DUAL_MODES:
+            raise ValueError(f"must be one of {', '.join(DUAL_MODES)} (or left out), got {value!r}")
+        return value
+
+    @field_validator("range_sigma_snr")
+    @classmethod
+    def _sigma_table(cls, value: Any) -> Any:
+        if value is None:
+            return value
+        if not value:
+            raise ValueError("give at least one [snr, sigma_m] pair")
+        for position, pair in enumerate(value):
+            if len(pair) != 2 or not pair[0] > 0.0 or not pair[1] > 0.0:
+                raise _Problem(f"[{position}]", f"must be [snr > 0, sigma_m > 0], got {list(pair)!r}")
+            if position and not pair[0] > value[position - 1][0]:
+                raise _Problem(f"[{position}]", f"SNR must increase, got {pair[0]!r} after {value[position - 1][0]!r}")
+        return value
+
+    @model_validator(mode="after")
+    def _check(self) -> "PhysicsConfig":
+        if self.subrays > 1 and (self.divergence_mrad is None or self.divergence_pair_mrad == (0.0, 0.0)):
+            raise _Problem("subrays", f"{self.subrays} sub-rays need a divergence_mrad above 0")
+        if self.return_mode == "dual" and self.dual is None:
+            raise _Problem("return_mode", "'dual' needs the sensor's dual mode: set dual "
+                           f"({', '.join(DUAL_MODES)})")
+        if self.range_sigma_snr is not None and self.detection is None:
+            raise _Problem("range_sigma_snr", "needs detection (the SNR it is read at)")
+        return self
+
+    @property
+    def divergence_pair_mrad(self) -> tuple[float, float]:
+        """(horizontal, vertical) full divergence, mrad (0, 0 when none is given)."""
+        value = self.divergence_mrad
+        return (0.0, 0.0) if value is None else (value.horizontal, value.vertical)
+
+
 # ---------------------------------------------------------------- shared range fields
 
 
@@ -96,6 +220,7 @@ class _RangeFields(_Model):
     )
     range_noise_sigma_m: float = Field(default=0.0, ge=0.0, description="Gaussian range noise, 1 sigma, metres")
     dropout_probability: float = Field(default=0.0, ge=0.0, le=1.0, description="chance that a return is lost")
+    physics: PhysicsConfig | None = Field(default=None, description="beam footprint, echoes and detection (off: None)")
 
     @field_validator("range_max_m")
     @classmethod
