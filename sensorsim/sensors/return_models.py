@@ -17,6 +17,7 @@ import numpy as np
 
 from sensorsim.errors import InvalidInputError
 from sensorsim.io.image import Intrinsics
+from sensorsim.sensors.lidar_physics import LidarPhysics
 
 
 @dataclass(frozen=True)
@@ -24,13 +25,15 @@ class RangeReturns:
     """A LiDAR's measurement: the range along the beam, with Gaussian noise of ``noise_sigma_m``,
     rounded to ``resolution_m`` (0: not), kept within ``range_min_m .. range_max_m``, each return
     lost with ``dropout_probability`` (see :mod:`sensorsim.sensors.measure`). Its image is a
-    range image."""
+    range image. ``physics`` (None: off) is the footprint, echo and detection model the scan
+    pipeline measures with instead (:mod:`sensorsim.sensors.echoes`), unless ``ideal``."""
 
     range_min_m: float
     range_max_m: float
     resolution_m: float
     noise_sigma_m: float
     dropout_probability: float
+    physics: LidarPhysics | None = None
 
     image_kind: ClassVar[Literal["range", "depth"]] = "range"
     intrinsics: ClassVar[Intrinsics | None] = None

@@ -49,6 +49,7 @@ from sensorsim.sensors.config import (
     SpinningLidarConfig,
     load_sensor,
 )
+from sensorsim.sensors.lidar_physics import lidar_physics
 from sensorsim.sensors.pose import Pose, Trajectory, rotation_matrices
 from sensorsim.sensors.return_models import DepthReturns, Measurement, RangeReturns
 
@@ -155,6 +156,7 @@ def _lidar_returns(config: SpinningLidarConfig | PatternLidarConfig) -> RangeRet
     return RangeReturns(
         range_min_m=config.range_min_m, range_max_m=config.range_max_m, resolution_m=config.range_resolution_m,
         noise_sigma_m=config.range_noise_sigma_m, dropout_probability=config.dropout_probability,
+        physics=None if config.physics is None else lidar_physics(config.physics),
     )
 
 
