@@ -221,11 +221,25 @@ class Returns:
     range_m: np.ndarray  # (n,) float64, reported range (meaningful where valid; inf or NaN elsewhere)
     depth_m: np.ndarray | None  # (n,) float64 z-depth, depth cameras only (same rule)
     pixels: np.ndarray | None = None  # (n,) float32 an image's values (depth or range, NaN without a return), when made
+    # With physics on (sensorsim.sensors.echoes), per entry: the echo's intensity and its place
+    # among its beam's points; the records take these instead of the thin-beam model's.
+    intensity: np.ndarray | None = None  # (n,) float32
+    return_number: np.ndarray | None = None  # (n,) uint8, 1 = nearest, 0 without a return
+    number_of_returns: np.ndarray | None = None  # (n,) uint8
 
     @property
     def count(self) -> int:
         """The number of returns: the points of these rays' cloud (``organized=False``)."""
         return int(np.count_nonzero(self.valid))
+
+
+def _thin_beams(model: SensorModel, ideal: bool) -> None:
+    """Physics on (and not ideal) needs every beam's sub-rays, which only the scan pipeline casts."""
+    measurement = model.measurement
+    if not ideal and getattr(measurement, "physics", None) is not None:
+        raise InvalidInputError(
+            "physics", "the sensor's physics is on: its beams' sub-rays are cast and measured by "
+            "sensorsim.sensors.scan (ScanPipeline, scan); use it, or ideal=True")
 
 
 def _model_of(beams: BeamSet, config: Any) -> SensorModel:
@@ -331,6 +345,7 @@ def measure_returns(
     can learn a cloud's point count before any record is made (a PCD header declares it).
     Arguments as :func:`measure`."""
     model = _model_of(beams, config)
+    _thin_beams(model, bool(ideal))
     index = _ray_index(beams, index)
     engine = _engine(engine, hits)
     return _returns(beams, hits, model.measurement, index, bool(ideal), rng, engine, thread_count(threads))
@@ -455,6 +470,7 @@ def measure(
     Returns ``(cloud, meta)``: a structured array in the layout of ``sensorsim.io.cloud``.
     """
     model = _model_of(beams, config)
+    _thin_beams(model, bool(ideal))
     _check_frame(frame)
     optional = optional_fields(fields)
     index = _ray_index(beams, index)
@@ -521,8 +537,22 @@ def _check_frame(frame: Any) -> None:
 def _records(beams: BeamSet, hits: Any, returns: Returns, optional: tuple[str, ...], frame: str, organized: bool,
              reflectivity: Any, rays: tuple[np.ndarray, np.ndarray] | None, engine: str, threads: int) -> np.ndarray:
     if engine == "native":
-        return _native_cloud(beams, hits, returns, optional, frame, organized, reflectivity, rays, threads)
-    return _numpy_cloud(beams, hits, returns, optional, frame, organized, reflectivity, rays)
+        cloud = _native_cloud(beams, hits, returns, optional, frame, organized, reflectivity, rays, threads)
+    else:
+        cloud = _numpy_cloud(beams, hits, returns, optional, frame, organized, reflectivity, rays)
+    if returns.intensity is not None:
+        _echo_fields(cloud, returns, organized)
+    return cloud
+
+
+def _echo_fields(cloud: np.ndarray, returns: Returns, organized: bool) -> None:
+    """Puts the echoes' intensity and return numbers (physics on) into the records."""
+    rows = slice(None) if organized else np.flatnonzero(returns.valid)
+    kept = returns.valid[rows]
+    for name, values, missing in (("intensity", returns.intensity, 0.0), ("return_number", returns.return_number, 0),
+                                  ("number_of_returns", returns.number_of_returns, 0)):
+        if values is not None and name in cloud.dtype.names:
+            cloud[name] = np.where(kept, values[rows], missing)
 
 
 def _flat_hits(hits: Any, names: Sequence[str], count: int) -> dict[str, np.ndarray]:
@@ -648,6 +678,7 @@ def measure_image(
     the same rays with the same generator state give the same numbers as ``measure``.
     """
     model = _model_of(beams, config)
+    _thin_beams(model, bool(ideal))
     measurement = model.measurement
     channels_wanted = optional_fields(fields, allowed=IMAGE_CHANNELS)
     in_order = index is None  # every ray in BeamSet order: the kernel can write the image in place

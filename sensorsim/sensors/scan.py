@@ -38,6 +38,7 @@ from sensorsim.geometry.hits import RayHits
 from sensorsim.io.cloud import FRAMES, CloudMeta
 from sensorsim.io.image import DepthImage, RangeImage
 from sensorsim.sensors.beams import BeamSet
+from sensorsim.sensors.echoes import echo_returns, subray_outputs
 from sensorsim.sensors.firing import (
     FiringBlock,
     RayCaster,
@@ -58,7 +59,10 @@ from sensorsim.sensors.measure import (
     optional_fields,
     reflectivity_table,
 )
+from sensorsim.sensors.footprint import subray_directions
+from sensorsim.sensors.lidar_physics import LidarPhysics
 from sensorsim.sensors.pose import Pose, Trajectory
+from sensorsim.sensors.return_models import RangeReturns
 from sensorsim.sensors.sensor_models import SensorModel, SensorSpec, make_beams, sensor_model
 
 PRODUCTS = ("cloud", "image")
@@ -160,6 +164,9 @@ class CastBlock:
     block: FiringBlock
     hits: RayHits
     returns: Returns
+    #: (origins, directions) of each entry of ``returns`` when they are not the block's rays
+    #: (physics on: one entry per reportable echo, each on its beam's axis)
+    rays: tuple[np.ndarray, np.ndarray] | None = None
 
     @property
     def start(self) -> int:
@@ -202,6 +209,11 @@ class ScanPipeline:
         self.threads = threads
         self.start_time_s = start_time_s
         self.organized = organized
+        measurement = self.model.measurement
+        #: the footprint, echo and detection model when the config turns it on and not ideal
+        self.physics: LidarPhysics | None = None
+        if not self.ideal and isinstance(measurement, RangeReturns):
+            self.physics = measurement.physics
 
     @cached_property
     def beams(self) -> BeamSet:
@@ -230,17 +242,47 @@ class ScanPipeline:
         for block in firing_blocks(self.beams, rays_per_block, self.threads):
             if proceed is not None and not proceed():
                 return
-            hits = self._cast(block, outputs)
-            returns = measure_returns(self.beams, hits, ideal=self.ideal, rng=self.rng, index=block.index,
-                                      threads=self.threads)
-            yield CastBlock(block, hits, returns)
+            yield self._cast_block(block, outputs)
+
+    def _cast_block(self, block: FiringBlock, outputs: list[str]) -> CastBlock:
+        """One block cast and gated: one ray per beam, or (physics on) every beam's sub-rays."""
+        if self.physics is not None:
+            return self._cast_echoes(block, self.physics)
+        hits = self._cast(block, outputs)
+        returns = measure_returns(self.beams, hits, ideal=self.ideal, rng=self.rng, index=block.index,
+                                  threads=self.threads)
+        return CastBlock(block, hits, returns)
+
+    def _cast_echoes(self, block: FiringBlock, physics: LidarPhysics) -> CastBlock:
+        """Every beam's sub-rays cast adjacent (so the core's packets form), then made into echoes
+        and returns (:mod:`sensorsim.sensors.echoes`)."""
+        count = physics.subrays
+        measurement = self.model.measurement
+        assert isinstance(measurement, RangeReturns)
+        if count == 1:
+            origins, directions = block.origins, block.directions
+        else:
+            up = self.beams.pose.rotation_matrix[:, 2]
+            directions = subray_directions(block.directions, up, physics.offsets)
+            origins = np.repeat(block.origins, count, axis=0)
+        outputs = subray_outputs(optional_fields(self.fields), self.reflectivity)
+        hits = cast_runs(self.scene, origins, directions, block.run * count, float(self.beams.range_max_m), outputs,
+                         self.threads)
+        point_hits, returns = echo_returns(measurement, physics, block.index, hits, directions, self.reflectivity,
+                                           self.rng)
+        reports = physics.reports
+        rays = (block.origins, block.directions)
+        if reports > 1:
+            rays = (np.repeat(block.origins, reports, axis=0), np.repeat(block.directions, reports, axis=0))
+        return CastBlock(block, point_hits, returns, rays)
 
     def records(self, cast: CastBlock) -> np.ndarray:
         """The cloud records of a cast block (its points in firing order)."""
         block = cast.block
+        rays = cast.rays if cast.rays is not None else (block.origins, block.directions)
         return measure_records(self.beams, cast.hits, cast.returns, frame=self.frame, fields=self.fields,
                                organized=self.organized, reflectivity=self.reflectivity,
-                               rays=(block.origins, block.directions), threads=self.threads)
+                               rays=rays, threads=self.threads)
 
     def record_blocks(self, rays_per_block: int, proceed: Callable[[], bool] | None = None) -> Iterator[ScanBlock]:
         """The cloud, block by block, each block cast and measured when it is asked for."""
@@ -257,12 +299,19 @@ class ScanPipeline:
         a spinning head with noise or dropout)."""
         beams = self.beams
         outputs = cast_outputs(self.fields, self.reflectivity, intensity=False)
+        self._no_physics_image()
         if in_firing_order:
             block = next(firing_blocks(beams, beams.ray_count, self.threads))
             return self._image(self._cast(block, outputs), block.index)
         hits = cast_runs(self.scene, beams.origins, beams.directions, beams.shape[1], float(beams.range_max_m),
                          outputs, self.threads)
         return self._image(hits, None)
+
+    def _no_physics_image(self) -> None:
+        if self.physics is not None:
+            raise InvalidInputError(
+                "products", "a range image with the sensor's physics on (several returns per beam) is not made yet: "
+                "ask for the cloud, or set ideal")
 
     def _image(self, hits: RayHits, order: np.ndarray | None) -> RangeImage | DepthImage:
         """``order`` None: the hits are in the BeamSet's order; else the firing order they were cast in."""
@@ -278,11 +327,20 @@ class ScanPipeline:
         sensor's own, a LiDAR's cloud or a camera's image); ``fields`` are the cloud's optional
         fields and the image's extra channels alike."""
         wanted = _products(self.model, products)
+        if "image" in wanted:
+            self._no_physics_image()
         started = time.perf_counter()
         beams = self.beams
         block = next(firing_blocks(beams, beams.ray_count, self.threads))
         made = time.perf_counter()
 
+        if self.physics is not None:  # a cloud alone (see _no_physics_image)
+            casted = self._cast_echoes(block, self.physics)
+            cast = time.perf_counter()
+            cloud = self.records(casted)
+            done = time.perf_counter()
+            seconds = {"rays": made - started, "cast": cast - made, "measure": done - cast}
+            return ScanResult(beams=beams, cloud=cloud, meta=self.meta(), image=None, seconds=seconds)
         hits = self._cast(block, cast_outputs(self.fields, self.reflectivity, intensity="cloud" in wanted))
         cast = time.perf_counter()
 
