@@ -143,8 +143,9 @@ def test_a_head_on_wall_is_detected_inside_the_datasheet_range_and_lost_beyond(r
     config = load_sensor(data)
     assert _wall_share(config, inside_m, reflectivity, range(2)) >= 0.9
     assert _wall_share(config, beyond_m, reflectivity, range(4)) <= 0.1
-    # at the calibration point itself: P_d = 0.9 (the wall's corners are up to 7 deg off axis: a little less)
-    assert _wall_share(config, at_m, reflectivity, range(4)) == pytest.approx(0.88, abs=0.04)
+    # at the calibration point itself: P_d = 0.9 (measured 0.903 over ~1100 beams; the inner
+    # beams are up to 5.7 deg off axis, which costs 1 % of the SNR)
+    assert _wall_share(config, at_m, reflectivity, range(4)) == pytest.approx(0.90, abs=0.03)
 
 
 @pytest.mark.parametrize("snr, expected_sigma_m", [(12.0, 0.100), (100.0, 0.030), (300.0, 0.015)])

@@ -63,39 +63,50 @@ def _grouped(t: np.ndarray, power: np.ndarray, separation: float) -> tuple[np.nd
     """Echoes of each beam (row): ``(exists, power, range, strongest sub-ray)``, each (n, N), echo
     ``g`` of a beam its g-th from the near end. ``t`` (n, N) is inf where a sub-ray gives nothing."""
     n, count = t.shape
+    if count == 1:  # the beam's axis alone: an echo wherever it hit
+        exists = np.isfinite(t)
+        return exists, power, t, np.zeros((n, 1), dtype=np.intp)
     order = np.argsort(t, axis=1, kind="stable")
     ts = np.take_along_axis(t, order, axis=1)
     ps = np.take_along_axis(power, order, axis=1)
-    hit = np.isfinite(ts)
-    group = np.zeros((n, count), dtype=np.intp)
-    start = ts[:, 0].copy()
+    # echo number of each sorted hit, one sub-ray position at a time over every beam (columns
+    # made contiguous): a hit starts a new echo more than the separation beyond the echo's first
+    columns = np.ascontiguousarray(ts.T)
+    group = np.zeros((count, n), dtype=np.intp)
+    start = columns[0].copy()
     current = np.zeros(n, dtype=np.intp)
     with np.errstate(invalid="ignore"):
         for j in range(1, count):
-            new = ts[:, j] - start > separation  # False for inf - inf: misses stay behind the hits
+            new = columns[j] - start > separation  # False for inf - inf: the misses are one trailing group
             current += new
-            start = np.where(new, ts[:, j], start)
-            group[:, j] = current
-    rows = np.repeat(np.arange(n, dtype=np.intp), count).reshape(n, count)
-    flat = (rows * count + group)[hit]
-    size = n * count
-    members = np.bincount(flat, minlength=size).reshape(n, count)
-    total = np.bincount(flat, weights=ps[hit], minlength=size).reshape(n, count)
-    weighted = np.bincount(flat, weights=(ps * np.where(hit, ts, 0.0))[hit], minlength=size).reshape(n, count)
-    plain = np.bincount(flat, weights=ts[hit], minlength=size).reshape(n, count)
-    exists = members > 0
+            np.copyto(start, columns[j], where=new)
+            group[j] = current
+    # Each beam's echoes are runs of consecutive entries of the row-major (n, N) arrays, as are
+    # the beams: one reduceat per quantity over the runs.
+    flat = (np.arange(n, dtype=np.intp)[:, None] * count + group.T).reshape(-1)
+    size = flat.shape[0]
+    starts = np.flatnonzero(np.concatenate(([True], flat[1:] != flat[:-1])))
+    hit = np.isfinite(ts).reshape(-1)
+    ranges = np.where(hit, ts.reshape(-1), 0.0)
+    powers = ps.reshape(-1)
+    members = np.add.reduceat(hit.astype(np.intp), starts)
+    total = np.add.reduceat(powers, starts)
+    weighted = np.add.reduceat(powers * ranges, starts)
+    plain = np.add.reduceat(ranges, starts)
+    peak = np.maximum.reduceat(powers, starts)
+    lengths = np.diff(np.append(starts, size))
+    first_peak = np.minimum.reduceat(np.where(powers == np.repeat(peak, lengths), np.arange(size), size), starts)
+    row, echo = np.divmod(flat[starts], count)
+    exists = np.zeros((n, count), dtype=bool)
+    exists[row, echo] = members > 0
+    echo_power = np.zeros((n, count))
+    echo_power[row, echo] = total
+    echo_range = np.full((n, count), np.inf)
     with np.errstate(invalid="ignore", divide="ignore"):
-        echo_range = np.where(total > 0.0, weighted / total, plain / members)
-    # the strongest hit of each echo (the nearest of equals): its surface stands for the echo
-    best = np.full((n, count), -1.0)
+        echo_range[row, echo] = np.where(members > 0, np.where(total > 0.0, weighted / total, plain / members), np.inf)
     strongest = np.zeros((n, count), dtype=np.intp)
-    line = np.arange(n)
-    for j in range(count):
-        g = group[:, j]
-        better = hit[:, j] & (ps[:, j] > best[line, g])
-        best[line[better], g[better]] = ps[better, j]
-        strongest[line[better], g[better]] = order[better, j]
-    return exists, total, np.where(exists, echo_range, np.inf), strongest
+    strongest[row, echo] = order.reshape(-1)[first_peak]  # the strongest hit of the echo (the nearest of equals)
+    return exists, echo_power, echo_range, strongest
 
 
 def _second(detected: np.ndarray) -> np.ndarray:
@@ -177,7 +188,9 @@ def echo_returns(measurement: RangeReturns, physics: LidarPhysics, index: np.nda
     detected = c_exists
     if detection is not None:
         snr = detection.snr(c_power)
-        detected = c_exists & (uniform[:, :, column] < detection.probability(snr))
+        chance = np.zeros(snr.shape)
+        chance[c_exists] = detection.probability(snr[c_exists])  # Phi only where there is an echo
+        detected = c_exists & (uniform[:, :, column] < chance)
         column += 1
 
     chosen = _selected(physics, detected, c_range)  # (n, K) slots

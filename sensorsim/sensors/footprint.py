@@ -85,8 +85,11 @@ def subray_directions(directions: np.ndarray, up: np.ndarray, offsets: np.ndarra
         norm[along_up] = np.linalg.norm(horizontal[along_up], axis=1)
     horizontal /= norm[:, None]
     vertical = np.cross(d, horizontal)
+    # d + tan(a_h) h + tan(a_v) v over its length sqrt(1 + tan^2 a_h + tan^2 a_v): d, h, v are orthonormal
     tan_h = np.tan(offsets[:, 0])
     tan_v = np.tan(offsets[:, 1])
-    rays = d[:, None, :] + tan_h[None, :, None] * horizontal[:, None, :] + tan_v[None, :, None] * vertical[:, None, :]
-    rays /= np.linalg.norm(rays, axis=2, keepdims=True)
+    scale = 1.0 / np.sqrt(1.0 + tan_h * tan_h + tan_v * tan_v)
+    rays = np.multiply(d[:, None, :], scale[None, :, None])
+    rays += (tan_h * scale)[None, :, None] * horizontal[:, None, :]
+    rays += (tan_v * scale)[None, :, None] * vertical[:, None, :]
     return rays.reshape(-1, 3)

@@ -256,9 +256,12 @@ class ScanPipeline:
     def _cast_echoes(self, block: FiringBlock, physics: LidarPhysics) -> CastBlock:
         """Every beam's sub-rays cast adjacent (so the core's packets form), then made into echoes
         and returns (:mod:`sensorsim.sensors.echoes`)."""
+        hits, directions = self._cast_subrays(block, physics)
+        return self._echo_block(block, physics, hits, directions)
+
+    def _cast_subrays(self, block: FiringBlock, physics: LidarPhysics) -> tuple[RayHits, np.ndarray]:
+        """The hits of the block's sub-rays (N per beam, beam-major) and their directions."""
         count = physics.subrays
-        measurement = self.model.measurement
-        assert isinstance(measurement, RangeReturns)
         if count == 1:
             origins, directions = block.origins, block.directions
         else:
@@ -268,6 +271,11 @@ class ScanPipeline:
         outputs = subray_outputs(optional_fields(self.fields), self.reflectivity)
         hits = cast_runs(self.scene, origins, directions, block.run * count, float(self.beams.range_max_m), outputs,
                          self.threads)
+        return hits, directions
+
+    def _echo_block(self, block: FiringBlock, physics: LidarPhysics, hits: RayHits, directions: np.ndarray) -> CastBlock:
+        measurement = self.model.measurement
+        assert isinstance(measurement, RangeReturns)
         point_hits, returns = echo_returns(measurement, physics, block.index, hits, directions, self.reflectivity,
                                            self.rng)
         reports = physics.reports
@@ -335,9 +343,9 @@ class ScanPipeline:
         made = time.perf_counter()
 
         if self.physics is not None:  # a cloud alone (see _no_physics_image)
-            casted = self._cast_echoes(block, self.physics)
+            subray_hits, directions = self._cast_subrays(block, self.physics)
             cast = time.perf_counter()
-            cloud = self.records(casted)
+            cloud = self.records(self._echo_block(block, self.physics, subray_hits, directions))
             done = time.perf_counter()
             seconds = {"rays": made - started, "cast": cast - made, "measure": done - cast}
             return ScanResult(beams=beams, cloud=cloud, meta=self.meta(), image=None, seconds=seconds)
