@@ -27,6 +27,13 @@ False; ``ideal=True`` reports the exact geometry):
    beam (the cast starts at 0), so nothing behind it is seen.
 3. Dropout: each kept return is lost with ``dropout_probability``.
 
+A LiDAR config whose ``physics`` is on measures differently: each beam's footprint is cast as
+sub-rays and made into echoes, detected from the laser radar equation and selected by
+``return_mode`` (:mod:`sensorsim.sensors.echoes`), which only the scan pipeline
+(:mod:`sensorsim.sensors.scan`) does; the functions here refuse such a config unless ``ideal``.
+The records are still made here, from the echoes' returns (which carry their own intensity and
+return numbers).
+
 Intensity (dimensionless, 0..1), the model of a Lambertian target filling the beam::
 
     intensity = clip(rho * cos(theta) * (R_ref / max(r, R_ref))**2, 0, 1)
@@ -59,7 +66,8 @@ kernel draws a PCG64 generator's numbers itself (the same stream, then moves the
 
 Fields. Every cloud has x, y, z, intensity, ring, time; ``fields`` adds optional ones:
 ``range`` (reported, metres along the beam from the origin it fired from), ``primitive_id`` and
-``geometry_id`` (-1 for none), ``return_number`` and ``number_of_returns`` (single return: 1, 1),
+``geometry_id`` (-1 for none), ``return_number`` and ``number_of_returns`` (single return: 1, 1;
+with physics on, each beam's points nearest first),
 ``normal_x/y/z`` (``"normal"`` for all three: the unit geometric normal of the surface hit,
 turned to face the sensor, in the cloud's frame) and ``incidence_deg`` (``theta``, 0..90).
 x, y, z are float32 in the sensor frame at scan start (REP 103, ``beams.pose``), or float64 in
