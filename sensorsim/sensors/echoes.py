@@ -24,7 +24,8 @@ are measured in these steps (physics note 1.6 and 2.2):
    range (as HELIOS++ places it).
 
 A beam's reported points come in range order: ``return_number`` 1 is the nearest (as LAS), and
-``number_of_returns`` counts them. Intensity is the echo's range-compensated signal,
+``number_of_returns`` counts them. An organized cloud has K records per beam (K = 2 in a dual
+mode, else 1), the missing ones NaN as a miss is. Intensity is the echo's range-compensated signal,
 ``min(1, P * R**2 * exp(2 alpha R))``: ``rho * cos(theta)`` times the share of the footprint that
 hit (Velodyne's calibrated 0-100 % diffuse scale over 100; a retroreflector, rho > 1, saturates at 1).
 
