@@ -27,6 +27,13 @@ False; ``ideal=True`` reports the exact geometry):
    beam (the cast starts at 0), so nothing behind it is seen.
 3. Dropout: each kept return is lost with ``dropout_probability``.
 
+A LiDAR config whose ``physics`` is on measures differently: each beam's footprint is cast as
+sub-rays and made into echoes, detected from the laser radar equation and selected by
+``return_mode`` (:mod:`sensorsim.sensors.echoes`), which only the scan pipeline
+(:mod:`sensorsim.sensors.scan`) does; the functions here refuse such a config unless ``ideal``.
+The records are still made here, from the echoes' returns (which carry their own intensity and
+return numbers).
+
 Intensity (dimensionless, 0..1), the model of a Lambertian target filling the beam::
 
     intensity = clip(rho * cos(theta) * (R_ref / max(r, R_ref))**2, 0, 1)
@@ -59,7 +66,8 @@ kernel draws a PCG64 generator's numbers itself (the same stream, then moves the
 
 Fields. Every cloud has x, y, z, intensity, ring, time; ``fields`` adds optional ones:
 ``range`` (reported, metres along the beam from the origin it fired from), ``primitive_id`` and
-``geometry_id`` (-1 for none), ``return_number`` and ``number_of_returns`` (single return: 1, 1),
+``geometry_id`` (-1 for none), ``return_number`` and ``number_of_returns`` (single return: 1, 1;
+with physics on, each beam's points nearest first),
 ``normal_x/y/z`` (``"normal"`` for all three: the unit geometric normal of the surface hit,
 turned to face the sensor, in the cloud's frame) and ``incidence_deg`` (``theta``, 0..90).
 x, y, z are float32 in the sensor frame at scan start (REP 103, ``beams.pose``), or float64 in
@@ -221,11 +229,25 @@ class Returns:
     range_m: np.ndarray  # (n,) float64, reported range (meaningful where valid; inf or NaN elsewhere)
     depth_m: np.ndarray | None  # (n,) float64 z-depth, depth cameras only (same rule)
     pixels: np.ndarray | None = None  # (n,) float32 an image's values (depth or range, NaN without a return), when made
+    # With physics on (sensorsim.sensors.echoes), per entry: the echo's intensity and its place
+    # among its beam's points; the records take these instead of the thin-beam model's.
+    intensity: np.ndarray | None = None  # (n,) float32
+    return_number: np.ndarray | None = None  # (n,) uint8, 1 = nearest, 0 without a return
+    number_of_returns: np.ndarray | None = None  # (n,) uint8
 
     @property
     def count(self) -> int:
         """The number of returns: the points of these rays' cloud (``organized=False``)."""
         return int(np.count_nonzero(self.valid))
+
+
+def _thin_beams(model: SensorModel, ideal: bool) -> None:
+    """Physics on (and not ideal) needs every beam's sub-rays, which only the scan pipeline casts."""
+    measurement = model.measurement
+    if not ideal and getattr(measurement, "physics", None) is not None:
+        raise InvalidInputError(
+            "physics", "the sensor's physics is on: its beams' sub-rays are cast and measured by "
+            "sensorsim.sensors.scan (ScanPipeline, scan); use it, or ideal=True")
 
 
 def _model_of(beams: BeamSet, config: Any) -> SensorModel:
@@ -331,6 +353,7 @@ def measure_returns(
     can learn a cloud's point count before any record is made (a PCD header declares it).
     Arguments as :func:`measure`."""
     model = _model_of(beams, config)
+    _thin_beams(model, bool(ideal))
     index = _ray_index(beams, index)
     engine = _engine(engine, hits)
     return _returns(beams, hits, model.measurement, index, bool(ideal), rng, engine, thread_count(threads))
@@ -455,6 +478,7 @@ def measure(
     Returns ``(cloud, meta)``: a structured array in the layout of ``sensorsim.io.cloud``.
     """
     model = _model_of(beams, config)
+    _thin_beams(model, bool(ideal))
     _check_frame(frame)
     optional = optional_fields(fields)
     index = _ray_index(beams, index)
@@ -521,8 +545,22 @@ def _check_frame(frame: Any) -> None:
 def _records(beams: BeamSet, hits: Any, returns: Returns, optional: tuple[str, ...], frame: str, organized: bool,
              reflectivity: Any, rays: tuple[np.ndarray, np.ndarray] | None, engine: str, threads: int) -> np.ndarray:
     if engine == "native":
-        return _native_cloud(beams, hits, returns, optional, frame, organized, reflectivity, rays, threads)
-    return _numpy_cloud(beams, hits, returns, optional, frame, organized, reflectivity, rays)
+        cloud = _native_cloud(beams, hits, returns, optional, frame, organized, reflectivity, rays, threads)
+    else:
+        cloud = _numpy_cloud(beams, hits, returns, optional, frame, organized, reflectivity, rays)
+    if returns.intensity is not None:
+        _echo_fields(cloud, returns, organized)
+    return cloud
+
+
+def _echo_fields(cloud: np.ndarray, returns: Returns, organized: bool) -> None:
+    """Puts the echoes' intensity and return numbers (physics on) into the records."""
+    rows = slice(None) if organized else np.flatnonzero(returns.valid)
+    kept = returns.valid[rows]
+    for name, values, missing in (("intensity", returns.intensity, 0.0), ("return_number", returns.return_number, 0),
+                                  ("number_of_returns", returns.number_of_returns, 0)):
+        if values is not None and name in cloud.dtype.names:
+            cloud[name] = np.where(kept, values[rows], missing)
 
 
 def _flat_hits(hits: Any, names: Sequence[str], count: int) -> dict[str, np.ndarray]:
@@ -648,6 +686,7 @@ def measure_image(
     the same rays with the same generator state give the same numbers as ``measure``.
     """
     model = _model_of(beams, config)
+    _thin_beams(model, bool(ideal))
     measurement = model.measurement
     channels_wanted = optional_fields(fields, allowed=IMAGE_CHANNELS)
     in_order = index is None  # every ray in BeamSet order: the kernel can write the image in place
