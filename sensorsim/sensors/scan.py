@@ -1,51 +1,77 @@
-"""One scan, orchestrated: config and pose -> BeamSet -> cast (only the outputs needed) -> measurements.
+"""The scan pipeline: plan -> blocks in firing order -> cast -> measure -> records.
 
-No I/O: the CLI, the job runner and the HTTP service write what :func:`scan` returns (or what
-:func:`scan_blocks` yields) wherever they need it. The scene is a parameter: anything with the
-``cast_rays(origins, directions, t_min, t_max, *, outputs, threads)`` of
-:class:`sensorsim.geometry.scene.Scene` (the float64 ``ReferenceScene`` stands in for tests).
+:class:`ScanPipeline` is one scan of one sensor from one pose or trajectory, checked in full when
+it is made (the config, the motion, frame, fields, reflectivity) before any ray is. It then hands
+out the scan in the order the sensor fires: its rays in blocks (:func:`firing_blocks`), each
+block cast (only the outputs the measurement needs) and gated (:class:`CastBlock`: every random
+number drawn), then made into records. The CLI and the job runner take a whole scan
+(:func:`scan`, an image and/or a cloud), the HTTP service takes it block by block
+(:meth:`ScanPipeline.record_blocks`, or :meth:`ScanPipeline.cast_blocks` first and
+:meth:`ScanPipeline.records` later when a file's header must declare the point count); all run
+the same steps. No I/O: callers write what they get wherever they need it. The scene is a
+parameter: anything with the ``cast_rays(origins, directions, t_min, t_max, *, outputs,
+threads)`` of :class:`sensorsim.geometry.scene.Scene` (the float64 ``ReferenceScene`` stands in
+for tests).
 
-Point order. A cloud lists its points in firing order (``firing_order``): a spinning LiDAR
-column by column (time order) and, within a column, ring 0 (lowest) first, as the drivers
-publish them; every other sensor in its BeamSet order (a raster row by row, a rosette point by
-point, a camera's pixels row-major). ``scan_blocks`` cuts that same order into blocks and draws
-random numbers from one generator in that order, so the concatenated blocks equal ``scan``'s
-cloud bit for bit, noise included.
+Point order. A cloud lists its points in firing order (see :mod:`sensorsim.sensors.firing`).
+Blocks cut that same order and draw random numbers from one generator in that order, so the
+concatenated blocks equal ``scan``'s cloud bit for bit, noise included.
 
 Seeds. ``seed`` is an int (or a sequence of ints, as ``numpy.random.default_rng`` takes them:
-a job passes ``[seed, sensor, frame]``), a ``numpy.random.Generator`` used as is, or None for
-fresh OS entropy (not reproducible). ``ideal=True`` draws nothing.
+a job passes ``[seed, sensor, frame]``, the service ``[seed, sweep]``), a
+``numpy.random.Generator`` used as is, or None for fresh OS entropy (not reproducible).
+``ideal=True`` draws nothing.
 """
 
 from __future__ import annotations
 
 import time
-from collections.abc import Iterator, Mapping
+from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass, field
-from typing import Any, Sequence
+from functools import cached_property
+from typing import Sequence, Union
 
 import numpy as np
 
 from sensorsim.errors import InvalidInputError
-from sensorsim.geometry import ray_rows
 from sensorsim.geometry.hits import RayHits
 from sensorsim.io.cloud import FRAMES, CloudMeta
 from sensorsim.io.image import DepthImage, RangeImage
 from sensorsim.sensors.beams import BeamSet
-from sensorsim.sensors.config import DepthCameraConfig, SpinningLidarConfig, load_sensor
-from sensorsim.sensors.fired_rays import fired_rays, spinning_order
+from sensorsim.sensors.echoes import echo_returns, subray_outputs
+from sensorsim.sensors.firing import (
+    FiringBlock,
+    RayCaster,
+    cast_runs,
+    fires_in_beamset_order,
+    firing_blocks,
+)
 from sensorsim.sensors.measure import (
     IMAGE_CHANNELS,
+    Fields,
+    Reflectivity,
+    Returns,
     cast_outputs,
-    measure,
+    cloud_meta,
     measure_image,
+    measure_records,
+    measure_returns,
     optional_fields,
     reflectivity_table,
 )
+from sensorsim.sensors.footprint import subray_directions
+from sensorsim.sensors.lidar_physics import LidarPhysics
 from sensorsim.sensors.pose import Pose, Trajectory
-from sensorsim.sensors.sensor_models import make_beams
+from sensorsim.sensors.return_models import RangeReturns
+from sensorsim.sensors.sensor_models import SensorModel, SensorSpec, make_beams, sensor_model
 
 PRODUCTS = ("cloud", "image")
+
+#: What ``seed`` may be (see the module docstring).
+Seed = Union[int, Sequence[int], np.random.Generator, None]
+
+#: What ``products`` may be: "cloud", "image", both, or None for the sensor's own.
+Products = Union[str, Sequence[str], None]
 
 
 @dataclass(frozen=True)
@@ -76,16 +102,7 @@ class ScanBlock:
     stop: int
 
 
-def firing_order(beams: BeamSet) -> np.ndarray:
-    """(R,) intp: the BeamSet's ray indices in the order a cloud lists them (see the module
-    docstring). A spinning head's is the read-only one kept with its config's fired rays."""
-    if fires_in_beamset_order(beams):
-        return np.arange(beams.ray_count, dtype=np.intp)
-    fired = fired_rays(beams)
-    return fired.order if fired is not None else spinning_order(*beams.shape)
-
-
-def make_rng(seed: Any) -> np.random.Generator:
+def make_rng(seed: Seed) -> np.random.Generator:
     """The generator of a scan (see the module docstring for what ``seed`` may be)."""
     if isinstance(seed, np.random.Generator):
         return seed
@@ -97,12 +114,12 @@ def make_rng(seed: Any) -> np.random.Generator:
     return np.random.default_rng(seed)
 
 
-def resolve_reflectivity(spec: Any, scene: Any) -> Any:
+def resolve_reflectivity(spec: Reflectivity, scene: RayCaster) -> Reflectivity:
     """``spec`` with geometry names (str keys) turned into ids via ``scene.geometry_names``."""
     if not isinstance(spec, Mapping) or not any(isinstance(key, str) and key != "default" for key in spec):
         return spec
     names = list(getattr(scene, "geometry_names", None) or [])
-    resolved: dict[Any, Any] = {}
+    resolved: dict[Union[int, str], float] = {}
     for key, value in spec.items():
         if isinstance(key, str) and key != "default":
             if key not in names:
@@ -114,9 +131,9 @@ def resolve_reflectivity(spec: Any, scene: Any) -> Any:
     return resolved
 
 
-def _products(config: Any, products: Any) -> tuple[str, ...]:
+def _products(model: SensorModel, products: Products) -> tuple[str, ...]:
     if products is None:
-        return ("image",) if isinstance(config, DepthCameraConfig) else ("cloud",)
+        return (model.default_product,)
     wanted = (products,) if isinstance(products, str) else tuple(products)
     unknown = [p for p in wanted if p not in PRODUCTS]
     if unknown or not wanted:
@@ -124,9 +141,10 @@ def _products(config: Any, products: Any) -> tuple[str, ...]:
     return wanted
 
 
-def _prepare(sensor: Any, pose_or_trajectory: Any, reflectivity: Any, scene: Any, frame: str, fields: Any):
-    """Everything checked before a ray is made: the config, the motion, the frame, fields, reflectivity."""
-    config = load_sensor(sensor)
+def _prepare(sensor: SensorSpec | SensorModel, pose_or_trajectory: Pose | Trajectory, reflectivity: Reflectivity,
+             scene: RayCaster, frame: str, fields: Fields) -> tuple[SensorModel, Reflectivity]:
+    """Everything checked before a ray is made: the sensor, the motion, the frame, fields, reflectivity."""
+    model = sensor_model(sensor)
     if frame not in FRAMES:
         raise InvalidInputError("frame", f"must be one of {', '.join(FRAMES)}, got {frame!r}")
     optional_fields(fields)
@@ -134,202 +152,272 @@ def _prepare(sensor: Any, pose_or_trajectory: Any, reflectivity: Any, scene: Any
         raise InvalidInputError("pose", f"must be a Pose or a Trajectory, got {type(pose_or_trajectory).__name__}")
     reflectivity = resolve_reflectivity(reflectivity, scene)
     reflectivity_table(reflectivity)  # checked before any ray is made
-    return config, reflectivity
+    return model, reflectivity
 
 
 @dataclass(frozen=True)
-class FiringBlock:
-    """Firing-order positions ``start .. stop - 1`` of a scan and their rays, ready to cast.
+class CastBlock:
+    """One block of a scan, cast and gated: its rays (``block``, firing order), their hits and
+    their returns (which rays return, every random number drawn). ``count`` is its points
+    without misses; :meth:`ScanPipeline.records` makes its records."""
 
-    index : (n,) intp BeamSet ray of each position (``firing_order(beams)[start:stop]``).
-    origins, directions : (n, 3) float64 C-contiguous, those rays in that order.
-    run : neighbours that come together (a column's beams, a row's pixels), for :func:`cast_runs`.
-    """
+    block: FiringBlock
+    hits: RayHits
+    returns: Returns
+    #: (origins, directions) of each entry of ``returns`` when they are not the block's rays
+    #: (physics on: one entry per reportable echo, each on its beam's axis)
+    rays: tuple[np.ndarray, np.ndarray] | None = None
 
-    start: int
-    stop: int
-    index: np.ndarray
-    origins: np.ndarray
-    directions: np.ndarray
-    run: int
+    @property
+    def start(self) -> int:
+        return self.block.start
 
+    @property
+    def stop(self) -> int:
+        return self.block.stop
 
-def firing_run(beams: BeamSet) -> int:
-    """How many neighbours come together in the firing order: a spinning head's column (its
-    rows), else a row of the pattern or image. Blocks of whole runs trace fastest."""
-    rows, columns = beams.shape
-    return columns if fires_in_beamset_order(beams) else rows
-
-
-def fires_in_beamset_order(beams: BeamSet) -> bool:
-    """True when the firing order is the BeamSet's own row-major order (every sensor but a
-    spinning head of several rows), so that ``index=None`` means the same rays in the same order."""
-    return not (isinstance(beams.config, SpinningLidarConfig) and beams.shape[0] > 1)
+    @property
+    def count(self) -> int:
+        return self.returns.count
 
 
-def firing_blocks(beams: BeamSet, rays_per_block: int, threads: int | None = None) -> Iterator[FiringBlock]:
-    """The firing order in consecutive blocks of ``rays_per_block`` rays (the last may be shorter),
-    each with its rays copied out in that order (on ``threads`` threads; default every core).
+class ScanPipeline:
+    """One scan of ``scene`` by ``sensor`` from ``pose_or_trajectory``, planned (see the module docstring).
 
-    A spinning head's firing order is its BeamSet's columns with the rows bottom-up, so a block of
-    whole columns is a gathered copy of the row-major arrays (``rays_per_block`` must be a
-    multiple of the rows); every other sensor fires in BeamSet order, and its blocks are slices.
-    A still sensor's origins are its one position, repeated."""
-    rows, columns = beams.shape
-    order = firing_order(beams)
-    run = firing_run(beams)
-    if not fires_in_beamset_order(beams):  # run == rows
-        if rays_per_block % rows:
-            raise ValueError(f"a block of a spinning head is whole columns: {rays_per_block} rays is not a multiple of {rows}")
-        step = rays_per_block // rows
-        # A still head's world directions are its body-frame ones turned by the pose (make_beams),
-        # row by row: turning the fired body-frame rows gives the same rows in firing order.
-        fired = fired_rays(beams) if beams.still else None
-        for c0 in range(0, columns, step):
-            c1 = min(columns, c0 + step)
-            index = order[c0 * rows : c1 * rows]
-            if beams.still:
-                origins = ray_rows.repeat_row(beams.pose.position, index.shape[0], threads)
-            else:
-                origins = ray_rows.take_rows(beams.origins, index, threads)
-            if fired is not None:
-                directions = ray_rows.rotate_rows(fired.directions[c0 * rows : c1 * rows],
-                                                  beams.pose.rotation_matrix.T, threads)
-            else:
-                directions = ray_rows.take_rows(beams.directions, index, threads)
-            yield FiringBlock(c0 * rows, c1 * rows, index, origins, directions, run)
-        return
-    for start in range(0, beams.ray_count, rays_per_block):
-        stop = min(beams.ray_count, start + rays_per_block)
-        if beams.still:
-            origins = ray_rows.repeat_row(beams.pose.position, stop - start, threads)
-        else:
-            origins = np.ascontiguousarray(beams.origins[start:stop])
-        yield FiringBlock(start, stop, order[start:stop], origins, beams.directions[start:stop], run)
-
-
-def _cast(scene: Any, block: FiringBlock, t_max: float, outputs: list[str], threads: Any) -> RayHits:
-    return cast_runs(scene, block.origins, block.directions, block.run, t_max, outputs, threads)
-
-
-def cast_runs(scene: Any, origins: np.ndarray, directions: np.ndarray, run: int, t_max: float, outputs: Any,
-              threads: Any) -> RayHits:
-    """``scene.cast_rays(origins, directions, 0, t_max)`` for (R, 3) rays that come in runs of
-    ``run`` neighbours (a column's beams in firing order, a row of pixels): passed as a grid of
-    such runs, which the native scene traces in tiles of neighbours. The results are flat (R,),
-    and the same as for the rays passed flat."""
-    count = int(origins.shape[0])
-    if run > 1 and count % run == 0 and count // run > 1:
-        hits = scene.cast_rays(
-            origins.reshape(-1, run, 3), directions.reshape(-1, run, 3), 0.0, t_max, outputs=outputs, threads=threads
-        )
-        return RayHits(*(None if a is None else a.reshape((count,) + a.shape[2:]) for a in (
-            hits.t_hit, hits.primitive_ids, hits.geometry_ids, hits.primitive_uvs, hits.primitive_normals)))
-    return scene.cast_rays(origins, directions, 0.0, t_max, outputs=outputs, threads=threads)
-
-
-def scan(
-    scene: Any,
-    sensor: Any,
-    pose_or_trajectory: Pose | Trajectory,
-    *,
-    frame: str = "sensor",
-    fields: Any = None,
-    ideal: bool = False,
-    seed: Any = None,
-    threads: int | None = None,
-    start_time_s: float = 0.0,
-    reflectivity: Any = None,
-    products: Any = None,
-    organized: bool = False,
-) -> ScanResult:
-    """Scan ``scene`` once with ``sensor`` from ``pose_or_trajectory``.
-
-    sensor : a config, a preset name, a YAML path or a mapping (``load_sensor``).
+    sensor : a model, a config, a preset name, a YAML path or a mapping (:func:`sensor_model`).
     pose_or_trajectory : a Pose (standing still) or a Trajectory covering the scan (motion distortion).
     frame, fields, ideal, reflectivity, organized : as in :func:`sensorsim.sensors.measure.measure`
         (``reflectivity`` may also name geometries by ``scene.geometry_names``).
     seed : see the module docstring. threads : for every native stage, ray generation, cast and
-        measurement alike (default: all cores).
-    start_time_s : scan start on the trajectory's clock. products : "cloud", "image" or both
-        (default: the cloud for a LiDAR, the image for a depth camera); ``fields`` are the
-        cloud's optional fields and the image's extra channels alike.
+        measurement alike (default: all cores). start_time_s : scan start on the trajectory's clock.
+
+    Every argument is checked here; the BeamSet is made when first needed (:attr:`beams`), and
+    rays are cast only as blocks are asked for.
     """
-    config, reflectivity = _prepare(sensor, pose_or_trajectory, reflectivity, scene, frame, fields)
-    wanted = _products(config, products)
-    rng = None if ideal else make_rng(seed)
 
-    started = time.perf_counter()
-    beams = make_beams(config, pose_or_trajectory, start_time_s, threads)
-    block = next(firing_blocks(beams, beams.ray_count, threads))
-    order = block.index
-    made = time.perf_counter()
+    def __init__(self, scene: RayCaster, sensor: SensorSpec | SensorModel, pose_or_trajectory: Pose | Trajectory, *,
+                 frame: str = "sensor", fields: Fields = None, ideal: bool = False, seed: Seed = None,
+                 threads: int | None = None, start_time_s: float = 0.0, reflectivity: Reflectivity = None,
+                 organized: bool = False):
+        self.model, self.reflectivity = _prepare(sensor, pose_or_trajectory, reflectivity, scene, frame, fields)
+        self.scene = scene
+        self.motion = pose_or_trajectory
+        self.frame = frame
+        self.fields = fields
+        self.ideal = bool(ideal)
+        self.rng = None if ideal else make_rng(seed)
+        self.threads = threads
+        self.start_time_s = start_time_s
+        self.organized = organized
+        measurement = self.model.measurement
+        #: the footprint, echo and detection model when the config turns it on and not ideal
+        self.physics: LidarPhysics | None = None
+        if not self.ideal and isinstance(measurement, RangeReturns):
+            self.physics = measurement.physics
 
-    outputs = cast_outputs(fields, reflectivity, intensity="cloud" in wanted)
-    hits = _cast(scene, block, float(beams.range_max_m), outputs, threads)
-    cast = time.perf_counter()
+    @cached_property
+    def beams(self) -> BeamSet:
+        """The scan's rays (made once, whole: every block needs its pose)."""
+        return make_beams(self.model, self.motion, self.start_time_s, self.threads)
 
-    cloud, meta, image = None, None, None
-    state = rng.bit_generator.state if rng is not None and len(wanted) > 1 else None
-    if "cloud" in wanted:
-        cloud, meta = measure(
-            beams, hits, config=config, frame=frame, fields=fields, ideal=ideal, rng=rng,
-            reflectivity=reflectivity, index=order, organized=organized, scan_start_s=start_time_s,
-            rays=(block.origins, block.directions), threads=threads,
+    def meta(self) -> CloudMeta:
+        """The cloud's metadata: the sensor and its pose at scan start."""
+        return cloud_meta(self.beams, frame=self.frame, scan_start_s=self.start_time_s, config=self.model.config)
+
+    def block_rays(self, about: int) -> int:
+        """About ``about`` rays in whole runs (columns of a spinning head, rows of pixels or of a
+        pattern otherwise); a run longer than that (a rosette's one row) is cut into ``about``."""
+        run = self.model.firing_run
+        return about if run > about else max(1, about // run) * run
+
+    def _cast(self, block: FiringBlock, outputs: list[str]) -> RayHits:
+        return cast_runs(self.scene, block.origins, block.directions, block.run, float(self.beams.range_max_m),
+                         outputs, self.threads)
+
+    def cast_blocks(self, rays_per_block: int, proceed: Callable[[], bool] | None = None) -> Iterator[CastBlock]:
+        """Each block of ``rays_per_block`` rays of the firing order (a spinning head's: whole
+        columns), cast and gated when it is asked for. ``proceed()`` is asked before each block is
+        cast; False ends the scan there (a client that has gone)."""
+        outputs = cast_outputs(self.fields, self.reflectivity)
+        for block in firing_blocks(self.beams, rays_per_block, self.threads):
+            if proceed is not None and not proceed():
+                return
+            yield self._cast_block(block, outputs)
+
+    def _cast_block(self, block: FiringBlock, outputs: list[str]) -> CastBlock:
+        """One block cast and gated: one ray per beam, or (physics on) every beam's sub-rays."""
+        if self.physics is not None:
+            return self._cast_echoes(block, self.physics)
+        hits = self._cast(block, outputs)
+        returns = measure_returns(self.beams, hits, ideal=self.ideal, rng=self.rng, index=block.index,
+                                  threads=self.threads)
+        return CastBlock(block, hits, returns)
+
+    def _cast_echoes(self, block: FiringBlock, physics: LidarPhysics) -> CastBlock:
+        """Every beam's sub-rays cast adjacent (so the core's packets form), then made into echoes
+        and returns (:mod:`sensorsim.sensors.echoes`)."""
+        hits, directions = self._cast_subrays(block, physics)
+        return self._echo_block(block, physics, hits, directions)
+
+    def _cast_subrays(self, block: FiringBlock, physics: LidarPhysics) -> tuple[RayHits, np.ndarray]:
+        """The hits of the block's sub-rays (N per beam, beam-major) and their directions."""
+        count = physics.subrays
+        if count == 1:
+            origins, directions = block.origins, block.directions
+        else:
+            up = self.beams.pose.rotation_matrix[:, 2]
+            directions = subray_directions(block.directions, up, physics.offsets)
+            origins = np.repeat(block.origins, count, axis=0)
+        outputs = subray_outputs(optional_fields(self.fields), self.reflectivity)
+        hits = cast_runs(self.scene, origins, directions, block.run * count, float(self.beams.range_max_m), outputs,
+                         self.threads)
+        return hits, directions
+
+    def _echo_block(self, block: FiringBlock, physics: LidarPhysics, hits: RayHits, directions: np.ndarray) -> CastBlock:
+        measurement = self.model.measurement
+        assert isinstance(measurement, RangeReturns)
+        point_hits, returns = echo_returns(measurement, physics, block.index, hits, directions, self.reflectivity,
+                                           self.rng)
+        reports = physics.reports
+        rays = (block.origins, block.directions)
+        if reports > 1:
+            rays = (np.repeat(block.origins, reports, axis=0), np.repeat(block.directions, reports, axis=0))
+        return CastBlock(block, point_hits, returns, rays)
+
+    def records(self, cast: CastBlock) -> np.ndarray:
+        """The cloud records of a cast block (its points in firing order)."""
+        block = cast.block
+        rays = cast.rays if cast.rays is not None else (block.origins, block.directions)
+        return measure_records(self.beams, cast.hits, cast.returns, frame=self.frame, fields=self.fields,
+                               organized=self.organized, reflectivity=self.reflectivity,
+                               rays=rays, threads=self.threads)
+
+    def record_blocks(self, rays_per_block: int, proceed: Callable[[], bool] | None = None) -> Iterator[ScanBlock]:
+        """The cloud, block by block, each block cast and measured when it is asked for."""
+        meta: CloudMeta | None = None
+        for cast in self.cast_blocks(rays_per_block, proceed):
+            if meta is None:
+                meta = self.meta()
+            yield ScanBlock(cloud=self.records(cast), meta=meta, start=cast.start, stop=cast.stop)
+
+    def image(self, *, in_firing_order: bool = True) -> RangeImage | DepthImage:
+        """The scan's image: a depth camera's z-depth, a LiDAR's range image. The rays draw their
+        random numbers in firing order, as :func:`scan` does, or (``in_firing_order=False``) in the
+        image's row-major order, as the service's depth route always has (the two differ only for
+        a spinning head with noise or dropout)."""
+        beams = self.beams
+        outputs = cast_outputs(self.fields, self.reflectivity, intensity=False)
+        self._no_physics_image()
+        if in_firing_order:
+            block = next(firing_blocks(beams, beams.ray_count, self.threads))
+            return self._image(self._cast(block, outputs), block.index)
+        hits = cast_runs(self.scene, beams.origins, beams.directions, beams.shape[1], float(beams.range_max_m),
+                         outputs, self.threads)
+        return self._image(hits, None)
+
+    def _no_physics_image(self) -> None:
+        if self.physics is not None:
+            raise InvalidInputError(
+                "products", "a range image with the sensor's physics on (several returns per beam) is not made yet: "
+                "ask for the cloud, or set ideal")
+
+    def _image(self, hits: RayHits, order: np.ndarray | None) -> RangeImage | DepthImage:
+        """``order`` None: the hits are in the BeamSet's order; else the firing order they were cast in."""
+        index = None if order is None or fires_in_beamset_order(self.beams) else order
+        return measure_image(  # index None: the BeamSet's order, which lets the image be written in place
+            self.beams, hits, fields=optional_fields(self.fields, allowed=IMAGE_CHANNELS), ideal=self.ideal,
+            rng=self.rng, reflectivity=self.reflectivity, index=index, scan_start_s=self.start_time_s,
+            threads=self.threads,
         )
-    if "image" in wanted:
-        if state is not None:
-            rng.bit_generator.state = state  # the image reports the very returns the cloud holds
-        image = measure_image(  # index None: the BeamSet's order, which lets the image be written in place
-            beams, hits, config=config, fields=optional_fields(fields, allowed=IMAGE_CHANNELS), ideal=ideal, rng=rng,
-            reflectivity=reflectivity, index=None if fires_in_beamset_order(beams) else order,
-            scan_start_s=start_time_s, threads=threads,
-        )
-    if meta is None:
-        meta = CloudMeta(
-            frame=frame, sensor=str(config.name), scan_start_s=start_time_s,
-            position=tuple(float(v) for v in beams.pose.position),
-            orientation=tuple(float(v) for v in beams.pose.orientation),
-        )
-    done = time.perf_counter()
-    seconds = {"rays": made - started, "cast": cast - made, "measure": done - cast}
-    return ScanResult(beams=beams, cloud=cloud, meta=meta, image=image, seconds=seconds)
+
+    def result(self, products: Products = None) -> ScanResult:
+        """The whole scan, cast once: the cloud, the image or both (``products``; default the
+        sensor's own, a LiDAR's cloud or a camera's image); ``fields`` are the cloud's optional
+        fields and the image's extra channels alike."""
+        wanted = _products(self.model, products)
+        if "image" in wanted:
+            self._no_physics_image()
+        started = time.perf_counter()
+        beams = self.beams
+        block = next(firing_blocks(beams, beams.ray_count, self.threads))
+        made = time.perf_counter()
+
+        if self.physics is not None:  # a cloud alone (see _no_physics_image)
+            subray_hits, directions = self._cast_subrays(block, self.physics)
+            cast = time.perf_counter()
+            cloud = self.records(self._echo_block(block, self.physics, subray_hits, directions))
+            done = time.perf_counter()
+            seconds = {"rays": made - started, "cast": cast - made, "measure": done - cast}
+            return ScanResult(beams=beams, cloud=cloud, meta=self.meta(), image=None, seconds=seconds)
+        hits = self._cast(block, cast_outputs(self.fields, self.reflectivity, intensity="cloud" in wanted))
+        cast = time.perf_counter()
+
+        cloud, image = None, None
+        rng = self.rng
+        state = rng.bit_generator.state if rng is not None and len(wanted) > 1 else None
+        if "cloud" in wanted:
+            cloud = self.records(CastBlock(block, hits, measure_returns(
+                beams, hits, ideal=self.ideal, rng=rng, index=block.index, threads=self.threads)))
+        if "image" in wanted:
+            if state is not None and rng is not None:
+                rng.bit_generator.state = state  # the image reports the very returns the cloud holds
+            image = self._image(hits, block.index)
+        meta = self.meta()
+        done = time.perf_counter()
+        seconds = {"rays": made - started, "cast": cast - made, "measure": done - cast}
+        return ScanResult(beams=beams, cloud=cloud, meta=meta, image=image, seconds=seconds)
+
+
+def scan(
+    scene: RayCaster,
+    sensor: SensorSpec | SensorModel,
+    pose_or_trajectory: Pose | Trajectory,
+    *,
+    frame: str = "sensor",
+    fields: Fields = None,
+    ideal: bool = False,
+    seed: Seed = None,
+    threads: int | None = None,
+    start_time_s: float = 0.0,
+    reflectivity: Reflectivity = None,
+    products: Products = None,
+    organized: bool = False,
+) -> ScanResult:
+    """Scan ``scene`` once with ``sensor`` from ``pose_or_trajectory``: :meth:`ScanPipeline.result`.
+
+    Arguments as :class:`ScanPipeline`; products : "cloud", "image" or both (default: the cloud
+    for a LiDAR, the image for a depth camera).
+    """
+    pipeline = ScanPipeline(scene, sensor, pose_or_trajectory, frame=frame, fields=fields, ideal=ideal, seed=seed,
+                            threads=threads, start_time_s=start_time_s, reflectivity=reflectivity,
+                            organized=organized)
+    return pipeline.result(products)
 
 
 def scan_blocks(
-    scene: Any,
-    sensor: Any,
+    scene: RayCaster,
+    sensor: SensorSpec | SensorModel,
     pose_or_trajectory: Pose | Trajectory,
     *,
     columns_per_block: int = 256,
     frame: str = "sensor",
-    fields: Any = None,
+    fields: Fields = None,
     ideal: bool = False,
-    seed: Any = None,
+    seed: Seed = None,
     threads: int | None = None,
     start_time_s: float = 0.0,
-    reflectivity: Any = None,
+    reflectivity: Reflectivity = None,
     organized: bool = False,
 ) -> Iterator[ScanBlock]:
     """The cloud of one scan, block by block, each block cast and measured when it is asked for.
 
     A block is ``columns_per_block * rows`` consecutive rays of the firing order: for a spinning
-    LiDAR, exactly ``columns_per_block`` whole columns (the last block may be shorter). The
-    BeamSet is made whole (it is needed for every block's pose); casts and measurements happen
-    per block, so a consumer that stops early saves the rest. Arguments as :func:`scan`; the
-    blocks put together equal ``scan(...).cloud``.
+    LiDAR, exactly ``columns_per_block`` whole columns (the last block may be shorter). Arguments
+    as :func:`scan`; the blocks put together equal ``scan(...).cloud``.
     """
     if isinstance(columns_per_block, bool) or not isinstance(columns_per_block, (int, np.integer)) or columns_per_block < 1:
         raise InvalidInputError("columns_per_block", f"must be a positive integer, got {columns_per_block!r}")
-    config, reflectivity = _prepare(sensor, pose_or_trajectory, reflectivity, scene, frame, fields)
-    rng = None if ideal else make_rng(seed)
-    beams = make_beams(config, pose_or_trajectory, start_time_s, threads)
-    outputs = cast_outputs(fields, reflectivity)
-    for block in firing_blocks(beams, int(columns_per_block) * beams.shape[0], threads):
-        hits = _cast(scene, block, float(beams.range_max_m), outputs, threads)
-        cloud, meta = measure(
-            beams, hits, config=config, frame=frame, fields=fields, ideal=ideal, rng=rng,
-            reflectivity=reflectivity, index=block.index, organized=organized, scan_start_s=start_time_s,
-            rays=(block.origins, block.directions), threads=threads,
-        )
-        yield ScanBlock(cloud=cloud, meta=meta, start=block.start, stop=block.stop)
+    pipeline = ScanPipeline(scene, sensor, pose_or_trajectory, frame=frame, fields=fields, ideal=ideal, seed=seed,
+                            threads=threads, start_time_s=start_time_s, reflectivity=reflectivity,
+                            organized=organized)
+    yield from pipeline.record_blocks(int(columns_per_block) * pipeline.model.shape[0])

@@ -15,6 +15,7 @@ from sensorsim.api.compute import ComputePool, Lane
 from sensorsim.api.deps import ComputeDep, MetricsDep, SettingsDep, StoreDep
 from sensorsim.api.errors import domain_error_response
 from sensorsim.api.schemas import ERRORS, DepthRequest, PoseIn, ScanRequest
+from sensorsim.api.settings import Settings
 from sensorsim.errors import SensorsimError
 from sensorsim.service import framing, scans
 
@@ -39,11 +40,7 @@ A client that hangs up stops the work after the block being cast.
 """
 
 
-def _poses(body: Any) -> list[scans.PoseSpec]:
-    return [scans.PoseSpec(tuple(p.position), tuple(p.orientation), p.time_s) for p in body.poses()]
-
-
-def _limits(settings: Any) -> scans.Limits:
+def _limits(settings: Settings) -> scans.Limits:
     return scans.Limits(
         max_rays_per_request=settings.max_rays_per_request,
         request_timeout_s=settings.request_timeout_s,
@@ -143,7 +140,7 @@ async def scan(
         store,
         scene_id,
         sensor=body.sensor,
-        poses=_poses(body),
+        poses=body.poses(),
         format=body.format,
         fields=body.fields,
         frame=body.frame,
@@ -183,7 +180,7 @@ async def depth(
         store,
         scene_id,
         sensor=body.sensor,
-        poses=_poses(body),
+        poses=body.poses(),
         limits=_limits(settings),
         fields=body.fields,
         ideal=body.ideal,

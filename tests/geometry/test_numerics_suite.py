@@ -2,7 +2,7 @@
 
 Every case states its expected behaviour in a comment above it. "The truth" is the float64
 reference engine with exact rational arithmetic for the rays it cannot decide
-(sensorsim.bench.exact.decide); "the float inputs" are the float32 vertices and rays the native
+(sensorsim.testing.exact.decide); "the float inputs" are the float32 vertices and rays the native
 scene really traces (its anchored frame, ray.h's rounding). Where a case is sensitive to the
 rounding of the inputs, a ray counts as undetermined when the exact answer on the float inputs
 differs from the exact answer on the double inputs, or when it passes closer to an edge than
@@ -30,9 +30,9 @@ from conftest import DATA
 
 from sensorsim import Scene
 from sensorsim.bench import numerics_cases as cases
-from sensorsim.bench.exact import decide, exact_pairs, filtered_pairs
 from sensorsim.bench.numerics import case_truth, cast_kernel, native_float_rays, row_for
 from sensorsim.geometry.reference import ReferenceScene
+from sensorsim.testing.exact import decide, exact_pairs, filtered_pairs
 
 U32 = 2.0**-24  # float32 unit roundoff
 FIELDS = ("t_hit", "primitive_ids", "geometry_ids", "primitive_uvs", "primitive_normals")
@@ -352,6 +352,7 @@ def test_signed_zero_components_give_bit_identical_results(box):
                     assert_bit_identical(scene.cast_rays(oo[None], dd[None]), reference_hit, f"o={oo} d={dd}: ")
 
 
+@pytest.mark.slow
 def test_origins_exactly_on_bounding_box_planes():
     # A 3 x 3 x 3 lattice of unit cubes 2 m apart: the BVH's boxes lie on the cubes' faces.
     # Rays start exactly on those planes and run along them (d_x = 0: the slab test meets

@@ -28,9 +28,10 @@ from sensorsim.sensors import (
     validate_sensor,
 )
 
-CONFIGS = Path(__file__).resolve().parents[1] / "configs"
+CONFIGS = Path(__file__).resolve().parents[2] / "configs"
 ALL_YAML = sorted(list(CONFIGS.rglob("*.yaml")) + list(CONFIGS.rglob("*.yml")))
 SENSOR_YAML = [path for path in ALL_YAML if path.parent.name == "sensors"]
+assert SENSOR_YAML, f"no sensor presets under {CONFIGS}: the parametrized tests would have nothing to check"
 REQUIRED_PRESETS = {
     "velodyne_vlp16",
     "velodyne_hdl32e",
@@ -345,7 +346,7 @@ def test_tune_allocator_applies_on_glibc_and_leaves_glibc_variables_to_the_user(
     import subprocess
     import sys
 
-    root = Path(__file__).resolve().parents[1]
+    root = Path(__file__).resolve().parents[2]
     script = "from sensorsim.allocator import tune_allocator; print(tune_allocator())"
 
     def tuned(**extra):
@@ -379,3 +380,17 @@ def test_a_shared_preset_cannot_be_changed_in_place():
     assert isinstance(dumped["channels"], list) and isinstance(dumped["channels"][0], dict)
     rosette = load_sensor("livox_mid40")
     assert isinstance(rosette.pattern.rotor_frequencies_hz, tuple)
+
+
+def test_an_error_placed_under_a_prefix_keeps_its_class_message_and_details():
+    from sensorsim.errors import InvalidInputError, LimitExceededError
+
+    inner = InvalidInputError("channels[3].elevation_deg", "must be <= 90")
+    moved = inner.under("sensors[1]", replacing="sensor")
+    assert type(moved) is InvalidInputError and moved.field == "sensors[1].channels[3].elevation_deg"
+    assert moved.message == inner.message and str(moved) == "sensors[1].channels[3].elevation_deg: must be <= 90"
+    assert InvalidInputError("sensor", "unknown").under("sensors[0]", replacing="sensor").field == "sensors[0]"
+    assert InvalidInputError("[2]", "bad").under("poses").field == "poses[2]"
+    assert InvalidInputError("sensor.range_max_m", "bad").under("sensor").field == "sensor.range_max_m"
+    limit = LimitExceededError("rays", "too many", limit=10, value=20).under("request")
+    assert (type(limit), limit.field, limit.limit, limit.value) == (LimitExceededError, "request.rays", 10, 20)
