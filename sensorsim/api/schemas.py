@@ -116,9 +116,12 @@ class _SensorRequest(BaseModel):
 
 class ScanRequest(_SensorRequest):
     format: str = Field(
-        "frames", description="frames (length-prefixed blocks, see the framing doc) or a file format: pcd, ply, npy, ..."
+        "frames",
+        description="frames (length-prefixed blocks, see the framing doc) or a file format: pcd, ply, npy, ...",
     )
-    fields: list[str] | None = Field(None, description="per-point fields (default: x, y, z, intensity, ring, time)", max_length=64)
+    fields: list[str] | None = Field(
+        None, description="per-point fields (default: x, y, z, intensity, ring, time)", max_length=64
+    )
     frame: Literal["sensor", "world"] = Field("sensor", description="frame of x, y, z")
     organized: bool = Field(False, description="one point per ray, NaN where nothing was measured (not for las)")
 

@@ -385,7 +385,7 @@ def write_chart(rows: list[dict], path: Path) -> str | None:
     kernels = list(dict.fromkeys(r["kernel"] for r in rows))
     scenes = list(dict.fromkeys(r["scene"] for r in rows))
     offsets = sorted({r["offset_m"] for r in rows if r["scene"] != "delft"})
-    colours = dict(zip(kernels, plt.get_cmap("tab10").colors))
+    colours = dict(zip(kernels, plt.get_cmap("tab10")(np.arange(10))))  # tab10's ten colours, RGBA
     markers = dict(zip(scenes, "osD^vP*X"))
     floor_err, floor_rate = 1e-8, 1e-6
     fig, (left, right) = plt.subplots(1, 2, figsize=(13, 5.5))

@@ -106,5 +106,5 @@ def renamed(error: InvalidInputError, old: str, new: str) -> InvalidInputError:
     if field == old:
         return InvalidInputError(new, error.message)
     if field.startswith(old + "."):
-        return InvalidInputError(new + field[len(old):], error.message)
+        return InvalidInputError(new + field[len(old) :], error.message)
     return error

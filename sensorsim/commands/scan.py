@@ -28,25 +28,61 @@ def _extensions(formats: dict[str, FileFormat]) -> str:
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--scene", required=True, metavar="MESH",
-                        help="mesh or scene file (any format trimesh reads), or builtin:street")
-    parser.add_argument("--sensor", required=True, metavar="NAME|YAML",
-                        help="a preset name (see `sensorsim sensors`) or a sensor YAML file")
-    parser.add_argument("--pose", required=True, type=numbers, metavar="x,y,z[,qx,qy,qz,qw]",
-                        help="sensor position (m) and orientation quaternion (ROS order x,y,z,w; default identity)")
-    parser.add_argument("--out", required=True, metavar="FILE",
-                        help=f"output file: {_extensions(CLOUD_FORMATS)} (points) or {_extensions(IMAGE_FORMATS)} "
-                             "(depth / range image)")
+    parser.add_argument(
+        "--scene",
+        required=True,
+        metavar="MESH",
+        help="mesh or scene file (any format trimesh reads), or builtin:street",
+    )
+    parser.add_argument(
+        "--sensor",
+        required=True,
+        metavar="NAME|YAML",
+        help="a preset name (see `sensorsim sensors`) or a sensor YAML file",
+    )
+    parser.add_argument(
+        "--pose",
+        required=True,
+        type=numbers,
+        metavar="x,y,z[,qx,qy,qz,qw]",
+        help="sensor position (m) and orientation quaternion (ROS order x,y,z,w; default identity)",
+    )
+    parser.add_argument(
+        "--out",
+        required=True,
+        metavar="FILE",
+        help=f"output file: {_extensions(CLOUD_FORMATS)} (points) or {_extensions(IMAGE_FORMATS)} "
+        "(depth / range image)",
+    )
     parser.add_argument("--ideal", action="store_true", help="no noise, dropout or range quantisation (ground truth)")
     parser.add_argument("--seed", type=seed, default=0, help="seed of the random effects (default 0)")
-    parser.add_argument("--frame", choices=("sensor", "world"), default="sensor",
-                        help="coordinate frame of the points (default: sensor, at scan start)")
-    parser.add_argument("--fields", type=name_list, default=[], metavar="NAME,...",
-                        help="optional fields / image channels: range, primitive_id, geometry_id, normal, "
-                             "incidence_deg, return_number, number_of_returns (images also intensity)")
-    parser.add_argument("--reflectivity", type=non_negative_float, default=None, metavar="R",
-                        help="reflectivity of every surface for the intensity model (default 0.5)")
-    parser.add_argument("--threads", type=positive_int, default=None, help="threads of every native stage: rays, cast, measurement, EXR compression (default: all cores)")
+    parser.add_argument(
+        "--frame",
+        choices=("sensor", "world"),
+        default="sensor",
+        help="coordinate frame of the points (default: sensor, at scan start)",
+    )
+    parser.add_argument(
+        "--fields",
+        type=name_list,
+        default=[],
+        metavar="NAME,...",
+        help="optional fields / image channels: range, primitive_id, geometry_id, normal, "
+        "incidence_deg, return_number, number_of_returns (images also intensity)",
+    )
+    parser.add_argument(
+        "--reflectivity",
+        type=non_negative_float,
+        default=None,
+        metavar="R",
+        help="reflectivity of every surface for the intensity model (default 0.5)",
+    )
+    parser.add_argument(
+        "--threads",
+        type=positive_int,
+        default=None,
+        help="threads of every native stage: rays, cast, measurement, EXR compression (default: all cores)",
+    )
 
 
 def run(args: argparse.Namespace) -> int:
@@ -63,14 +99,24 @@ def run(args: argparse.Namespace) -> int:
     scene = open_scene(args.scene, threads=args.threads, key="--scene")
     loaded = time.perf_counter()
     result = scan(
-        scene, config, pose, frame=args.frame, fields=args.fields, ideal=args.ideal, seed=args.seed,
-        threads=args.threads, reflectivity=args.reflectivity, products=(product,),
+        scene,
+        config,
+        pose,
+        frame=args.frame,
+        fields=args.fields,
+        ideal=args.ideal,
+        seed=args.seed,
+        threads=args.threads,
+        reflectivity=args.reflectivity,
+        products=(product,),
     )
     written = time.perf_counter()
     count = write_result(args.out, result, key="--out", threads=args.threads)
     done = time.perf_counter()
     what = "points" if product == "cloud" else "valid pixels"
     stages = ", ".join(f"{name} {seconds * 1e3:.1f} ms" for name, seconds in result.seconds.items())
-    print(f"{config.name}: {count:,} {what} -> {args.out} (scene {1e3 * (loaded - started):.0f} ms, {stages}, "
-          f"write {1e3 * (done - written):.1f} ms)")
+    print(
+        f"{config.name}: {count:,} {what} -> {args.out} (scene {1e3 * (loaded - started):.0f} ms, {stages}, "
+        f"write {1e3 * (done - written):.1f} ms)"
+    )
     return 0

@@ -35,6 +35,8 @@ def run(args: argparse.Namespace) -> int:
     widths = [max(len(str(row[i])) for row in [header, *rows]) for i in range(len(header))]
     for row in [header, *rows]:
         print("  ".join(str(cell).ljust(width) for cell, width in zip(row, widths)).rstrip())
-    print(f"\n{len(names)} presets in {presets_dir()}; use --sensor NAME, or --sensor FILE.yaml for your own",
-          file=sys.stderr)
+    print(
+        f"\n{len(names)} presets in {presets_dir()}; use --sensor NAME, or --sensor FILE.yaml for your own",
+        file=sys.stderr,
+    )
     return 0

@@ -38,7 +38,7 @@ import string
 from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any, Literal, Union
+from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
@@ -64,7 +64,7 @@ class TrajectoryEntry(_Model):
 
 
 class SensorEntry(_Model):
-    sensor: Union[str, dict[str, Any]] = Field(description="preset name, YAML path, or an inline config")
+    sensor: str | dict[str, Any] = Field(description="preset name, YAML path, or an inline config")
     output: str | None = Field(default=None, min_length=1, description="this sensor's output pattern")
     name: str | None = Field(default=None, min_length=1, description="what {sensor} stands for")
 
@@ -81,7 +81,7 @@ class JobFile(_Model):
     frame: Literal["sensor", "world"] = "sensor"
     fields: list[str] = Field(default_factory=list)
     ideal: bool = False
-    reflectivity: Union[float, dict[Union[int, str], float], None] = None
+    reflectivity: float | dict[int | str, float] | None = None
     threads: int | None = Field(default=None, ge=1)
 
 
@@ -188,7 +188,9 @@ def _resolve(model: JobFile, base: Path, path: Path | None) -> Job:
     check_scene_spec(scene, "scene")
     fields = optional_fields(model.fields, key="fields")
     if isinstance(model.reflectivity, Mapping):  # names are resolved against the scene when it is open
-        reflectivity_table({(k if not isinstance(k, str) or k == "default" else 0): v for k, v in model.reflectivity.items()})
+        reflectivity_table(
+            {(k if not isinstance(k, str) or k == "default" else 0): v for k, v in model.reflectivity.items()}
+        )
     else:
         reflectivity_table(model.reflectivity)
 
@@ -220,7 +222,9 @@ def _resolve(model: JobFile, base: Path, path: Path | None) -> Job:
         both = model.poses is not None
         raise InvalidInputError(
             "trajectory" if both else "poses",
-            "give either poses (a list) or a trajectory, not both" if both else "is missing: give poses (a list) or a trajectory",
+            "give either poses (a list) or a trajectory, not both"
+            if both
+            else "is missing: give poses (a list) or a trajectory",
         )
     poses = None
     trajectory = None

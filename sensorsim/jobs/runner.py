@@ -14,9 +14,10 @@ from __future__ import annotations
 
 import math
 from collections import Counter
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Callable, Protocol
+from typing import TYPE_CHECKING, Protocol
 
 from sensorsim.errors import InvalidInputError
 from sensorsim.jobs.outputs import product_of, write_result
@@ -69,7 +70,8 @@ def plan_frames(job: Job) -> list[Frame]:
         if span + 1e-9 < duration:
             raise InvalidInputError(
                 "trajectory.poses",
-                f"the trajectory spans {span:.6g} s, shorter than one scan of {sensor.key} ({sensor.name}, {duration:.6g} s)",
+                f"the trajectory spans {span:.6g} s, shorter than one scan of {sensor.key}"
+                f" ({sensor.name}, {duration:.6g} s)",
             )
         count = int(math.floor((span - duration) / period + 1e-9)) + 1
         if job.max_frames is not None:

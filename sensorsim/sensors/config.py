@@ -24,7 +24,7 @@ import re
 import threading
 from collections.abc import Mapping
 from pathlib import Path
-from typing import Annotated, Any, Literal, TypeVar, Union
+from typing import Annotated, Any, Literal, TypeVar
 
 import yaml
 from pydantic import (
@@ -158,7 +158,9 @@ class PhysicsConfig(_Model):
     @classmethod
     def _subrays(cls, value: int) -> int:
         if value not in SUBRAY_COUNTS:
-            raise ValueError(f"must be one of {', '.join(map(str, SUBRAY_COUNTS))} (rings of the footprint), got {value!r}")
+            raise ValueError(
+                f"must be one of {', '.join(map(str, SUBRAY_COUNTS))} (rings of the footprint), got {value!r}"
+            )
         return value
 
     @field_validator("return_mode")
@@ -190,12 +192,11 @@ class PhysicsConfig(_Model):
         return value
 
     @model_validator(mode="after")
-    def _check(self) -> "PhysicsConfig":
+    def _check(self) -> PhysicsConfig:
         if self.subrays > 1 and (self.divergence_mrad is None or self.divergence_pair_mrad == (0.0, 0.0)):
             raise _Problem("subrays", f"{self.subrays} sub-rays need a divergence_mrad above 0")
         if self.return_mode == "dual" and self.dual is None:
-            raise _Problem("return_mode", "'dual' needs the sensor's dual mode: set dual "
-                           f"({', '.join(DUAL_MODES)})")
+            raise _Problem("return_mode", f"'dual' needs the sensor's dual mode: set dual ({', '.join(DUAL_MODES)})")
         if self.range_sigma_snr is not None and self.detection is None:
             raise _Problem("range_sigma_snr", "needs detection (the SNR it is read at)")
         return self
@@ -272,7 +273,7 @@ class SpinningLidarConfig(_RangeFields):
     start_azimuth_deg: float = Field(default=0.0, ge=-360.0, le=360.0)
 
     @model_validator(mode="after")
-    def _check(self) -> "SpinningLidarConfig":
+    def _check(self) -> SpinningLidarConfig:
         if self.columns_per_rotation is None and self.azimuth_resolution_deg is None:
             raise _Problem("columns_per_rotation", "give columns_per_rotation or azimuth_resolution_deg")
         if self.columns_per_rotation is not None and self.azimuth_resolution_deg is not None:
@@ -377,15 +378,17 @@ class PatternLidarConfig(_RangeFields):
     type: Literal["pattern_lidar"]
     name: str = Field(default="custom", min_length=1)
     source: str | None = None
-    pattern: Annotated[Union[RosettePattern, RasterPattern], Field(discriminator="kind")]
+    pattern: Annotated[RosettePattern | RasterPattern, Field(discriminator="kind")]
     scan_duration_s: float = Field(ge=0.0, description="time one scan (one frame) takes")
 
     @model_validator(mode="after")
-    def _check(self) -> "PatternLidarConfig":
+    def _check(self) -> PatternLidarConfig:
         pattern = self.pattern
         if isinstance(pattern, RosettePattern):
             if not self.scan_duration_s > 0.0:
-                raise _Problem("scan_duration_s", f"a rosette scan needs a positive duration, got {self.scan_duration_s!r}")
+                raise _Problem(
+                    "scan_duration_s", f"a rosette scan needs a positive duration, got {self.scan_duration_s!r}"
+                )
             count = pattern.points_per_second * self.scan_duration_s
             if round(count) < 1:
                 raise _Problem(
@@ -456,11 +459,13 @@ class DepthCameraConfig(_Model):
         return value
 
     @model_validator(mode="after")
-    def _check(self) -> "DepthCameraConfig":
+    def _check(self) -> DepthCameraConfig:
         pinhole = {"fx_px": self.fx_px, "fy_px": self.fy_px, "cx_px": self.cx_px, "cy_px": self.cy_px}
         given = [key for key, value in pinhole.items() if value is not None]
         if self.hfov_deg is not None and given:
-            raise _Problem("hfov_deg", f"give hfov_deg or fx_px/fy_px/cx_px/cy_px, not both (also given: {', '.join(given)})")
+            raise _Problem(
+                "hfov_deg", f"give hfov_deg or fx_px/fy_px/cx_px/cy_px, not both (also given: {', '.join(given)})"
+            )
         if self.hfov_deg is None:
             if self.vfov_deg is not None:
                 raise _Problem("vfov_deg", "vfov_deg needs hfov_deg")
@@ -493,7 +498,7 @@ class DepthCameraConfig(_Model):
 
 # ---------------------------------------------------------------- loading
 
-SensorConfig = Annotated[Union[SpinningLidarConfig, PatternLidarConfig, DepthCameraConfig], Field(discriminator="type")]
+SensorConfig = Annotated[SpinningLidarConfig | PatternLidarConfig | DepthCameraConfig, Field(discriminator="type")]
 _ADAPTER: TypeAdapter = TypeAdapter(SensorConfig)
 _CONFIG_TYPES = (SpinningLidarConfig, PatternLidarConfig, DepthCameraConfig)
 _TAG_KEYS = ("type", "kind")
@@ -534,14 +539,18 @@ def load_sensor(spec: Any) -> SpinningLidarConfig | PatternLidarConfig | DepthCa
         if spec.endswith((".yaml", ".yml")) or "/" in spec or "\\" in spec:
             return _load_file(Path(spec))
         return _load_preset(spec)
-    raise InvalidInputError("sensor", f"must be a preset name, a YAML file path or a mapping, got {type(spec).__name__}")
+    raise InvalidInputError(
+        "sensor", f"must be a preset name, a YAML file path or a mapping, got {type(spec).__name__}"
+    )
 
 
 def validate_sensor(data: Any, *, origin: str | None = None):
     """Validate a mapping (parsed YAML or JSON) as a sensor config; ``origin`` names its file in messages."""
     if not isinstance(data, Mapping):
         where = f" in {origin}" if origin else ""
-        raise InvalidInputError("sensor", f"a sensor config must be a mapping of keys{where}, got {type(data).__name__}")
+        raise InvalidInputError(
+            "sensor", f"a sensor config must be a mapping of keys{where}, got {type(data).__name__}"
+        )
     data = dict(data)
     try:
         return _ADAPTER.validate_python(data)
@@ -605,7 +614,9 @@ def _load_preset(name: str):
 _UNION_MEMBER = re.compile(r"^(str|int|float|bool|none|.*\[.*\].*)$")
 
 
-def invalid_input(error: ValidationError, data: Any, origin: str | None = None, *, root: str = "sensor") -> InvalidInputError:
+def invalid_input(
+    error: ValidationError, data: Any, origin: str | None = None, *, root: str = "sensor"
+) -> InvalidInputError:
     """A pydantic ``ValidationError`` of ``data`` as one line: the key path of the problem (``root``
     for the whole value) and what is wrong, with the file ``origin`` if given. A plain union (a
     preset name or a mapping, say) reports one problem per member: the one that got furthest into
@@ -626,7 +637,8 @@ def invalid_input(error: ValidationError, data: Any, origin: str | None = None, 
         tag = str(context.get("discriminator", "'type'")).strip("'")
         key = _join(key, tag, root)
         if kind == "union_tag_not_found":
-            message = f"is missing; it says which kind of config this is ({context.get('expected_tags', _expected_tags(tag))})"
+            expected = context.get("expected_tags", _expected_tags(tag))
+            message = f"is missing; it says which kind of config this is ({expected})"
         else:
             message = f"{context.get('tag')!r} is not one of {context.get('expected_tags')}"
     elif kind == "missing":

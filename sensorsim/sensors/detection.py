@@ -51,10 +51,14 @@ class DetectionModel:
     extinction_per_m: float  # alpha, two-way loss exp(-2 alpha R)
 
     @classmethod
-    def from_config(cls, config: DetectionConfig) -> "DetectionModel":
+    def from_config(cls, config: DetectionConfig) -> DetectionModel:
         threshold = _STANDARD.inv_cdf(1.0 - config.false_alarm_rate)
-        return cls(threshold=threshold, snr_ref=threshold + _STANDARD.inv_cdf(config.probability),
-                   reference_power=config.reflectivity / config.range_m**2, extinction_per_m=config.extinction_per_m)
+        return cls(
+            threshold=threshold,
+            snr_ref=threshold + _STANDARD.inv_cdf(config.probability),
+            reference_power=config.reflectivity / config.range_m**2,
+            extinction_per_m=config.extinction_per_m,
+        )
 
     def snr(self, power: np.ndarray) -> np.ndarray:
         """SNR of echoes of received ``power`` (the module docstring's units)."""

@@ -140,9 +140,15 @@ def _selected(physics: LidarPhysics, detected: np.ndarray, echo_range: np.ndarra
     return out.reshape(n, 2)
 
 
-def echo_returns(measurement: RangeReturns, physics: LidarPhysics, index: np.ndarray, hits: RayHits,
-                 subray_directions: np.ndarray, reflectivity: Any, rng: np.random.Generator | None,
-                 ) -> tuple[RayHits, Returns]:
+def echo_returns(
+    measurement: RangeReturns,
+    physics: LidarPhysics,
+    index: np.ndarray,
+    hits: RayHits,
+    subray_directions: np.ndarray,
+    reflectivity: Any,
+    rng: np.random.Generator | None,
+) -> tuple[RayHits, Returns]:
     """The returns of the beams ``index`` (n) from their sub-rays' ``hits`` (n * N, beam-major, cast
     along ``subray_directions``), as ``(hits, returns)`` with one entry per reportable point
     (n * K, K = ``physics.reports``, beam-major): ``returns.index`` repeats each beam K times and
@@ -182,7 +188,9 @@ def echo_returns(measurement: RangeReturns, physics: LidarPhysics, index: np.nda
     dropout = measurement.dropout_probability > 0.0
     per_slot = int(detection is not None) + 2 * int(noisy) + int(dropout)
     if per_slot and not isinstance(rng, np.random.Generator):
-        raise InvalidInputError("rng", "the sensor's physics draws random numbers: pass a numpy.random.Generator (seeded) or ideal=True")
+        raise InvalidInputError(
+            "rng", "the sensor's physics draws random numbers: pass a numpy.random.Generator (seeded) or ideal=True"
+        )
     uniform = rng.random((n, slots, per_slot)) if per_slot and rng is not None else np.zeros((n, slots, 0))
     column = 0
     snr = None
@@ -247,7 +255,10 @@ def echo_returns(measurement: RangeReturns, physics: LidarPhysics, index: np.nda
         primitive_normals=take(hits.primitive_normals, 0.0),
     )
     returns = Returns(
-        index=np.repeat(index, reports), valid=flat_valid, range_m=range_m.reshape(-1), depth_m=None,
+        index=np.repeat(index, reports),
+        valid=flat_valid,
+        range_m=range_m.reshape(-1),
+        depth_m=None,
         intensity=intensity.reshape(-1).astype(np.float32),
         return_number=np.where(valid, number, 0).reshape(-1).astype(np.uint8),
         number_of_returns=np.where(valid, total, 0).reshape(-1).astype(np.uint8),

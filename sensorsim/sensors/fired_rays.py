@@ -16,7 +16,6 @@ import threading
 from collections import OrderedDict
 from dataclasses import dataclass
 
-
 import numpy as np
 
 from sensorsim.sensors.beams import BeamSet
@@ -24,7 +23,7 @@ from sensorsim.sensors.sensor_models import sensor_model
 
 #: the fired copies kept, in bytes all told (a 128 x 2048 head's are about 10 MB)
 FIRED_RAYS_CACHE_BYTES = 64 * 2**20
-_cache: OrderedDict[int, tuple[object, "FiredRays"]] = OrderedDict()  # id(config) -> (config, fired)
+_cache: OrderedDict[int, tuple[object, FiredRays]] = OrderedDict()  # id(config) -> (config, fired)
 _cache_lock = threading.Lock()
 
 
@@ -78,8 +77,13 @@ def fired_rays(beams: BeamSet) -> FiredRays | None:
     if not (body.directions is beams.directions_sensor and body.ring is beams.ring and body.time_s is beams.time_s):
         return None
     order = spinning_order(rows, columns)
-    fired = FiredRays(order=order, directions=np.take(body.directions, order, axis=0), ring=body.ring[order],
-                      time_s=body.time_s[order], source=body.directions)
+    fired = FiredRays(
+        order=order,
+        directions=np.take(body.directions, order, axis=0),
+        ring=body.ring[order],
+        time_s=body.time_s[order],
+        source=body.directions,
+    )
     for array in (fired.order, fired.directions, fired.ring, fired.time_s):
         array.setflags(write=False)
     if fired.nbytes <= FIRED_RAYS_CACHE_BYTES:

@@ -26,8 +26,16 @@ from sensorsim.sensors.sensor_models import sensor_model
 class RayCaster(Protocol):
     """What the pipeline needs of a scene: ``Scene.cast_rays``."""
 
-    def cast_rays(self, origins: np.ndarray, directions: np.ndarray, t_min: float = 0.0, t_max: float = ..., *,
-                  outputs: Sequence[str] | None = None, threads: int | None = None) -> RayHits: ...
+    def cast_rays(
+        self,
+        origins: np.ndarray,
+        directions: np.ndarray,
+        t_min: float = 0.0,
+        t_max: float = ...,
+        *,
+        outputs: Sequence[str] | None = None,
+        threads: int | None = None,
+    ) -> RayHits: ...
 
 
 def firing_order(beams: BeamSet) -> np.ndarray:
@@ -82,7 +90,9 @@ def firing_blocks(beams: BeamSet, rays_per_block: int, threads: int | None = Non
     run = firing_run(beams)
     if not fires_in_beamset_order(beams):  # run == rows
         if rays_per_block % rows:
-            raise ValueError(f"a block of a spinning head is whole columns: {rays_per_block} rays is not a multiple of {rows}")
+            raise ValueError(
+                f"a block of a spinning head is whole columns: {rays_per_block} rays is not a multiple of {rows}"
+            )
         step = rays_per_block // rows
         # A still head's world directions are its body-frame ones turned by the pose (make_beams),
         # row by row: turning the fired body-frame rows gives the same rows in firing order.
@@ -95,8 +105,9 @@ def firing_blocks(beams: BeamSet, rays_per_block: int, threads: int | None = Non
             else:
                 origins = ray_rows.take_rows(beams.origins, index, threads)
             if fired is not None:
-                directions = ray_rows.rotate_rows(fired.directions[c0 * rows : c1 * rows],
-                                                  beams.pose.rotation_matrix.T, threads)
+                directions = ray_rows.rotate_rows(
+                    fired.directions[c0 * rows : c1 * rows], beams.pose.rotation_matrix.T, threads
+                )
             else:
                 directions = ray_rows.take_rows(beams.directions, index, threads)
             yield FiringBlock(c0 * rows, c1 * rows, index, origins, directions, run)
@@ -110,8 +121,15 @@ def firing_blocks(beams: BeamSet, rays_per_block: int, threads: int | None = Non
         yield FiringBlock(start, stop, order[start:stop], origins, beams.directions[start:stop], run)
 
 
-def cast_runs(scene: RayCaster, origins: np.ndarray, directions: np.ndarray, run: int, t_max: float,
-              outputs: Sequence[str] | None, threads: int | None) -> RayHits:
+def cast_runs(
+    scene: RayCaster,
+    origins: np.ndarray,
+    directions: np.ndarray,
+    run: int,
+    t_max: float,
+    outputs: Sequence[str] | None,
+    threads: int | None,
+) -> RayHits:
     """``scene.cast_rays(origins, directions, 0, t_max)`` for (R, 3) rays that come in runs of
     ``run`` neighbours (a column's beams in firing order, a row of pixels): passed as a grid of
     such runs, which the native scene traces in tiles of neighbours. The results are flat (R,),
@@ -121,6 +139,10 @@ def cast_runs(scene: RayCaster, origins: np.ndarray, directions: np.ndarray, run
         hits = scene.cast_rays(
             origins.reshape(-1, run, 3), directions.reshape(-1, run, 3), 0.0, t_max, outputs=outputs, threads=threads
         )
-        return RayHits(*(None if a is None else a.reshape((count,) + a.shape[2:]) for a in (
-            hits.t_hit, hits.primitive_ids, hits.geometry_ids, hits.primitive_uvs, hits.primitive_normals)))
+        return RayHits(
+            *(
+                None if a is None else a.reshape((count,) + a.shape[2:])
+                for a in (hits.t_hit, hits.primitive_ids, hits.geometry_ids, hits.primitive_uvs, hits.primitive_normals)
+            )
+        )
     return scene.cast_rays(origins, directions, 0.0, t_max, outputs=outputs, threads=threads)

@@ -65,9 +65,18 @@ def lidar_physics(config: PhysicsConfig) -> LidarPhysics | None:
     offsets, weights = subray_layout(config.subrays, 1e-3 * horizontal, 1e-3 * vertical)
     sigma = None
     if config.range_sigma_snr is not None:
-        sigma = RangeSigma(snr=tuple(p[0] for p in config.range_sigma_snr), sigma_m=tuple(p[1] for p in config.range_sigma_snr))
+        sigma = RangeSigma(
+            snr=tuple(p[0] for p in config.range_sigma_snr), sigma_m=tuple(p[1] for p in config.range_sigma_snr)
+        )
     detection = None if config.detection is None else DetectionModel.from_config(config.detection)
     if detection is not None and not math.isfinite(detection.snr_ref):
         raise ValueError("detection calibration gives no finite SNR")
-    return LidarPhysics(offsets=offsets, weights=weights, echo_separation_m=config.echo_separation_m,
-                        return_mode=config.return_mode, dual=config.dual, detection=detection, sigma=sigma)
+    return LidarPhysics(
+        offsets=offsets,
+        weights=weights,
+        echo_separation_m=config.echo_separation_m,
+        return_mode=config.return_mode,
+        dual=config.dual,
+        detection=detection,
+        sigma=sigma,
+    )

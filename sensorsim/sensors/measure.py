@@ -82,7 +82,7 @@ from __future__ import annotations
 import math
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any, Union
+from typing import Any
 
 import numpy as np
 
@@ -106,7 +106,16 @@ INTENSITY_REFERENCE_RANGE_M = 10.0
 FIELD_ALIASES = {"normal": ("normal_x", "normal_y", "normal_z")}
 
 #: Extra channels an image can have (``fields`` of ``measure_image``).
-IMAGE_CHANNELS = ("intensity", "range", "primitive_id", "geometry_id", "normal_x", "normal_y", "normal_z", "incidence_deg")
+IMAGE_CHANNELS = (
+    "intensity",
+    "range",
+    "primitive_id",
+    "geometry_id",
+    "normal_x",
+    "normal_y",
+    "normal_z",
+    "incidence_deg",
+)
 
 _NORMAL_FIELDS = ("normal_x", "normal_y", "normal_z")
 
@@ -114,16 +123,18 @@ _NORMAL_FIELDS = ("normal_x", "normal_y", "normal_z")
 ENGINES = ("auto", "native", "numpy")
 
 #: What ``fields`` may be: None, a comma-separated string, or names (see :func:`optional_fields`).
-Fields = Union[str, Iterable[str], None]
+Fields = str | Iterable[str] | None
 
 #: What ``reflectivity`` may be (see :func:`reflectivity_table`); a scan may also name geometries (str keys).
-Reflectivity = Union[float, Mapping[Union[int, str], float], Sequence[float], np.ndarray, None]
+Reflectivity = float | Mapping[int | str, float] | Sequence[float] | np.ndarray | None
 
 
 # ---------------------------------------------------------------- what to ask for
 
 
-def optional_fields(fields: Any, *, allowed: Sequence[str] = tuple(OPTIONAL_FIELDS), key: str = "fields") -> tuple[str, ...]:
+def optional_fields(
+    fields: Any, *, allowed: Sequence[str] = tuple(OPTIONAL_FIELDS), key: str = "fields"
+) -> tuple[str, ...]:
     """The optional fields named in ``fields``, in the cloud layout's order.
 
     fields : None, a comma-separated string, or an iterable of names. Required names (x, y, z,
@@ -203,7 +214,9 @@ def reflectivity_table(spec: Any) -> tuple[float, np.ndarray | None]:
     if isinstance(spec, (Sequence, np.ndarray)) and not isinstance(spec, str):
         values = [_reflectivity_value(f"reflectivity[{i}]", v) for i, v in enumerate(spec)]
         return DEFAULT_REFLECTIVITY, np.array(values, dtype=np.float64)
-    raise InvalidInputError("reflectivity", f"must be a number, a mapping of geometry ids or a list, got {type(spec).__name__}")
+    raise InvalidInputError(
+        "reflectivity", f"must be a number, a mapping of geometry ids or a list, got {type(spec).__name__}"
+    )
 
 
 def _is_number(value: Any) -> bool:
@@ -246,18 +259,24 @@ def _thin_beams(model: SensorModel, ideal: bool) -> None:
     measurement = model.measurement
     if not ideal and getattr(measurement, "physics", None) is not None:
         raise InvalidInputError(
-            "physics", "the sensor's physics is on: its beams' sub-rays are cast and measured by "
-            "sensorsim.sensors.scan (ScanPipeline, scan); use it, or ideal=True")
+            "physics",
+            "the sensor's physics is on: its beams' sub-rays are cast and measured by "
+            "sensorsim.sensors.scan (ScanPipeline, scan); use it, or ideal=True",
+        )
 
 
 def _model_of(beams: BeamSet, config: Any) -> SensorModel:
     """The model whose measurement applies: of ``config``, default the BeamSet's."""
     config = beams.config if config is None else config
     if not is_sensor_config(config):
-        raise InvalidInputError("config", f"must be a sensor config (the BeamSet has none), got {type(config).__name__}")
+        raise InvalidInputError(
+            "config", f"must be a sensor config (the BeamSet has none), got {type(config).__name__}"
+        )
     model = sensor_model(config)
     if (model.measurement.image_kind == "depth") != (beams.axial_factor is not None):
-        raise InvalidInputError("config", "a depth camera config needs a depth camera's BeamSet, and a LiDAR's a LiDAR's")
+        raise InvalidInputError(
+            "config", "a depth camera config needs a depth camera's BeamSet, and a LiDAR's a LiDAR's"
+        )
     return model
 
 
@@ -284,7 +303,7 @@ def _hit_array(hits: Any, name: str, count: int, tail: tuple[int, ...] = ()) -> 
 
 
 def _engine(engine: Any, hits: Any) -> str:
-    """"native" or "numpy": the implementation that measures these hits (see "Engines" above)."""
+    """ "native" or "numpy": the implementation that measures these hits (see "Engines" above)."""
     if not isinstance(engine, str) or engine not in ENGINES:
         raise InvalidInputError("engine", f"must be one of {', '.join(ENGINES)}, got {engine!r}")
     if engine == "numpy":
@@ -359,15 +378,25 @@ def measure_returns(
     return _returns(beams, hits, model.measurement, index, bool(ideal), rng, engine, thread_count(threads))
 
 
-def _returns(beams: BeamSet, hits: Any, measurement: Measurement, index: np.ndarray, ideal: bool, rng: Any,
-             engine: str = "numpy", threads: int = 1, image: bool = False) -> Returns:
+def _returns(
+    beams: BeamSet,
+    hits: Any,
+    measurement: Measurement,
+    index: np.ndarray,
+    ideal: bool,
+    rng: Any,
+    engine: str = "numpy",
+    threads: int = 1,
+    image: bool = False,
+) -> Returns:
     count = index.shape[0]
     m = measurement
     if engine == "native":
         t = _hit_array(hits, "t_hit", count)
         noisy, dropout = _random_effects(m, ideal, rng)
         valid, range_m, depth, pixels = measure_native.returns(
-            m, ideal, t, index, beams.axial_factor, rng, noisy, dropout, threads, image)
+            m, ideal, t, index, beams.axial_factor, rng, noisy, dropout, threads, image
+        )
         return Returns(index=index, valid=valid, range_m=range_m, depth_m=depth, pixels=pixels)
     t = _hit_array(hits, "t_hit", count).astype(np.float64)  # a copy; inf on a miss
     normal, dropout_u = _draws(m, ideal, rng, count)
@@ -399,8 +428,15 @@ class _Surface:
     """The chosen records' beam directions (world) and, when first asked for, their surface normals,
     cosines and incidence angles."""
 
-    def __init__(self, beams: BeamSet, hits: Any, rays: np.ndarray, rows: np.ndarray, count: int,
-                 directions: np.ndarray | None = None):
+    def __init__(
+        self,
+        beams: BeamSet,
+        hits: Any,
+        rays: np.ndarray,
+        rows: np.ndarray,
+        count: int,
+        directions: np.ndarray | None = None,
+    ):
         self._beams, self._rays = beams, rays
         self._hits, self._rows, self._count = hits, rows, count
         self._directions = directions
@@ -542,8 +578,18 @@ def _check_frame(frame: Any) -> None:
         raise InvalidInputError("frame", f"must be one of {', '.join(FRAMES)}, got {frame!r}")
 
 
-def _records(beams: BeamSet, hits: Any, returns: Returns, optional: tuple[str, ...], frame: str, organized: bool,
-             reflectivity: Any, rays: tuple[np.ndarray, np.ndarray] | None, engine: str, threads: int) -> np.ndarray:
+def _records(
+    beams: BeamSet,
+    hits: Any,
+    returns: Returns,
+    optional: tuple[str, ...],
+    frame: str,
+    organized: bool,
+    reflectivity: Any,
+    rays: tuple[np.ndarray, np.ndarray] | None,
+    engine: str,
+    threads: int,
+) -> np.ndarray:
     if engine == "native":
         cloud = _native_cloud(beams, hits, returns, optional, frame, organized, reflectivity, rays, threads)
     else:
@@ -557,8 +603,11 @@ def _echo_fields(cloud: np.ndarray, returns: Returns, organized: bool) -> None:
     """Puts the echoes' intensity and return numbers (physics on) into the records."""
     rows = slice(None) if organized else np.flatnonzero(returns.valid)
     kept = returns.valid[rows]
-    for name, values, missing in (("intensity", returns.intensity, 0.0), ("return_number", returns.return_number, 0),
-                                  ("number_of_returns", returns.number_of_returns, 0)):
+    for name, values, missing in (
+        ("intensity", returns.intensity, 0.0),
+        ("return_number", returns.return_number, 0),
+        ("number_of_returns", returns.number_of_returns, 0),
+    ):
         if values is not None and name in cloud.dtype.names:
             cloud[name] = np.where(kept, values[rows], missing)
 
@@ -580,14 +629,26 @@ def _native_cloud(beams, hits, returns, optional, frame, organized, reflectivity
     _, table = reflectivity_table(reflectivity)
     if table is not None:
         names.append("geometry_ids")
-    names += [output for field, output in (("primitive_id", "primitive_ids"), ("geometry_id", "geometry_ids"))
-              if field in optional]
+    names += [
+        output
+        for field, output in (("primitive_id", "primitive_ids"), ("geometry_id", "geometry_ids"))
+        if field in optional
+    ]
     arrays = _flat_hits(hits, dict.fromkeys(names), count)
     dtype = cloud_dtype(optional, xyz=np.float64 if frame == "world" else np.float32)
     cloud = np.empty(count if organized else returns.count, dtype=dtype)
-    measure_native.cloud_records(cloud, beams, returns, arrays, reflectivity_table(reflectivity),
-                                 reference_range_m=INTENSITY_REFERENCE_RANGE_M, frame=frame, organized=organized,
-                                 rays=rays, threads=threads)
+    measure_native.cloud_records(
+        cloud,
+        beams,
+        returns,
+        arrays,
+        reflectivity_table(reflectivity),
+        reference_range_m=INTENSITY_REFERENCE_RANGE_M,
+        frame=frame,
+        organized=organized,
+        rays=rays,
+        threads=threads,
+    )
     if "incidence_deg" in optional:
         rows = np.arange(count) if organized else np.flatnonzero(returns.valid)
         given = None if rays is None else np.take(rays[1], rows, axis=0)
@@ -630,7 +691,9 @@ def _numpy_cloud(beams, hits, returns, optional, frame, organized, reflectivity,
     cloud["intensity"] = np.where(kept, intensity, 0.0) if organized else intensity
     cloud["ring"] = beams.ring[chosen]
     cloud["time"] = beams.time_s[chosen]
-    _fill_optional(cloud, optional, kept, organized, distance, surface, hits, rows, count, rotation if frame == "sensor" else None)
+    _fill_optional(
+        cloud, optional, kept, organized, distance, surface, hits, rows, count, rotation if frame == "sensor" else None
+    )
     return cloud
 
 
@@ -731,8 +794,11 @@ def _native_image(beams, hits, depth, returns, channels_wanted, reflectivity, in
         table_spec = reflectivity_table(reflectivity)
         if table_spec[1] is not None:
             names.append("geometry_ids")
-    names += [output for field, output in (("primitive_id", "primitive_ids"), ("geometry_id", "geometry_ids"))
-              if field in channels_wanted]
+    names += [
+        output
+        for field, output in (("primitive_id", "primitive_ids"), ("geometry_id", "geometry_ids"))
+        if field in channels_wanted
+    ]
     if any(name in channels_wanted for name in (*_NORMAL_FIELDS, "incidence_deg")):
         names.append("primitive_normals")
     arrays = _flat_hits(hits, dict.fromkeys(names), count)
@@ -741,8 +807,17 @@ def _native_image(beams, hits, depth, returns, channels_wanted, reflectivity, in
     values = returns.pixels
     if channels_wanted or values is None:  # the returns kernel made the values alone
         values = np.empty(count, dtype=np.float32)
-        measure_native.image_pixels(values, per_ray, beams, returns, arrays, table_spec,
-                                    reference_range_m=INTENSITY_REFERENCE_RANGE_M, source=source, threads=threads)
+        measure_native.image_pixels(
+            values,
+            per_ray,
+            beams,
+            returns,
+            arrays,
+            table_spec,
+            reference_range_m=INTENSITY_REFERENCE_RANGE_M,
+            source=source,
+            threads=threads,
+        )
     if "incidence_deg" in channels_wanted:
         rows = np.arange(count)
         incidence = _Surface(beams, hits, index, rows, count).incidence_deg()
@@ -752,8 +827,9 @@ def _native_image(beams, hits, depth, returns, channels_wanted, reflectivity, in
     return _placed(beams, index, values, per_ray, channels_wanted)
 
 
-def _placed(beams: BeamSet, index: np.ndarray, values: np.ndarray, per_ray: Mapping[str, np.ndarray],
-            names: Sequence[str]) -> tuple[np.ndarray, dict[str, np.ndarray]]:
+def _placed(
+    beams: BeamSet, index: np.ndarray, values: np.ndarray, per_ray: Mapping[str, np.ndarray], names: Sequence[str]
+) -> tuple[np.ndarray, dict[str, np.ndarray]]:
     """The image (R,) float32 and its channels (``beams.shape`` each) with ray ``index[k]``'s
     values from entry k, and no return (NaN, 0 or -1 as ``_channel_fill`` says) for rays not in
     ``index``; a repeated index ends with its last entry."""
@@ -782,5 +858,7 @@ def _numpy_image(beams, hits, depth, returns, channels_wanted, reflectivity):
             intensity = _intensity(returns, rows, surface.cosine, hits, reflectivity, count)
         per_ray["intensity"] = np.where(kept, intensity, 0.0)
     distance = np.where(kept, returns.range_m, np.nan)
-    _fill_optional(per_ray, channels_wanted, kept, True, distance, surface, hits, rows, count, beams.pose.rotation_matrix)
+    _fill_optional(
+        per_ray, channels_wanted, kept, True, distance, surface, hits, rows, count, beams.pose.rotation_matrix
+    )
     return _placed(beams, index, np.where(kept, values, np.nan), per_ray, channels_wanted)

@@ -40,8 +40,18 @@ def fits(hits: Any) -> bool:
     return True
 
 
-def returns(measurement: Measurement, ideal: bool, t: np.ndarray, index: np.ndarray, axial: np.ndarray | None,
-            rng: np.random.Generator | None, noisy: bool, dropout: bool, threads: int, image: bool = False):
+def returns(
+    measurement: Measurement,
+    ideal: bool,
+    t: np.ndarray,
+    index: np.ndarray,
+    axial: np.ndarray | None,
+    rng: np.random.Generator | None,
+    noisy: bool,
+    dropout: bool,
+    threads: int,
+    image: bool = False,
+):
     """``(valid, range_m, depth_m, pixels)`` of the rays (see ``measure_kernel.measure_returns``), drawing
     ``2 * noisy + dropout`` uniforms per ray from ``rng`` as the reference does.
 
@@ -52,14 +62,24 @@ def returns(measurement: Measurement, ideal: bool, t: np.ndarray, index: np.ndar
     stream = _pcg64_stream(rng) if columns else None
     uniform = None
     if columns:
-        uniform = rng.random((count, columns)) if stream is None else measure_kernel.draw_uniforms(
-            stream, (count, columns), threads)
+        uniform = (
+            rng.random((count, columns))
+            if stream is None
+            else measure_kernel.draw_uniforms(stream, (count, columns), threads)
+        )
     # NumPy's log1p, on the same contiguous negated draws the reference takes it of
     log_term = np.log1p(-uniform[:, 0]) if noisy else None
     model = measure_kernel.return_model(**measurement.kernel_parameters(noise=noisy, dropout=dropout, ideal=ideal))
     result = measure_kernel.measure_returns(
-        model, np.ascontiguousarray(t, dtype=np.float32), _intp(index),
-        None if axial is None else np.ascontiguousarray(axial), uniform, log_term, threads, image=image)
+        model,
+        np.ascontiguousarray(t, dtype=np.float32),
+        _intp(index),
+        None if axial is None else np.ascontiguousarray(axial),
+        uniform,
+        log_term,
+        threads,
+        image=image,
+    )
     if stream is not None:
         _move_on(rng, count * columns)
     return result
@@ -97,12 +117,25 @@ def _rays(beams: BeamSet, rays: tuple[np.ndarray, np.ndarray] | None) -> dict[st
         origins, origin_source = beams.pose.position.reshape(1, 3), 2
     else:
         origins, origin_source = np.ascontiguousarray(beams.origins), 1
-    return dict(origins=origins, origin_source=origin_source, directions=np.ascontiguousarray(beams.directions),
-                direction_source=1)
+    return dict(
+        origins=origins,
+        origin_source=origin_source,
+        directions=np.ascontiguousarray(beams.directions),
+        direction_source=1,
+    )
 
 
-def _inputs(beams: BeamSet, returns: Any, hits: dict[str, np.ndarray | None], reflectivity: tuple, *,
-            reference_range_m: float, frame: str, rays: tuple | None, value: np.ndarray | None = None) -> dict[str, Any]:
+def _inputs(
+    beams: BeamSet,
+    returns: Any,
+    hits: dict[str, np.ndarray | None],
+    reflectivity: tuple,
+    *,
+    reference_range_m: float,
+    frame: str,
+    rays: tuple | None,
+    value: np.ndarray | None = None,
+) -> dict[str, Any]:
     default, table = reflectivity
     pose = beams.pose
     sensor = frame == "sensor"
@@ -112,25 +145,53 @@ def _inputs(beams: BeamSet, returns: Any, hits: dict[str, np.ndarray | None], re
     if fired is not None:
         rows, start = fired[0], fired[1]
         stop = start + index.shape[0]
-        body = dict(directions_sensor=rows.directions[start:stop], ring=rows.ring[start:stop],
-                    time_s=rows.time_s[start:stop], body_by_record=True)
+        body = dict(
+            directions_sensor=rows.directions[start:stop],
+            ring=rows.ring[start:stop],
+            time_s=rows.time_s[start:stop],
+            body_by_record=True,
+        )
     else:
-        body = dict(directions_sensor=np.ascontiguousarray(beams.directions_sensor), ring=beams.ring,
-                    time_s=np.ascontiguousarray(beams.time_s), body_by_record=False)
+        body = dict(
+            directions_sensor=np.ascontiguousarray(beams.directions_sensor),
+            ring=beams.ring,
+            time_s=np.ascontiguousarray(beams.time_s),
+            body_by_record=False,
+        )
     return dict(
-        index=index, valid=returns.valid.view(np.uint8), range=returns.range_m, value=value,
-        normal=hits.get("primitive_normals"), primitive=hits.get("primitive_ids"), geometry=hits.get("geometry_ids"),
-        **body, still_sensor=sensor and beams.still,
-        to_sensor=sensor and not beams.still, rotate_normals=sensor,
+        index=index,
+        valid=returns.valid.view(np.uint8),
+        range=returns.range_m,
+        value=value,
+        normal=hits.get("primitive_normals"),
+        primitive=hits.get("primitive_ids"),
+        geometry=hits.get("geometry_ids"),
+        **body,
+        still_sensor=sensor and beams.still,
+        to_sensor=sensor and not beams.still,
+        rotate_normals=sensor,
         position=np.ascontiguousarray(pose.position, dtype=np.float64),
         rotation=np.ascontiguousarray(pose.rotation_matrix, dtype=np.float64),
-        default_reflectivity=float(default), reflectivity=table, reference_range_m=float(reference_range_m),
-        **_rays(beams, rays))
+        default_reflectivity=float(default),
+        reflectivity=table,
+        reference_range_m=float(reference_range_m),
+        **_rays(beams, rays),
+    )
 
 
-def cloud_records(cloud: np.ndarray, beams: BeamSet, returns: Any, hits: dict[str, np.ndarray | None],
-                  reflectivity: tuple, *, reference_range_m: float, frame: str, organized: bool, rays: tuple | None,
-                  threads: int) -> None:
+def cloud_records(
+    cloud: np.ndarray,
+    beams: BeamSet,
+    returns: Any,
+    hits: dict[str, np.ndarray | None],
+    reflectivity: tuple,
+    *,
+    reference_range_m: float,
+    frame: str,
+    organized: bool,
+    rays: tuple | None,
+    threads: int,
+) -> None:
     """Fills every field of ``cloud`` (its records allocated: one per valid ray, or per ray when
     ``organized``) except ``incidence_deg``. hits : the cast outputs the fields need, flat and
     C-contiguous in the kernel's dtypes."""
@@ -138,16 +199,29 @@ def cloud_records(cloud: np.ndarray, beams: BeamSet, returns: Any, hits: dict[st
     outputs = {}
     for name in cloud.dtype.names:
         if name in measure_kernel.RECORD_FIELDS:
-            outputs[name] = (raw[cloud.dtype.fields[name][1]:], cloud.dtype.itemsize)
+            outputs[name] = (raw[cloud.dtype.fields[name][1] :], cloud.dtype.itemsize)
     measure_kernel.write_records(
-        outputs, records=cloud.shape[0], placement="organized" if organized else "compact",
-        xyz64=cloud.dtype["x"] == np.float64, threads=threads,
-        **_inputs(beams, returns, hits, reflectivity, reference_range_m=reference_range_m, frame=frame, rays=rays))
+        outputs,
+        records=cloud.shape[0],
+        placement="organized" if organized else "compact",
+        xyz64=cloud.dtype["x"] == np.float64,
+        threads=threads,
+        **_inputs(beams, returns, hits, reflectivity, reference_range_m=reference_range_m, frame=frame, rays=rays),
+    )
 
 
-def image_pixels(values: np.ndarray, channels: dict[str, np.ndarray], beams: BeamSet, returns: Any,
-                 hits: dict[str, np.ndarray | None], reflectivity: tuple, *, reference_range_m: float,
-                 source: np.ndarray, threads: int) -> None:
+def image_pixels(
+    values: np.ndarray,
+    channels: dict[str, np.ndarray],
+    beams: BeamSet,
+    returns: Any,
+    hits: dict[str, np.ndarray | None],
+    reflectivity: tuple,
+    *,
+    reference_range_m: float,
+    source: np.ndarray,
+    threads: int,
+) -> None:
     """Fills ``values`` and ``channels`` (each (n,) float32 or int32, one entry per ray of
     ``returns.index`` in its order) except ``incidence_deg``: ``values`` is ``source`` (depth or
     range) where a ray gives a return, NaN elsewhere; channels as ``measure_image`` has them."""
@@ -156,6 +230,19 @@ def image_pixels(values: np.ndarray, channels: dict[str, np.ndarray], beams: Bea
         if name in measure_kernel.RECORD_FIELDS:
             outputs[name] = (channel.view(np.uint8), channel.dtype.itemsize)
     measure_kernel.write_records(
-        outputs, records=returns.index.shape[0], placement="organized", xyz64=False, threads=threads,
-        **_inputs(beams, returns, hits, reflectivity, reference_range_m=reference_range_m, frame="sensor", rays=None,
-                  value=source))
+        outputs,
+        records=returns.index.shape[0],
+        placement="organized",
+        xyz64=False,
+        threads=threads,
+        **_inputs(
+            beams,
+            returns,
+            hits,
+            reflectivity,
+            reference_range_m=reference_range_m,
+            frame="sensor",
+            rays=None,
+            value=source,
+        ),
+    )

@@ -19,7 +19,8 @@ model of what comes in; :meth:`TimedPose.pose` and :func:`motion_of` turn what w
 from __future__ import annotations
 
 import math
-from typing import Annotated, Any, Sequence, overload
+from collections.abc import Sequence
+from typing import Annotated, Any, overload
 
 import numpy as np
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, field_validator
@@ -105,7 +106,9 @@ class Pose:
 
     __slots__ = ("_position", "_orientation")
 
-    def __init__(self, position: Any = (0.0, 0.0, 0.0), orientation: Any = (0.0, 0.0, 0.0, 1.0), *, field: str = "pose"):
+    def __init__(
+        self, position: Any = (0.0, 0.0, 0.0), orientation: Any = (0.0, 0.0, 0.0, 1.0), *, field: str = "pose"
+    ):
         position = _vector(position, 3, f"{field}.position")
         orientation = _unit_quaternions(_vector(orientation, 4, f"{field}.orientation"), f"{field}.orientation")
         position.setflags(write=False)
@@ -114,11 +117,11 @@ class Pose:
         self._orientation = orientation
 
     @classmethod
-    def identity(cls) -> "Pose":
+    def identity(cls) -> Pose:
         return cls()
 
     @classmethod
-    def from_values(cls, values: Sequence[float], *, field: str = "pose") -> "Pose":
+    def from_values(cls, values: Sequence[float], *, field: str = "pose") -> Pose:
         """From ``x, y, z`` (identity orientation) or ``x, y, z, qx, qy, qz, qw``."""
         values = list(values)
         if len(values) == 3:
@@ -155,7 +158,7 @@ class Pose:
         """Body-frame directions ``(..., 3)`` to world directions (no translation)."""
         return rotate(self._orientation, np.asarray(vectors, dtype=np.float64))
 
-    def at(self, time_s: float) -> "Pose":
+    def at(self, time_s: float) -> Pose:
         """The pose at any time: this one (a sensor standing still), as :meth:`Trajectory.at` answers."""
         return self
 
@@ -205,7 +208,7 @@ class Trajectory:
         self._set(times_s, positions, orientations)
 
     @classmethod
-    def from_arrays(cls, times_s: Any, positions: Any, orientations: Any) -> "Trajectory":
+    def from_arrays(cls, times_s: Any, positions: Any, orientations: Any) -> Trajectory:
         """From ``times_s (N,)``, ``positions (N, 3)`` and ``orientations (N, 4)`` (x, y, z, w; normalised here)."""
         trajectory = cls.__new__(cls)
         positions = np.array(positions, dtype=np.float64)
@@ -284,7 +287,8 @@ class Trajectory:
         return PoseArray(positions, orientations)
 
     def sample(self, times_s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Positions ``(N, 3)`` and unit orientations ``(N, 4)`` at ``times_s (N,)``; rejects times outside the range."""
+        """Positions ``(N, 3)`` and unit orientations ``(N, 4)`` at ``times_s (N,)``; rejects times
+        outside the range."""
         times = np.asarray(times_s, dtype=np.float64).reshape(-1)
         start, end = float(self._times[0]), float(self._times[-1])
         slack = 1e-9 * max(1.0, abs(start), abs(end))

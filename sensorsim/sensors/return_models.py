@@ -11,7 +11,7 @@ kernel's parameters for the same model (:meth:`kernel_parameters`), so that
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import ClassVar, Literal, Union
+from typing import ClassVar, Literal
 
 import numpy as np
 
@@ -42,8 +42,9 @@ class RangeReturns:
     def noisy(self) -> bool:
         return self.noise_sigma_m > 0.0
 
-    def gate(self, t: np.ndarray, axial: np.ndarray | None, normal: np.ndarray | None,
-             ideal: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
+    def gate(
+        self, t: np.ndarray, axial: np.ndarray | None, normal: np.ndarray | None, ideal: bool
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
         """``(valid, range_m, None)`` of rays cast ``t`` far (float64, written over), with their
         standard normal draws (None: no noise); the NumPy reference of the native kernel."""
         range_m = t
@@ -58,9 +59,16 @@ class RangeReturns:
 
     def kernel_parameters(self, *, noise: bool, dropout: bool, ideal: bool) -> dict[str, float | bool]:
         """The native kernel's ``ReturnModel`` of this measurement (src/core/measure.h)."""
-        return dict(noise=noise, quantise=not ideal and self.resolution_m > 0.0, dropout=dropout,
-                    sigma_m=self.noise_sigma_m, step_m=self.resolution_m, range_min_m=self.range_min_m,
-                    range_max_m=self.range_max_m, dropout_probability=self.dropout_probability)
+        return dict(
+            noise=noise,
+            quantise=not ideal and self.resolution_m > 0.0,
+            dropout=dropout,
+            sigma_m=self.noise_sigma_m,
+            step_m=self.resolution_m,
+            range_min_m=self.range_min_m,
+            range_max_m=self.range_max_m,
+            dropout_probability=self.dropout_probability,
+        )
 
 
 @dataclass(frozen=True)
@@ -83,8 +91,9 @@ class DepthReturns:
     def noisy(self) -> bool:
         return (self.noise_c0_m, self.noise_c1, self.noise_c2_per_m) != (0.0, 0.0, 0.0)
 
-    def gate(self, t: np.ndarray, axial: np.ndarray | None, normal: np.ndarray | None,
-             ideal: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
+    def gate(
+        self, t: np.ndarray, axial: np.ndarray | None, normal: np.ndarray | None, ideal: bool
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
         """``(valid, range_m, depth_m)`` of pixels cast ``t`` far (float64, written over) whose rays
         make ``axial`` cosines with the optical axis, with their standard normal draws (None: no
         noise); the NumPy reference of the native kernel."""
@@ -100,9 +109,17 @@ class DepthReturns:
 
     def kernel_parameters(self, *, noise: bool, dropout: bool, ideal: bool) -> dict[str, float | bool]:
         """The native kernel's ``ReturnModel`` of this measurement (src/core/measure.h)."""
-        return dict(depth_camera=True, noise=noise, dropout=dropout, c0_m=self.noise_c0_m, c1=self.noise_c1,
-                    c2_per_m=self.noise_c2_per_m, depth_min_m=self.depth_min_m, depth_max_m=self.depth_max_m,
-                    dropout_probability=self.dropout_probability)
+        return dict(
+            depth_camera=True,
+            noise=noise,
+            dropout=dropout,
+            c0_m=self.noise_c0_m,
+            c1=self.noise_c1,
+            c2_per_m=self.noise_c2_per_m,
+            depth_min_m=self.depth_min_m,
+            depth_max_m=self.depth_max_m,
+            dropout_probability=self.dropout_probability,
+        )
 
 
-Measurement = Union[RangeReturns, DepthReturns]
+Measurement = RangeReturns | DepthReturns

@@ -26,10 +26,9 @@ a job passes ``[seed, sensor, frame]``, the service ``[seed, sweep]``), a
 from __future__ import annotations
 
 import time
-from collections.abc import Callable, Iterator, Mapping
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
-from typing import Sequence, Union
 
 import numpy as np
 
@@ -46,6 +45,8 @@ from sensorsim.sensors.firing import (
     fires_in_beamset_order,
     firing_blocks,
 )
+from sensorsim.sensors.footprint import subray_directions
+from sensorsim.sensors.lidar_physics import LidarPhysics
 from sensorsim.sensors.measure import (
     IMAGE_CHANNELS,
     Fields,
@@ -59,8 +60,6 @@ from sensorsim.sensors.measure import (
     optional_fields,
     reflectivity_table,
 )
-from sensorsim.sensors.footprint import subray_directions
-from sensorsim.sensors.lidar_physics import LidarPhysics
 from sensorsim.sensors.pose import Pose, Trajectory
 from sensorsim.sensors.return_models import RangeReturns
 from sensorsim.sensors.sensor_models import SensorModel, SensorSpec, make_beams, sensor_model
@@ -68,10 +67,10 @@ from sensorsim.sensors.sensor_models import SensorModel, SensorSpec, make_beams,
 PRODUCTS = ("cloud", "image")
 
 #: What ``seed`` may be (see the module docstring).
-Seed = Union[int, Sequence[int], np.random.Generator, None]
+Seed = int | Sequence[int] | np.random.Generator | None
 
 #: What ``products`` may be: "cloud", "image", both, or None for the sensor's own.
-Products = Union[str, Sequence[str], None]
+Products = str | Sequence[str] | None
 
 
 @dataclass(frozen=True)
@@ -119,7 +118,7 @@ def resolve_reflectivity(spec: Reflectivity, scene: RayCaster) -> Reflectivity:
     if not isinstance(spec, Mapping) or not any(isinstance(key, str) and key != "default" for key in spec):
         return spec
     names = list(getattr(scene, "geometry_names", None) or [])
-    resolved: dict[Union[int, str], float] = {}
+    resolved: dict[int | str, float] = {}
     for key, value in spec.items():
         if isinstance(key, str) and key != "default":
             if key not in names:
@@ -141,8 +140,14 @@ def _products(model: SensorModel, products: Products) -> tuple[str, ...]:
     return wanted
 
 
-def _prepare(sensor: SensorSpec | SensorModel, pose_or_trajectory: Pose | Trajectory, reflectivity: Reflectivity,
-             scene: RayCaster, frame: str, fields: Fields) -> tuple[SensorModel, Reflectivity]:
+def _prepare(
+    sensor: SensorSpec | SensorModel,
+    pose_or_trajectory: Pose | Trajectory,
+    reflectivity: Reflectivity,
+    scene: RayCaster,
+    frame: str,
+    fields: Fields,
+) -> tuple[SensorModel, Reflectivity]:
     """Everything checked before a ray is made: the sensor, the motion, the frame, fields, reflectivity."""
     model = sensor_model(sensor)
     if frame not in FRAMES:
@@ -195,10 +200,21 @@ class ScanPipeline:
     rays are cast only as blocks are asked for.
     """
 
-    def __init__(self, scene: RayCaster, sensor: SensorSpec | SensorModel, pose_or_trajectory: Pose | Trajectory, *,
-                 frame: str = "sensor", fields: Fields = None, ideal: bool = False, seed: Seed = None,
-                 threads: int | None = None, start_time_s: float = 0.0, reflectivity: Reflectivity = None,
-                 organized: bool = False):
+    def __init__(
+        self,
+        scene: RayCaster,
+        sensor: SensorSpec | SensorModel,
+        pose_or_trajectory: Pose | Trajectory,
+        *,
+        frame: str = "sensor",
+        fields: Fields = None,
+        ideal: bool = False,
+        seed: Seed = None,
+        threads: int | None = None,
+        start_time_s: float = 0.0,
+        reflectivity: Reflectivity = None,
+        organized: bool = False,
+    ):
         self.model, self.reflectivity = _prepare(sensor, pose_or_trajectory, reflectivity, scene, frame, fields)
         self.scene = scene
         self.motion = pose_or_trajectory
@@ -231,8 +247,9 @@ class ScanPipeline:
         return about if run > about else max(1, about // run) * run
 
     def _cast(self, block: FiringBlock, outputs: list[str]) -> RayHits:
-        return cast_runs(self.scene, block.origins, block.directions, block.run, float(self.beams.range_max_m),
-                         outputs, self.threads)
+        return cast_runs(
+            self.scene, block.origins, block.directions, block.run, float(self.beams.range_max_m), outputs, self.threads
+        )
 
     def cast_blocks(self, rays_per_block: int, proceed: Callable[[], bool] | None = None) -> Iterator[CastBlock]:
         """Each block of ``rays_per_block`` rays of the firing order (a spinning head's: whole
@@ -249,8 +266,9 @@ class ScanPipeline:
         if self.physics is not None:
             return self._cast_echoes(block, self.physics)
         hits = self._cast(block, outputs)
-        returns = measure_returns(self.beams, hits, ideal=self.ideal, rng=self.rng, index=block.index,
-                                  threads=self.threads)
+        returns = measure_returns(
+            self.beams, hits, ideal=self.ideal, rng=self.rng, index=block.index, threads=self.threads
+        )
         return CastBlock(block, hits, returns)
 
     def _cast_echoes(self, block: FiringBlock, physics: LidarPhysics) -> CastBlock:
@@ -269,15 +287,19 @@ class ScanPipeline:
             directions = subray_directions(block.directions, up, physics.offsets)
             origins = np.repeat(block.origins, count, axis=0)
         outputs = subray_outputs(optional_fields(self.fields), self.reflectivity)
-        hits = cast_runs(self.scene, origins, directions, block.run * count, float(self.beams.range_max_m), outputs,
-                         self.threads)
+        hits = cast_runs(
+            self.scene, origins, directions, block.run * count, float(self.beams.range_max_m), outputs, self.threads
+        )
         return hits, directions
 
-    def _echo_block(self, block: FiringBlock, physics: LidarPhysics, hits: RayHits, directions: np.ndarray) -> CastBlock:
+    def _echo_block(
+        self, block: FiringBlock, physics: LidarPhysics, hits: RayHits, directions: np.ndarray
+    ) -> CastBlock:
         measurement = self.model.measurement
         assert isinstance(measurement, RangeReturns)
-        point_hits, returns = echo_returns(measurement, physics, block.index, hits, directions, self.reflectivity,
-                                           self.rng)
+        point_hits, returns = echo_returns(
+            measurement, physics, block.index, hits, directions, self.reflectivity, self.rng
+        )
         reports = physics.reports
         rays = (block.origins, block.directions)
         if reports > 1:
@@ -288,9 +310,17 @@ class ScanPipeline:
         """The cloud records of a cast block (its points in firing order)."""
         block = cast.block
         rays = cast.rays if cast.rays is not None else (block.origins, block.directions)
-        return measure_records(self.beams, cast.hits, cast.returns, frame=self.frame, fields=self.fields,
-                               organized=self.organized, reflectivity=self.reflectivity,
-                               rays=rays, threads=self.threads)
+        return measure_records(
+            self.beams,
+            cast.hits,
+            cast.returns,
+            frame=self.frame,
+            fields=self.fields,
+            organized=self.organized,
+            reflectivity=self.reflectivity,
+            rays=rays,
+            threads=self.threads,
+        )
 
     def record_blocks(self, rays_per_block: int, proceed: Callable[[], bool] | None = None) -> Iterator[ScanBlock]:
         """The cloud, block by block, each block cast and measured when it is asked for."""
@@ -311,22 +341,31 @@ class ScanPipeline:
         if in_firing_order:
             block = next(firing_blocks(beams, beams.ray_count, self.threads))
             return self._image(self._cast(block, outputs), block.index)
-        hits = cast_runs(self.scene, beams.origins, beams.directions, beams.shape[1], float(beams.range_max_m),
-                         outputs, self.threads)
+        hits = cast_runs(
+            self.scene, beams.origins, beams.directions, beams.shape[1], float(beams.range_max_m), outputs, self.threads
+        )
         return self._image(hits, None)
 
     def _no_physics_image(self) -> None:
         if self.physics is not None:
             raise InvalidInputError(
-                "products", "a range image with the sensor's physics on (several returns per beam) is not made yet: "
-                "ask for the cloud, or set ideal")
+                "products",
+                "a range image with the sensor's physics on (several returns per beam) is not made yet: "
+                "ask for the cloud, or set ideal",
+            )
 
     def _image(self, hits: RayHits, order: np.ndarray | None) -> RangeImage | DepthImage:
         """``order`` None: the hits are in the BeamSet's order; else the firing order they were cast in."""
         index = None if order is None or fires_in_beamset_order(self.beams) else order
         return measure_image(  # index None: the BeamSet's order, which lets the image be written in place
-            self.beams, hits, fields=optional_fields(self.fields, allowed=IMAGE_CHANNELS), ideal=self.ideal,
-            rng=self.rng, reflectivity=self.reflectivity, index=index, scan_start_s=self.start_time_s,
+            self.beams,
+            hits,
+            fields=optional_fields(self.fields, allowed=IMAGE_CHANNELS),
+            ideal=self.ideal,
+            rng=self.rng,
+            reflectivity=self.reflectivity,
+            index=index,
+            scan_start_s=self.start_time_s,
             threads=self.threads,
         )
 
@@ -356,8 +395,13 @@ class ScanPipeline:
         rng = self.rng
         state = rng.bit_generator.state if rng is not None and len(wanted) > 1 else None
         if "cloud" in wanted:
-            cloud = self.records(CastBlock(block, hits, measure_returns(
-                beams, hits, ideal=self.ideal, rng=rng, index=block.index, threads=self.threads)))
+            cloud = self.records(
+                CastBlock(
+                    block,
+                    hits,
+                    measure_returns(beams, hits, ideal=self.ideal, rng=rng, index=block.index, threads=self.threads),
+                )
+            )
         if "image" in wanted:
             if state is not None and rng is not None:
                 rng.bit_generator.state = state  # the image reports the very returns the cloud holds
@@ -388,9 +432,19 @@ def scan(
     Arguments as :class:`ScanPipeline`; products : "cloud", "image" or both (default: the cloud
     for a LiDAR, the image for a depth camera).
     """
-    pipeline = ScanPipeline(scene, sensor, pose_or_trajectory, frame=frame, fields=fields, ideal=ideal, seed=seed,
-                            threads=threads, start_time_s=start_time_s, reflectivity=reflectivity,
-                            organized=organized)
+    pipeline = ScanPipeline(
+        scene,
+        sensor,
+        pose_or_trajectory,
+        frame=frame,
+        fields=fields,
+        ideal=ideal,
+        seed=seed,
+        threads=threads,
+        start_time_s=start_time_s,
+        reflectivity=reflectivity,
+        organized=organized,
+    )
     return pipeline.result(products)
 
 
@@ -415,9 +469,23 @@ def scan_blocks(
     LiDAR, exactly ``columns_per_block`` whole columns (the last block may be shorter). Arguments
     as :func:`scan`; the blocks put together equal ``scan(...).cloud``.
     """
-    if isinstance(columns_per_block, bool) or not isinstance(columns_per_block, (int, np.integer)) or columns_per_block < 1:
+    if (
+        isinstance(columns_per_block, bool)
+        or not isinstance(columns_per_block, (int, np.integer))
+        or columns_per_block < 1
+    ):
         raise InvalidInputError("columns_per_block", f"must be a positive integer, got {columns_per_block!r}")
-    pipeline = ScanPipeline(scene, sensor, pose_or_trajectory, frame=frame, fields=fields, ideal=ideal, seed=seed,
-                            threads=threads, start_time_s=start_time_s, reflectivity=reflectivity,
-                            organized=organized)
+    pipeline = ScanPipeline(
+        scene,
+        sensor,
+        pose_or_trajectory,
+        frame=frame,
+        fields=fields,
+        ideal=ideal,
+        seed=seed,
+        threads=threads,
+        start_time_s=start_time_s,
+        reflectivity=reflectivity,
+        organized=organized,
+    )
     yield from pipeline.record_blocks(int(columns_per_block) * pipeline.model.shape[0])

@@ -33,7 +33,7 @@ from collections import OrderedDict
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Literal, Protocol, Union
+from typing import Literal, Protocol
 
 import numpy as np
 
@@ -55,7 +55,9 @@ from sensorsim.sensors.return_models import DepthReturns, Measurement, RangeRetu
 
 #: the body-frame rays kept for reuse, in bytes all told (a 128 x 2048 head's are about 12 MB)
 BODY_RAYS_CACHE_BYTES = 64 * 2**20
-_cache: OrderedDict[int, tuple[SensorConfig, SensorFrameRays, int]] = OrderedDict()  # id(config) -> (config, rays, bytes)
+_cache: OrderedDict[int, tuple[SensorConfig, SensorFrameRays, int]] = (
+    OrderedDict()
+)  # id(config) -> (config, rays, bytes)
 _cache_lock = threading.Lock()
 
 Product = Literal["cloud", "image"]
@@ -154,8 +156,11 @@ class _Model:
 
 def _lidar_returns(config: SpinningLidarConfig | PatternLidarConfig) -> RangeReturns:
     return RangeReturns(
-        range_min_m=config.range_min_m, range_max_m=config.range_max_m, resolution_m=config.range_resolution_m,
-        noise_sigma_m=config.range_noise_sigma_m, dropout_probability=config.dropout_probability,
+        range_min_m=config.range_min_m,
+        range_max_m=config.range_max_m,
+        resolution_m=config.range_resolution_m,
+        noise_sigma_m=config.range_noise_sigma_m,
+        dropout_probability=config.dropout_probability,
         physics=None if config.physics is None else lidar_physics(config.physics),
     )
 
@@ -198,7 +203,11 @@ class SpinningLidar(_Lidar):
 
     def summary(self) -> tuple[str, str, str]:
         rows, columns = self.shape
-        return ("spinning_lidar", f"{rows} ch x {columns} col @ {self.config.rotation_hz:g} Hz", _range_text(self.config))
+        return (
+            "spinning_lidar",
+            f"{rows} ch x {columns} col @ {self.config.rotation_hz:g} Hz",
+            _range_text(self.config),
+        )
 
 
 @dataclass(frozen=True, eq=False)
@@ -235,9 +244,13 @@ class DepthCamera(_Model):
     def measurement(self) -> DepthReturns:
         config = self.config
         return DepthReturns(
-            depth_min_m=config.depth_min_m, depth_max_m=config.depth_max_m, noise_c0_m=config.axial_noise_c0_m,
-            noise_c1=config.axial_noise_c1, noise_c2_per_m=config.axial_noise_c2_per_m,
-            dropout_probability=config.dropout_probability, intrinsics=Intrinsics(*config.intrinsics),
+            depth_min_m=config.depth_min_m,
+            depth_max_m=config.depth_max_m,
+            noise_c0_m=config.axial_noise_c0_m,
+            noise_c1=config.axial_noise_c1,
+            noise_c2_per_m=config.axial_noise_c2_per_m,
+            dropout_probability=config.dropout_probability,
+            intrinsics=Intrinsics(*config.intrinsics),
         )
 
     def body_rays(self, start_time_s: float = 0.0) -> SensorFrameRays:
@@ -245,8 +258,11 @@ class DepthCamera(_Model):
 
     def summary(self) -> tuple[str, str, str]:
         config = self.config
-        return ("depth_camera", f"{config.width_px} x {config.height_px} px, fx {config.intrinsics[0]:.1f}",
-                f"{config.depth_min_m:g}-{config.depth_max_m:g} m")
+        return (
+            "depth_camera",
+            f"{config.width_px} x {config.height_px} px, fx {config.intrinsics[0]:.1f}",
+            f"{config.depth_min_m:g}-{config.depth_max_m:g} m",
+        )
 
 
 #: config class -> its model class: the one place that knows the kinds
@@ -256,7 +272,7 @@ _MODELS: dict[type, Callable[..., SensorModel]] = {
     DepthCameraConfig: DepthCamera,
 }
 
-SensorSpec = Union[SensorConfig, str, Path, Mapping[str, object]]
+SensorSpec = SensorConfig | str | Path | Mapping[str, object]
 
 
 def sensor_model(sensor: SensorSpec | SensorModel) -> SensorModel:
@@ -310,8 +326,12 @@ def sensor_frame_rays(config: SensorSpec | SensorModel, start_time_s: float = 0.
     return sensor_model(config).body_rays(start_time_s)
 
 
-def make_beams(sensor: SensorSpec | SensorModel, pose_or_trajectory: Pose | Trajectory, start_time_s: float = 0.0,
-               threads: int | None = None) -> BeamSet:
+def make_beams(
+    sensor: SensorSpec | SensorModel,
+    pose_or_trajectory: Pose | Trajectory,
+    start_time_s: float = 0.0,
+    threads: int | None = None,
+) -> BeamSet:
     """The BeamSet of one scan that starts at ``start_time_s``.
 
     sensor             : a model, a sensor config, or anything :func:`load_sensor` accepts (preset name, path, mapping)

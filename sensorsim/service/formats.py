@@ -44,8 +44,8 @@ def format_from_name(file_name: str | None) -> str | None:
     if extension in _NEUTRAL_EXTENSIONS:
         return None
     raise UnsupportedMediaError(
-        "file", f"file type {extension!r} of {file_name!r} is not a mesh format this service takes "
-        f"({', '.join(MESH_FORMATS)})"
+        "file",
+        f"file type {extension!r} of {file_name!r} is not a mesh format this service takes ({', '.join(MESH_FORMATS)})",
     )
 
 
@@ -76,8 +76,9 @@ def sniff_format(head: bytes, total_size: int) -> str:
     if _looks_like_obj(head):
         return "obj"
     raise UnsupportedMediaError(
-        "file", f"cannot tell the mesh format from the file name or the content; name the file with one of "
-        f"the extensions {', '.join('.' + f for f in MESH_FORMATS)}"
+        "file",
+        f"cannot tell the mesh format from the file name or the content; name the file with one of "
+        f"the extensions {', '.join('.' + f for f in MESH_FORMATS)}",
     )
 
 

@@ -34,7 +34,8 @@ from __future__ import annotations
 
 import json
 import struct
-from typing import Any, BinaryIO, Iterator
+from collections.abc import Iterator
+from typing import Any, BinaryIO
 
 MEDIA_TYPE = "application/vnd.sensorsim.frames"
 VERSION = 1

@@ -30,8 +30,8 @@ from __future__ import annotations
 import math
 import threading
 import time
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
-from typing import Callable, Iterator, Sequence
 
 import numpy as np
 
@@ -39,9 +39,9 @@ from sensorsim.errors import InvalidInputError, LimitExceededError, RequestTimeo
 from sensorsim.io.cloud import CloudMeta, cloud_dtype
 from sensorsim.io.formats import CLOUD_FORMATS, IMAGE_FORMATS, FileFormat
 from sensorsim.sensors.config import SensorConfig
+from sensorsim.sensors.firing import RayCaster
 from sensorsim.sensors.measure import IMAGE_CHANNELS, optional_fields
 from sensorsim.sensors.pose import Pose, TimedPose, Trajectory, trajectory_of
-from sensorsim.sensors.firing import RayCaster
 from sensorsim.sensors.scan import CastBlock, ScanPipeline
 from sensorsim.sensors.sensor_models import SensorModel, sensor_model
 from sensorsim.service import framing, sensors
@@ -134,7 +134,8 @@ def _motion(
         count = int(math.floor(span / duration + 1e-9))
         if count < 1:
             raise InvalidInputError(
-                field_name, f"the trajectory spans {span:.6g} s, shorter than one scan of this sensor ({duration:.6g} s)"
+                field_name,
+                f"the trajectory spans {span:.6g} s, shorter than one scan of this sensor ({duration:.6g} s)",
             )
     check_count(count)
     trajectory = trajectory_of(poses, field=field_name)
@@ -229,7 +230,9 @@ class _Clock:
         if self.stop.is_set():
             return False
         if time.monotonic() > self.deadline:
-            raise RequestTimeoutError("request", f"the scan ran past the time limit of {self.timeout:g} s and was stopped")
+            raise RequestTimeoutError(
+                "request", f"the scan ran past the time limit of {self.timeout:g} s and was stopped"
+            )
         return True
 
 
@@ -242,8 +245,15 @@ def _seed(seed: int | None, sweep: int) -> list[int] | None:
 def _pipeline(plan: ScanPlan, sweep: Sweep) -> ScanPipeline:
     """The sensor layer's pipeline of one sweep of the plan."""
     return ScanPipeline(
-        plan.scene, plan.model, sweep.motion, frame=plan.frame, fields=plan.fields, ideal=plan.ideal,
-        seed=_seed(plan.seed, sweep.index), threads=plan.limits.threads, start_time_s=sweep.start_s,
+        plan.scene,
+        plan.model,
+        sweep.motion,
+        frame=plan.frame,
+        fields=plan.fields,
+        ideal=plan.ideal,
+        seed=_seed(plan.seed, sweep.index),
+        threads=plan.limits.threads,
+        start_time_s=sweep.start_s,
         organized=plan.organized,
     )
 
@@ -320,8 +330,12 @@ def _frames(plan: ScanPlan, clock: _Clock, on_rays: Callable[[int], None]) -> It
                     meta = _cloud_meta(plan, sweep)
                     yield framing.json_frame(
                         framing.SWEEP,
-                        {"sweep": sweep.index, "scan_start_s": sweep.start_s,
-                         "position": list(meta.position), "orientation": list(meta.orientation)},
+                        {
+                            "sweep": sweep.index,
+                            "scan_start_s": sweep.start_s,
+                            "position": list(meta.position),
+                            "orientation": list(meta.orientation),
+                        },
                     )
                     announced = True
                 points += int(records.shape[0])
@@ -330,11 +344,18 @@ def _frames(plan: ScanPlan, clock: _Clock, on_rays: Callable[[int], None]) -> It
             if clock.stop.is_set():
                 return
     except (RequestTimeoutError, InvalidInputError) as error:
-        yield framing.json_frame(framing.ERROR, {"error": "timeout" if isinstance(error, RequestTimeoutError) else "invalid_input",
-                                                 "detail": error.message, "field": error.field})
+        yield framing.json_frame(
+            framing.ERROR,
+            {
+                "error": "timeout" if isinstance(error, RequestTimeoutError) else "invalid_input",
+                "detail": error.message,
+                "field": error.field,
+            },
+        )
         return
     yield framing.json_frame(
-        framing.END, {"points": points, "rays": rays, "sweeps": len(plan.sweeps), "seconds": round(time.monotonic() - started, 6)}
+        framing.END,
+        {"points": points, "rays": rays, "sweeps": len(plan.sweeps), "seconds": round(time.monotonic() - started, 6)},
     )
 
 
@@ -378,8 +399,15 @@ def _records_of(pipeline: ScanPipeline, casts: list[CastBlock]) -> Iterator[np.n
 
 
 def depth_exr(
-    store: SceneStore, scene_id: str, *, sensor: str | dict[str, object], poses: Sequence[TimedPose], limits: Limits,
-    fields: Sequence[str] | None = None, ideal: bool = False, seed: int | None = None,
+    store: SceneStore,
+    scene_id: str,
+    *,
+    sensor: str | dict[str, object],
+    poses: Sequence[TimedPose],
+    limits: Limits,
+    fields: Sequence[str] | None = None,
+    ideal: bool = False,
+    seed: int | None = None,
     on_rays: Callable[[int], None] = lambda n: None,
 ) -> bytes:
     """An OpenEXR file: a depth camera's z-depth image (intrinsics in the header), or a LiDAR's
@@ -398,17 +426,29 @@ def depth_exr(
     rays = model.ray_count
     if rays > limits.max_rays_per_request:
         raise LimitExceededError(
-            "sensor", f"the image casts {rays} rays, more than the limit of {limits.max_rays_per_request}",
-            limit=limits.max_rays_per_request, value=rays,
+            "sensor",
+            f"the image casts {rays} rays, more than the limit of {limits.max_rays_per_request}",
+            limit=limits.max_rays_per_request,
+            value=rays,
         )
     scene = store.scene(record.id)
     started = time.monotonic()
     sweep = sweeps[0]
-    pipeline = ScanPipeline(scene, model, sweep.motion, fields=fields, ideal=ideal, seed=_seed(seed, 0),
-                            threads=limits.threads, start_time_s=sweep.start_s)
+    pipeline = ScanPipeline(
+        scene,
+        model,
+        sweep.motion,
+        fields=fields,
+        ideal=ideal,
+        seed=_seed(seed, 0),
+        threads=limits.threads,
+        start_time_s=sweep.start_s,
+    )
     # the image's rays draw in its row-major order, as this route always has (see ScanPipeline.image)
     image = pipeline.image(in_firing_order=False)
     on_rays(rays)
     if time.monotonic() - started > limits.request_timeout_s:  # one frame: checked once it is measured
-        raise RequestTimeoutError("request", f"the image took longer than the time limit of {limits.request_timeout_s:g} s")
+        raise RequestTimeoutError(
+            "request", f"the image took longer than the time limit of {limits.request_timeout_s:g} s"
+        )
     return IMAGE_FORMATS["exr"].bytes_function()(image, limits.threads)

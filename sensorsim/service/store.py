@@ -36,10 +36,11 @@ import os
 import re
 import secrets
 import threading
+from collections.abc import Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Iterator
+from typing import Any
 
 import numpy as np
 
@@ -91,7 +92,7 @@ class SceneRecord:
         }
 
     @classmethod
-    def from_dict(cls, data: dict) -> "SceneRecord":
+    def from_dict(cls, data: dict) -> SceneRecord:
         return cls(
             id=check_scene_id(data["id"]),
             name=str(data["name"]),
@@ -131,8 +132,10 @@ class PendingUpload:
         if self.size + len(data) > self.max_bytes:
             self.abort()
             raise LimitExceededError(
-                "file", f"the upload is larger than the limit of {self.max_bytes} bytes",
-                limit=self.max_bytes, value=self.size + len(data),
+                "file",
+                f"the upload is larger than the limit of {self.max_bytes} bytes",
+                limit=self.max_bytes,
+                value=self.size + len(data),
             )
         if len(self.head) < SNIFF_BYTES:
             self.head += data[: SNIFF_BYTES - len(self.head)]
@@ -162,7 +165,7 @@ class PendingUpload:
         except FileNotFoundError:
             pass
 
-    def __enter__(self) -> "PendingUpload":
+    def __enter__(self) -> PendingUpload:
         return self
 
     def __exit__(self, *exc: Any) -> None:
@@ -199,7 +202,7 @@ class SceneStore:
 
     # ----------------------------------------------------------------------------- lifecycle
 
-    def open(self) -> "SceneStore":
+    def open(self) -> SceneStore:
         """Create the folders and recover from a crash: remove temporary files whose writer is
         gone, meshes without a sidecar, and sidecars without a mesh. Returns self."""
         self.scenes_dir.mkdir(parents=True, exist_ok=True)
@@ -330,8 +333,10 @@ class SceneStore:
         triangles = sum(int(m.faces.shape[0]) for m in meshes)
         if triangles > self.max_triangles:
             raise LimitExceededError(
-                "file", f"the mesh has {triangles} triangles, more than the limit of {self.max_triangles}",
-                limit=self.max_triangles, value=triangles,
+                "file",
+                f"the mesh has {triangles} triangles, more than the limit of {self.max_triangles}",
+                limit=self.max_triangles,
+                value=triangles,
             )
         try:
             scene = Scene.from_meshes([(m.vertices, m.faces) for m in meshes], threads=self.threads)
@@ -393,9 +398,7 @@ class SceneStore:
         return record
 
     def stored_count(self) -> int:
-        return sum(
-            1 for name in self._entries() if name.endswith(".json") and SCENE_ID_PATTERN.match(name[:-5])
-        )
+        return sum(1 for name in self._entries() if name.endswith(".json") and SCENE_ID_PATTERN.match(name[:-5]))
 
     # ----------------------------------------------------------------------------- files
 
