@@ -115,11 +115,6 @@ struct SetupLanes<4> {
     using F = __m128;
     using FI = __v4si;  // a float lane's bits
     static D sqrt(D x) { return _mm256_sqrt_pd(x); }
-    template <typename M>
-    static bool all(M mask) {  // every lane of a comparison (of doubles or of floats) true
-        if constexpr (sizeof(mask[0]) == 8) return _mm256_movemask_pd(reinterpret_cast<__m256d>(mask)) == 0xF;
-        else return _mm_movemask_ps(reinterpret_cast<__m128>(mask)) == 0xF;
-    }
     template <typename T>
     static D gather(const T* p, const size_t* quads, int a) {
         p += 3 * quads[0] + a;
@@ -134,11 +129,6 @@ struct SetupLanes<8> {
     using F = __m256;
     using FI = __v8si;
     static D sqrt(D x) { return _mm512_maskz_sqrt_pd(0xFF, x); }  // (GCC 12 warns inside the unmasked form)
-    template <typename M>
-    static bool all(M mask) {  // every lane of a comparison (of doubles or of floats) true
-        if constexpr (sizeof(mask[0]) == 8) return _mm512_movepi64_mask(reinterpret_cast<__m512i>(mask)) == 0xFF;
-        else return _mm256_movemask_ps(reinterpret_cast<__m256>(mask)) == 0xFF;
-    }
     template <typename T>
     static D gather(const T* p, const size_t* quads, int a) {
         const T* p0 = p + 3 * quads[0] + a;
@@ -177,6 +167,11 @@ SENSORSIM_INLINE bool load_rays(const T* origins, const T* directions, const siz
     constexpr double kFar = std::numeric_limits<float>::max();
     const double t_hi = t_max < kFar ? t_max : kFar;  // as make_ray
     if (!(t_min >= 0.0 && t_min <= t_hi)) return false;
+    auto all = [](auto mask) {  // every lane of a comparison true
+        for (int l = 0; l < N; ++l)
+            if (!mask[l]) return false;
+        return true;
+    };
     constexpr double kInf = std::numeric_limits<double>::infinity();
     const double anchor_a[3] = {anchor.x, anchor.y, anchor.z};
     D o[3], d[3], ad[3];
@@ -184,12 +179,11 @@ SENSORSIM_INLINE bool load_rays(const T* origins, const T* directions, const siz
         o[a] = L::gather(origins, quads, a) - anchor_a[a];
         d[a] = L::gather(directions, quads, a);
         ad[a] = vabs(d[a]);
+        if (!all(vabs(o[a]) < kInf) || !all(ad[a] < kInf)) return false;
     }
     const D m01 = ad[0] > ad[1] ? ad[0] : ad[1];
     const D m = m01 > ad[2] ? m01 : ad[2];
-    const auto finite = (vabs(o[0]) < kInf) & (vabs(o[1]) < kInf) & (vabs(o[2]) < kInf) & (ad[0] < kInf) &
-                        (ad[1] < kInf) & (ad[2] < kInf);
-    if (!L::all(finite & (m > 0.0))) return false;
+    if (!all(m > 0.0)) return false;
     const D inv_m = 1.0 / m;
     const D s0 = d[0] * inv_m, s1 = d[1] * inv_m, s2 = d[2] * inv_m;
     const D n = L::sqrt(s0 * s0 + s1 * s1 + s2 * s2);
@@ -204,8 +198,8 @@ SENSORSIM_INLINE bool load_rays(const T* origins, const T* directions, const siz
         fd[a] = __builtin_convertvector(unit[a], F) + 0.0f;
         fi[a] = fd[a] == 0.0f ? F{} + kInfF : 1.0f / fd[a];
         fa[a] = vabs(fo[a]);
+        if (!all(fa[a] < kInfF)) return false;
     }
-    if (!L::all((fa[0] < kInfF) & (fa[1] < kInfF) & (fa[2] < kInfF))) return false;
     for (int a = 0; a < 3; ++a) {
         std::memcpy(block.o[a] + q, &fo[a], sizeof(F)), std::memcpy(block.d[a] + q, &fd[a], sizeof(F));
         std::memcpy(block.inv[a] + q, &fi[a], sizeof(F)), std::memcpy(block.abs_o[a] + q, &fa[a], sizeof(F));
