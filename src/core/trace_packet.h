@@ -32,12 +32,6 @@ void trace_packet(const SceneView& sv, const Ray* rays, const Setup& setup, Hit*
         best_prim[l] = ~0u;
         shear_ready[l] = false;
     }
-    DoubleLanes<W> gathered;  // the rays' double part, for report_distances, unless the block has it
-    const DoubleLanes<W>* dbl = setup.block ? &setup.block->dbl : nullptr;
-    if (dbl == nullptr) {
-        for (int l = 0; l < W; ++l) gathered.set(l, rays[l]);
-        dbl = &gathered;
-    }
     V best_v = V::load(best);
     float best_max = *std::max_element(best, best + W);
 
@@ -72,8 +66,6 @@ void trace_packet(const SceneView& sv, const Ray* rays, const Setup& setup, Hit*
                 store(t, t_v);
                 store(lam, lam_v);
                 store(mu, mu_v);
-                alignas(64) double t_user[W];
-                const int in_interval = report_distances(r, *dbl, t_user);
                 bool changed = false;
                 int todo = hit | ambiguous;
                 while (todo) {
@@ -83,10 +75,11 @@ void trace_packet(const SceneView& sv, const Ray* rays, const Setup& setup, Hit*
                     if ((ambiguous & (1 << l)) &&  // (rare)
                         decide_edge(sv, r, setup.whole(rays, l), shear[l], shear_ready[l], ll, mm) != Verdict::Hit)
                         continue;
-                    if (beats(tt, r.prim, best[l], best_prim[l]) && (in_interval >> l & 1)) {
+                    double t_user;
+                    if (beats(tt, r.prim, best[l], best_prim[l]) && accept<Kernel::Record>(r, rays[l], tt, t_user)) {
                         best[l] = tt;
                         best_prim[l] = r.prim;
-                        hits[l] = {tt, i, ll, mm, t_user[l]};
+                        hits[l] = {tt, i, ll, mm, t_user};
                         found[l] = true;
                         changed = true;
                     }

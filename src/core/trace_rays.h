@@ -25,43 +25,6 @@ inline bool load_ray(const T* origins, const T* directions, size_t i, Vec3d anch
 
 /// The float part of W prepared rays, lane by lane: what a packet and its frustum are made of,
 /// without gathering it again from W Rays.
-/// The double part of W prepared rays, lane by lane: what report_distances reads.
-template <int W>
-struct DoubleLanes {
-    alignas(64) double od[3][W];
-    alignas(64) double dd[3][W];
-    alignas(64) double length[W];
-    alignas(64) double t_lo[W];
-    alignas(64) double t_hi[W];
-
-    void set(int l, const Ray& r) {  // lane l from a Ray
-        for (int a = 0; a < 3; ++a) od[a][l] = r.od[a], dd[a][l] = r.dd[a];
-        length[l] = r.length;
-        t_lo[l] = r.t_lo;
-        t_hi[l] = r.t_hi;
-    }
-};
-
-/// report_distance (tri_record.h) for the W rays of a packet and one record, every lane at
-/// once: the same operations in the same order in each lane, so the same bits as ray by ray.
-/// Writes every lane's distance; returns the bit mask of the lanes whose distance lies in their
-/// interval.
-template <int W>
-SENSORSIM_INLINE int report_distances(const TriRecord& r, const DoubleLanes<W>& x, double* t_user) {
-    const int k = static_cast<int>(r.k_flags & 3u), u = kNext[k + 1], v = kNext[k + 2];
-    const double n_u = r.n_u, n_v = r.n_v, n_d = r.n_d;
-    const double *dk = x.dd[k], *du = x.dd[u], *dv = x.dd[v];
-    const double *ok = x.od[k], *ou = x.od[u], *ov = x.od[v];
-    for (int l = 0; l < W; ++l) {
-        const double den = dk[l] + n_u * du[l] + n_v * dv[l];
-        const double num = n_d - ok[l] - n_u * ou[l] - n_v * ov[l];
-        t_user[l] = static_cast<double>(static_cast<float>(num / den / x.length[l]));
-    }
-    int mask = 0;
-    for (int l = 0; l < W; ++l) mask |= (t_user[l] >= x.t_lo[l] && t_user[l] <= x.t_hi[l]) << l;
-    return mask;
-}
-
 template <int W>
 struct RayBlock {
     alignas(64) float o[3][W];
@@ -70,13 +33,11 @@ struct RayBlock {
     alignas(64) float abs_o[3][W];
     alignas(64) float t_min[W];
     alignas(64) float t_max[W];
-    DoubleLanes<W> dbl;
 
     void set(int l, const Ray& r) {  // lane l from a Ray
         for (int a = 0; a < 3; ++a) o[a][l] = r.o[a], d[a][l] = r.d[a], inv[a][l] = r.inv[a], abs_o[a][l] = r.abs_o[a];
         t_min[l] = r.t_min;
         t_max[l] = r.t_max;
-        dbl.set(l, r);
     }
     void get(int l, Ray& r) const {  // the float part of a Ray from lane l
         for (int a = 0; a < 3; ++a) r.o[a] = o[a][l], r.d[a] = d[a][l], r.inv[a] = inv[a][l], r.abs_o[a] = abs_o[a][l];
@@ -87,19 +48,20 @@ struct RayBlock {
 
 
 #if defined(SENSORSIM_TRACE_AVX2)
-/// The double part of N Rays, lanes q .. q + N of the block, where the vector setup stored it
-/// (load_rays); their float part stays in the block (RayBlock::get).
-template <int N, typename Block>
-SENSORSIM_INLINE void set_double_part(Ray* rays, Block& block, int q, double t_lo, double t_hi) {
+/// The double part of N Rays from the lanes the vector setup stored (load_rays);
+/// their float part stays in the block (RayBlock::get).
+template <int N>
+SENSORSIM_INLINE void set_double_part(Ray* rays, const double (&o)[3][N], const double (&unit)[3][N],
+                                      const double (&len)[N], double t_lo, double t_hi) {
     for (int l = 0; l < N; ++l) {
         Ray& ray = rays[l];
         for (int a = 0; a < 3; ++a) {
-            ray.od[a] = block.dbl.od[a][q + l];
-            ray.dd[a] = block.dbl.dd[a][q + l];
+            ray.od[a] = o[a][l];
+            ray.dd[a] = unit[a][l];
         }
-        ray.length = block.dbl.length[q + l];
-        ray.t_lo = block.dbl.t_lo[q + l] = t_lo;
-        ray.t_hi = block.dbl.t_hi[q + l] = t_hi;
+        ray.length = len[l];
+        ray.t_lo = t_lo;
+        ray.t_hi = t_hi;
     }
 }
 
@@ -218,10 +180,10 @@ SENSORSIM_INLINE bool load_rays(const T* origins, const T* directions, const siz
     constexpr float kMaxF = std::numeric_limits<float>::max();
     const F t_max_f = t_up < kMaxF ? t_up : F{} + kMaxF;
     std::memcpy(block.t_min + q, &t_min_f, sizeof(F)), std::memcpy(block.t_max + q, &t_max_f, sizeof(F));
-    for (int a = 0; a < 3; ++a)
-        std::memcpy(block.dbl.od[a] + q, &o[a], sizeof(D)), std::memcpy(block.dbl.dd[a] + q, &unit[a], sizeof(D));
-    std::memcpy(block.dbl.length + q, &len, sizeof(D));
-    set_double_part<N>(rays, block, q, t_min, t_hi);
+    alignas(64) double o_l[3][N], unit_l[3][N], len_l[N];
+    for (int a = 0; a < 3; ++a) std::memcpy(o_l[a], &o[a], sizeof(D)), std::memcpy(unit_l[a], &unit[a], sizeof(D));
+    std::memcpy(len_l, &len, sizeof(D));
+    set_double_part(rays, o_l, unit_l, len_l, t_min, t_hi);
     return true;
 }
 #endif
