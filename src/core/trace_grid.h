@@ -67,15 +67,16 @@ SENSORSIM_INLINE void load_group(const Cast<T>& c, const size_t* start, GroupRay
     for (int q = 0; q < W; q += 4) {
 #if defined(SENSORSIM_TRACE_AVX512)
         if (q % 8 == 0 && W - q >= 8 &&
-            load_rays<8>(c.origins, c.directions, start + q / 4, anchor, c.t_min, c.t_max, g.rays + q, g.block, q)) {
+            load_rays8(c.origins, c.directions, start[q / 4], start[q / 4 + 1], anchor, c.t_min, c.t_max, g.rays + q,
+                       g.block, q)) {
             g.in_block_only[q / 4] = g.in_block_only[q / 4 + 1] = true;
             std::fill(g.valid + q, g.valid + q + 8, true);
             q += 4;
             continue;
         }
 #endif
-        g.in_block_only[q / 4] =
-            load_rays<4>(c.origins, c.directions, start + q / 4, anchor, c.t_min, c.t_max, g.rays + q, g.block, q);
+        g.in_block_only[q / 4] = load_rays4(c.origins, c.directions, start[q / 4], anchor, c.t_min, c.t_max, g.rays + q,
+                                            g.block, q);
         if (g.in_block_only[q / 4]) {
             std::fill(g.valid + q, g.valid + q + 4, true);
         } else {
