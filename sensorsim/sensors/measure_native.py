@@ -17,6 +17,7 @@ only choose the kernel's inputs and outputs.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
@@ -59,16 +60,19 @@ def returns(
     on the threads, and the generator is then moved on past them; any other is asked for them."""
     count = t.shape[0]
     columns = 2 * noisy + dropout
-    stream = _pcg64_stream(rng) if columns else None
-    uniform = None
+    stream = None
+    uniform: np.ndarray | None = None
     if columns:
+        if rng is None:
+            raise ValueError("noise and dropout draw from a generator: rng is None")
+        stream = _pcg64_stream(rng)
         uniform = (
             rng.random((count, columns))
             if stream is None
             else measure_kernel.draw_uniforms(stream, (count, columns), threads)
         )
     # NumPy's log1p, on the same contiguous negated draws the reference takes it of
-    log_term = np.log1p(-uniform[:, 0]) if noisy else None
+    log_term = np.log1p(-uniform[:, 0]) if noisy and uniform is not None else None
     model = measure_kernel.return_model(**measurement.kernel_parameters(noise=noisy, dropout=dropout, ideal=ideal))
     result = measure_kernel.measure_returns(
         model,
@@ -80,7 +84,7 @@ def returns(
         threads,
         image=image,
     )
-    if stream is not None:
+    if stream is not None and rng is not None:
         _move_on(rng, count * columns)
     return result
 
@@ -97,6 +101,7 @@ def _move_on(rng: np.random.Generator, draws: int) -> None:
     """Leaves ``rng`` where ``rng.random`` of ``draws`` doubles would: advanced by that many outputs,
     with the half output it may hold for 32-bit draws still held (``advance`` alone drops it)."""
     bit_generator = rng.bit_generator
+    assert isinstance(bit_generator, np.random.PCG64), "only a PCG64 stream is drawn natively"
     before = bit_generator.state
     bit_generator.advance(draws)
     after = bit_generator.state
@@ -197,9 +202,10 @@ def cloud_records(
     C-contiguous in the kernel's dtypes."""
     raw = cloud.view(np.uint8)
     outputs = {}
-    for name in cloud.dtype.names:
+    fields: Mapping[str, tuple] = cloud.dtype.fields or {}
+    for name in fields:
         if name in measure_kernel.RECORD_FIELDS:
-            outputs[name] = (raw[cloud.dtype.fields[name][1] :], cloud.dtype.itemsize)
+            outputs[name] = (raw[fields[name][1] :], cloud.dtype.itemsize)
     measure_kernel.write_records(
         outputs,
         records=cloud.shape[0],
