@@ -103,6 +103,8 @@ def join_negative_values(argv: list[str], options: tuple[str, ...]) -> list[str]
 def renamed(error: InvalidInputError, old: str, new: str) -> InvalidInputError:
     """``error`` with its field ``old`` (or ``old.*``) named ``new`` instead (CLI names for library fields)."""
     field = error.field
+    if field is None:
+        return error
     if field == old:
         return InvalidInputError(new, error.message)
     if field.startswith(old + "."):

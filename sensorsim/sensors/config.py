@@ -307,6 +307,7 @@ class SpinningLidarConfig(_RangeFields):
         """Columns (firing cycles) per rotation."""
         if self.columns_per_rotation is not None:
             return self.columns_per_rotation
+        assert self.azimuth_resolution_deg is not None, "the validator asks for one of the two"
         return int(round(360.0 / self.azimuth_resolution_deg))
 
     @property
@@ -481,7 +482,9 @@ class DepthCameraConfig(_Model):
     def intrinsics(self) -> tuple[float, float, float, float]:
         """(fx, fy, cx, cy) in pixels, whichever way they were given."""
         if self.hfov_deg is None:
-            return (self.fx_px, self.fy_px, self.cx_px, self.cy_px)
+            fx_px, fy_px, cx_px, cy_px = self.fx_px, self.fy_px, self.cx_px, self.cy_px
+            assert fx_px is not None and fy_px is not None and cx_px is not None and cy_px is not None, "validated"
+            return (fx_px, fy_px, cx_px, cy_px)
         fx = 0.5 * self.width_px / math.tan(math.radians(self.hfov_deg) / 2.0)
         fy = fx if self.vfov_deg is None else 0.5 * self.height_px / math.tan(math.radians(self.vfov_deg) / 2.0)
         return (fx, fy, 0.5 * (self.width_px - 1), 0.5 * (self.height_px - 1))

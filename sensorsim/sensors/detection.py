@@ -38,7 +38,7 @@ _erfc = np.frompyfunc(math.erfc, 1, 1)
 def normal_cdf(x: np.ndarray) -> np.ndarray:
     """Phi(x), the standard normal CDF, elementwise (libm's erfc: no SciPy at run time)."""
     values = np.asarray(x, dtype=np.float64)
-    return 0.5 * _erfc(-values / math.sqrt(2.0)).astype(np.float64)
+    return 0.5 * np.asarray(_erfc(-values / math.sqrt(2.0)), dtype=np.float64)
 
 
 @dataclass(frozen=True)
