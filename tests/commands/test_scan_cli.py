@@ -251,127 +251,32 @@ def bad_sensor_yaml(tmp_path) -> Path:
     return path
 
 
+def _scan(*extra: str, scene="builtin:street", sensor="velodyne_vlp16", pose="0,0,0", out="a.pcd") -> list[str]:
+    """``sensorsim scan`` arguments: a good command with the options given changed (None: left
+    out), then ``extra``."""
+    arguments = ["scan"]
+    for flag, value in (("--scene", scene), ("--sensor", sensor), ("--pose", pose), ("--out", out)):
+        if value is not None:
+            arguments += [flag, value]
+    return arguments + list(extra)
+
+
 @pytest.mark.parametrize(
     ("arguments", "needles"),
     [
-        (
-            ["scan", "--scene", "missing.obj", "--sensor", "velodyne_vlp16", "--pose", "0,0,0", "--out", "a.pcd"],
-            ["--scene", "missing.obj"],
-        ),
-        (
-            ["scan", "--scene", "builtin:moon", "--sensor", "velodyne_vlp16", "--pose", "0,0,0", "--out", "a.pcd"],
-            ["--scene", "builtin:street"],
-        ),
-        (
-            ["scan", "--scene", "builtin:street", "--sensor", "velodyne_vlp99", "--pose", "0,0,0", "--out", "a.pcd"],
-            ["--sensor", "velodyne_vlp99"],
-        ),
-        (
-            ["scan", "--scene", "builtin:street", "--sensor", "velodyne_vlp16", "--pose", "0,0", "--out", "a.pcd"],
-            ["--pose", "3 or 7"],
-        ),
-        (
-            ["scan", "--scene", "builtin:street", "--sensor", "velodyne_vlp16", "--pose", "0,0,x", "--out", "a.pcd"],
-            ["--pose"],
-        ),
-        (
-            [
-                "scan",
-                "--scene",
-                "builtin:street",
-                "--sensor",
-                "velodyne_vlp16",
-                "--pose",
-                "0,0,0,0,0,0,0",
-                "--out",
-                "a.pcd",
-            ],
-            ["--pose.orientation"],
-        ),
-        (
-            ["scan", "--scene", "builtin:street", "--sensor", "velodyne_vlp16", "--pose", "0,0,0", "--out", "a.xyz"],
-            ["--out", ".xyz"],
-        ),
-        (["scan", "--scene", "builtin:street", "--sensor", "velodyne_vlp16", "--pose", "0,0,0"], ["--out"]),
-        (
-            [
-                "scan",
-                "--scene",
-                "builtin:street",
-                "--sensor",
-                "velodyne_vlp16",
-                "--pose",
-                "0,0,0",
-                "--out",
-                "a.pcd",
-                "--frame",
-                "map",
-            ],
-            ["--frame", "map"],
-        ),
-        (
-            [
-                "scan",
-                "--scene",
-                "builtin:street",
-                "--sensor",
-                "velodyne_vlp16",
-                "--pose",
-                "0,0,0",
-                "--out",
-                "a.pcd",
-                "--fields",
-                "range,colour",
-            ],
-            ["--fields[1]", "colour"],
-        ),
-        (
-            [
-                "scan",
-                "--scene",
-                "builtin:street",
-                "--sensor",
-                "velodyne_vlp16",
-                "--pose",
-                "0,0,0",
-                "--out",
-                "a.pcd",
-                "--seed",
-                "-1",
-            ],
-            ["--seed"],
-        ),
-        (
-            [
-                "scan",
-                "--scene",
-                "builtin:street",
-                "--sensor",
-                "velodyne_vlp16",
-                "--pose",
-                "0,0,0",
-                "--out",
-                "a.pcd",
-                "--threads",
-                "0",
-            ],
-            ["--threads"],
-        ),
-        (
-            [
-                "scan",
-                "--scene",
-                "builtin:street",
-                "--sensor",
-                "velodyne_vlp16",
-                "--pose",
-                "0,0,0",
-                "--out",
-                "a.pcd",
-                "--bogus",
-            ],
-            ["--bogus"],
-        ),
+        (_scan(scene="missing.obj"), ["--scene", "missing.obj"]),
+        (_scan(scene="builtin:moon"), ["--scene", "builtin:street"]),
+        (_scan(sensor="velodyne_vlp99"), ["--sensor", "velodyne_vlp99"]),
+        (_scan(pose="0,0"), ["--pose", "3 or 7"]),
+        (_scan(pose="0,0,x"), ["--pose"]),
+        (_scan(pose="0,0,0,0,0,0,0"), ["--pose.orientation"]),
+        (_scan(out="a.xyz"), ["--out", ".xyz"]),
+        (_scan(out=None), ["--out"]),
+        (_scan("--frame", "map"), ["--frame", "map"]),
+        (_scan("--fields", "range,colour"), ["--fields[1]", "colour"]),
+        (_scan("--seed", "-1"), ["--seed"]),
+        (_scan("--threads", "0"), ["--threads"]),
+        (_scan("--bogus"), ["--bogus"]),
         (["scna"], ["scna"]),
         ([], ["command"]),
         (["run", "no_such_job.yaml"], ["job", "no_such_job.yaml"]),
