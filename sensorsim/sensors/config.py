@@ -585,7 +585,7 @@ def _load_file(path: Path):
 
 
 #: preset file -> ((mtime_ns, size) when parsed, its config): configs are frozen, so one parse
-#: serves every later load (PyYAML's pure-Python parser takes 10-20 ms a preset)
+#: serves every later load (PyYAML's pure-Python parser is slow next to a scan; docs/decisions.md)
 _presets: dict[Path, tuple[tuple[int, int], Any]] = {}
 _presets_lock = threading.Lock()
 

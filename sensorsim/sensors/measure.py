@@ -345,9 +345,9 @@ def _draws(measurement: Measurement, ideal: bool, rng: Any, count: int) -> tuple
     normal = None
     if noisy:
         # Box-Muller: 1 - u lies in (0, 1], so the logarithm is finite. The cosine is float64 on
-        # a contiguous copy (twice as fast as on the strided column). float32's, 10x faster, is
-        # not used: NumPy's vectorised float32 cosine gives other last bits on other CPUs, where
-        # its float64 sine and cosine do not (see "Randomness" above for log1p).
+        # a contiguous copy (NumPy's vectorised loop wants one). float32's, faster still, is not
+        # used: NumPy's vectorised float32 cosine gives other last bits on other CPUs, where its
+        # float64 sine and cosine do not (see "Randomness" above for log1p; docs/decisions.md).
         angle = np.multiply(uniform[:, 1], 2.0 * np.pi)
         normal = np.sqrt(-2.0 * np.log1p(-uniform[:, 0]))
         normal *= np.cos(angle, out=angle)
