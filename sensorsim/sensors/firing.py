@@ -139,10 +139,15 @@ def cast_runs(
         hits = scene.cast_rays(
             origins.reshape(-1, run, 3), directions.reshape(-1, run, 3), 0.0, t_max, outputs=outputs, threads=threads
         )
+
+        def flat(a: np.ndarray | None) -> np.ndarray | None:
+            return None if a is None else a.reshape((count,) + a.shape[2:])
+
         return RayHits(
-            *(
-                None if a is None else a.reshape((count,) + a.shape[2:])
-                for a in (hits.t_hit, hits.primitive_ids, hits.geometry_ids, hits.primitive_uvs, hits.primitive_normals)
-            )
+            hits.t_hit.reshape(count),
+            flat(hits.primitive_ids),
+            flat(hits.geometry_ids),
+            flat(hits.primitive_uvs),
+            flat(hits.primitive_normals),
         )
     return scene.cast_rays(origins, directions, 0.0, t_max, outputs=outputs, threads=threads)

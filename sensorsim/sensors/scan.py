@@ -384,10 +384,10 @@ class ScanPipeline:
         if self.physics is not None:  # a cloud alone (see _no_physics_image)
             subray_hits, directions = self._cast_subrays(block, self.physics)
             cast = time.perf_counter()
-            cloud = self.records(self._echo_block(block, self.physics, subray_hits, directions))
+            physics_cloud = self.records(self._echo_block(block, self.physics, subray_hits, directions))
             done = time.perf_counter()
             seconds = {"rays": made - started, "cast": cast - made, "measure": done - cast}
-            return ScanResult(beams=beams, cloud=cloud, meta=self.meta(), image=None, seconds=seconds)
+            return ScanResult(beams=beams, cloud=physics_cloud, meta=self.meta(), image=None, seconds=seconds)
         hits = self._cast(block, cast_outputs(self.fields, self.reflectivity, intensity="cloud" in wanted))
         cast = time.perf_counter()
 

@@ -281,9 +281,17 @@ def _cloud_meta(plan: ScanPlan, sweep: Sweep) -> CloudMeta:
         frame=plan.frame,
         sensor=plan.sensor_name,
         scan_start_s=sweep.start_s,
-        position=tuple(float(v) for v in pose.position),
-        orientation=tuple(float(v) for v in pose.orientation),
+        position=_floats3(pose.position),
+        orientation=_floats4(pose.orientation),
     )
+
+
+def _floats3(v: np.ndarray) -> tuple[float, float, float]:
+    return (float(v[0]), float(v[1]), float(v[2]))
+
+
+def _floats4(v: np.ndarray) -> tuple[float, float, float, float]:
+    return (float(v[0]), float(v[1]), float(v[2]), float(v[3]))
 
 
 def scan_chunks(
@@ -339,7 +347,7 @@ def _frames(plan: ScanPlan, clock: _Clock, on_rays: Callable[[int], None]) -> It
                     )
                     announced = True
                 points += int(records.shape[0])
-                yield framing.frame(framing.DATA, memoryview(records).cast("B") if records.size else b"")
+                yield framing.frame(framing.DATA, records.data.cast("B") if records.size else b"")
             rays += plan.rays_per_sweep
             if clock.stop.is_set():
                 return
