@@ -246,8 +246,9 @@ void trace_band(const Cast<T>& c, size_t columns, size_t band) {
 
 /// The closest hits of n rays; columns > 0: they are a row-major grid of that many columns.
 template <typename Simd, Kernel K, typename T>
-void cast_rays(const SceneView& sv, const T* origins, const T* directions, size_t n, size_t columns, double t_min,
-               double t_max, const HitOutputs& out, int threads) {
+void cast_rays(const SceneView& sv, const T* origins, const T* directions, size_t n,
+               [[maybe_unused]] size_t columns,  // (the scalar build has no grid path)
+               double t_min, double t_max, const HitOutputs& out, int threads) {
     const Cast<T> c{sv, origins, directions, t_min, t_max, out};
 #if defined(__SSE2__)
     if constexpr (PacketLanes<Simd>::kLanes == 16) {

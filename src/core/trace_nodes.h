@@ -38,6 +38,11 @@ inline void plane_offsets(int a, bool neg, uint32_t& near_off, uint32_t& far_off
 /// The far distance's padding (1 + 2 gamma(3)), so that rounding never culls a box the ray touches.
 constexpr float kBoxPad = 1.0f + 2.0f * gamma_f(3);
 
+/// The scalar vmax and vmin, with the lane types' semantics (SSE's maxps / minps): the second
+/// operand when either is NaN.
+SENSORSIM_INLINE float vmax(float a, float b) { return a > b ? a : b; }
+SENSORSIM_INLINE float vmin(float a, float b) { return a < b ? a : b; }
+
 /// One axis of the slab test, in lanes of V or in a float: the entry and exit distances so far,
 /// narrowed by the two planes of the axis (vmax / vmin drop a NaN from 0 * inf, see above).
 template <typename V>
@@ -45,11 +50,6 @@ SENSORSIM_INLINE void slab_axis(V near_plane, V far_plane, V o, V inv, V& tn, V&
     tn = vmax((near_plane - o) * inv, tn);
     tf = vmin((far_plane - o) * inv, tf);
 }
-
-/// The scalar vmax and vmin, with the lane types' semantics (SSE's maxps / minps): the second
-/// operand when either is NaN.
-SENSORSIM_INLINE float vmax(float a, float b) { return a > b ? a : b; }
-SENSORSIM_INLINE float vmin(float a, float b) { return a < b ? a : b; }
 
 inline NodeRay make_node_ray(const Ray& ray) {
     NodeRay nr;
