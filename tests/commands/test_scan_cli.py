@@ -91,20 +91,7 @@ def delft_outputs(tmp_path_factory):
     paths = {}
     for extension in ("pcd", "ply", "las", "npy"):
         path = folder / f"scan.{extension}"
-        code = main(
-            [
-                "scan",
-                "--scene",
-                str(DATA / "delft.obj"),
-                "--sensor",
-                "velodyne_vlp16",
-                "--pose",
-                DELFT_POSE,
-                "--ideal",
-                "--out",
-                str(path),
-            ]
-        )
+        code = main(_scan("--ideal", scene=str(DATA / "delft.obj"), pose=DELFT_POSE, out=str(path)))
         assert code == 0
         paths[extension] = path
     return paths
@@ -132,20 +119,9 @@ def test_scan_outputs_hold_the_same_points(delft_outputs):
 def test_scan_of_a_wall_with_a_depth_camera_writes_z_depth_exr(tmp_path, capsys):
     out = tmp_path / "depth.exr"
     code, stdout, _ = run_cli(
-        [
-            "scan",
-            "--scene",
-            str(wall_file(tmp_path)),
-            "--sensor",
-            "realsense_d435",
-            "--pose",
-            "0,0,0",
-            "--ideal",
-            "--out",
-            str(out),
-            "--fields",
-            "intensity",
-        ],
+        _scan(
+            "--ideal", "--fields", "intensity", scene=str(wall_file(tmp_path)), sensor="realsense_d435", out=str(out)
+        ),
         capsys,
     )
     assert code == 0 and "realsense_d435" in stdout
@@ -163,19 +139,7 @@ def test_scan_of_a_wall_with_a_depth_camera_writes_z_depth_exr(tmp_path, capsys)
 def test_scan_of_a_lidar_to_exr_is_its_range_image(tmp_path, capsys):
     out = tmp_path / "range.exr"
     code, _, _ = run_cli(
-        [
-            "scan",
-            "--scene",
-            "builtin:street",
-            "--sensor",
-            "velodyne_vlp16",
-            "--pose",
-            "0,-2.2,1.97",
-            "--seed",
-            "1",
-            "--out",
-            str(out),
-        ],
+        _scan("--seed", "1", pose="0,-2.2,1.97", out=str(out)),
         capsys,
     )
     assert code == 0
@@ -188,21 +152,15 @@ def test_scan_of_a_lidar_to_exr_is_its_range_image(tmp_path, capsys):
 def test_scan_world_frame_npz_with_fields_and_a_negative_pose(tmp_path, capsys):
     out = tmp_path / "world.npz"
     code, _, _ = run_cli(
-        [
-            "scan",
-            "--scene",
-            "builtin:street",
-            "--sensor",
-            "livox_mid40",
-            "--pose",
-            "-5,-2.2,1.97",
+        _scan(
             "--frame",
             "world",
             "--fields",
             "range,normal,geometry_id",
-            "--out",
-            str(out),
-        ],
+            sensor="livox_mid40",
+            pose="-5,-2.2,1.97",
+            out=str(out),
+        ),
         capsys,
     )
     assert code == 0
@@ -219,19 +177,7 @@ def test_same_seed_same_file_other_seed_other_file(tmp_path, capsys):
     for index, seed in enumerate(("7", "7", "8")):
         out = tmp_path / f"noisy{index}.npy"
         code, _, _ = run_cli(
-            [
-                "scan",
-                "--scene",
-                "builtin:street",
-                "--sensor",
-                "velodyne_vlp16",
-                "--pose",
-                "0,-2.2,1.97",
-                "--seed",
-                seed,
-                "--out",
-                str(out),
-            ],
+            _scan("--seed", seed, pose="0,-2.2,1.97", out=str(out)),
             capsys,
         )
         assert code == 0
@@ -292,17 +238,7 @@ def test_bad_arguments_exit_2_with_one_line(arguments, needles, capsys, tmp_path
 
 def test_a_bad_sensor_file_names_the_key(bad_sensor_yaml, capsys, tmp_path):
     code, _, err = run_cli(
-        [
-            "scan",
-            "--scene",
-            "builtin:street",
-            "--sensor",
-            str(bad_sensor_yaml),
-            "--pose",
-            "0,0,2",
-            "--out",
-            str(tmp_path / "a.pcd"),
-        ],
+        _scan(sensor=str(bad_sensor_yaml), pose="0,0,2", out=str(tmp_path / "a.pcd")),
         capsys,
     )
     assert_one_line_error(code, err, "channels[3].elevation_deg", "95")
@@ -312,17 +248,7 @@ def test_an_unwritable_output_is_reported_not_raised(capsys, tmp_path):
     blocker = tmp_path / "file"
     blocker.write_text("not a folder")
     code, _, err = run_cli(
-        [
-            "scan",
-            "--scene",
-            "builtin:street",
-            "--sensor",
-            "livox_mid40",
-            "--pose",
-            "0,0,2",
-            "--out",
-            str(blocker / "a.pcd"),
-        ],
+        _scan(sensor="livox_mid40", pose="0,0,2", out=str(blocker / "a.pcd")),
         capsys,
     )
     assert_one_line_error(code, err, "--out")
@@ -338,7 +264,7 @@ def test_a_real_process_prints_one_line_for_bad_arguments(tmp_path):
     )
     for arguments, needle in [
         (
-            ["scan", "--scene", "builtin:street", "--sensor", "velodyne_vlp16", "--pose", "1,2", "--out", "a.pcd"],
+            _scan(pose="1,2"),
             "--pose",
         ),
         (["run", str(bad_job)], "seeed"),
