@@ -90,5 +90,10 @@ class RequestTimeoutError(FieldError, TimeoutError):
     """A request's computation ran past the configured time limit and was stopped."""
 
 
+class StorageFullError(FieldError, OSError):
+    """The disk (or the quota) of a store is full: what was being written is removed again, and
+    what was stored before stays as it was."""
+
+
 class FeatureUnavailableError(FieldError):
     """A feature this installation does not have (yet): e.g. scans before the sensor layer exists."""

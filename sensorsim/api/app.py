@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
+from typing import Any
 
 import anyio
 from fastapi import Depends, FastAPI
@@ -20,6 +21,7 @@ from sensorsim.api.compute import ComputePool
 from sensorsim.api.errors import install_error_handlers
 from sensorsim.api.metrics import Metrics, RequestMiddleware
 from sensorsim.api.routes import health, scans, scenes, sensors
+from sensorsim.api.schemas import document_sensor_configs
 from sensorsim.api.security import require_api_key
 from sensorsim.api.settings import Settings
 from sensorsim.service.store import SceneStore
@@ -67,6 +69,9 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.include_router(scenes.router, dependencies=protected)
     app.include_router(scans.router, dependencies=protected)
     app.include_router(sensors.router, dependencies=protected)
+    # every route with its full path, for the Allow header of a 405 (sensorsim.api.errors)
+    app.state.routes = [route for router in (health, scenes, scans, sensors) for route in router.router.routes]
+    _document(app)
     app.add_middleware(BodyLimitMiddleware, max_bytes=settings.max_request_bytes, exempt=_is_upload)
     app.add_middleware(RequestMiddleware, metrics=app.state.metrics)  # outermost: times and logs everything
     return app
@@ -75,3 +80,16 @@ def create_app(settings: Settings | None = None) -> FastAPI:
 def _is_upload(scope: dict) -> bool:
     """A scene upload, which streams to disk under its own limit (``max_upload_bytes``)."""
     return scope.get("method") == "POST" and scope.get("path", "").rstrip("/") == "/v1/scenes"
+
+
+def _document(app: FastAPI) -> None:
+    """The app's OpenAPI document, with what FastAPI cannot infer added (once, when first asked)."""
+    generate = app.openapi
+
+    def openapi() -> dict[str, Any]:
+        if app.openapi_schema is None:
+            document_sensor_configs(generate())
+        assert app.openapi_schema is not None, "FastAPI keeps the document it generates"
+        return app.openapi_schema
+
+    app.openapi = openapi  # type: ignore[method-assign]

@@ -4,12 +4,13 @@ from __future__ import annotations
 
 from typing import Annotated
 
-from fastapi import Depends, Request
+from fastapi import Depends, Path, Request
 
 from sensorsim.api.compute import ComputePool
 from sensorsim.api.metrics import Metrics
 from sensorsim.api.settings import Settings
-from sensorsim.service.store import SceneStore
+from sensorsim.service.sensors import PRESET_NAME
+from sensorsim.service.store import SCENE_ID_PATTERN, SceneStore
 
 
 def get_settings(request: Request) -> Settings:
@@ -32,3 +33,12 @@ SettingsDep = Annotated[Settings, Depends(get_settings)]
 StoreDep = Annotated[SceneStore, Depends(get_store)]
 MetricsDep = Annotated[Metrics, Depends(get_metrics)]
 ComputeDep = Annotated[ComputePool, Depends(get_compute)]
+
+#: path parameters, with the patterns the service checks (so that the OpenAPI document says them)
+SceneId = Annotated[
+    str, Path(pattern=SCENE_ID_PATTERN.pattern, description="a stored scene's id: 64 lower-case hex digits")
+]
+PresetName = Annotated[
+    str,
+    Path(pattern=PRESET_NAME.pattern, description="a preset name: lower-case letters, digits, '_' and '-'"),
+]

@@ -13,6 +13,7 @@ method not allowed                     405     ``method_not_allowed``
 LimitExceededError                     413     ``limit_exceeded``
 UnsupportedMediaError                  415     ``unsupported_media_type``
 InvalidInputError, request validation  422     ``invalid_input``
+StorageFullError (the disk is full)    507     ``insufficient_storage``
 FeatureUnavailableError                501     ``not_implemented``
 NativeCoreMissingError                 503     ``native_core_missing``
 RequestTimeoutError                    504     ``timeout``
@@ -37,6 +38,7 @@ from fastapi.responses import JSONResponse
 from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.requests import ClientDisconnect
 from starlette.responses import Response
+from starlette.routing import Match
 
 from sensorsim.errors import (
     FeatureUnavailableError,
@@ -47,6 +49,7 @@ from sensorsim.errors import (
     NotFoundError,
     RequestTimeoutError,
     SensorsimError,
+    StorageFullError,
     UnsupportedMediaError,
 )
 
@@ -74,6 +77,7 @@ STATUS_OF: Sequence[tuple[type[BaseException], int, str]] = (
     (FeatureUnavailableError, 501, "not_implemented"),
     (NativeCoreMissingError, 503, "native_core_missing"),
     (RequestTimeoutError, 504, "timeout"),
+    (StorageFullError, 507, "insufficient_storage"),
     (SensorsimError, 400, "bad_request"),
 )
 
@@ -166,6 +170,18 @@ def validation_response(errors: Sequence[dict]) -> JSONResponse:
     return JSONResponse(error_body("invalid_input", "; ".join(messages), field), status_code=422)
 
 
+def allowed_methods(request: Request) -> list[str]:
+    """Every method some route of the app (``app.state.routes``) takes at this request's path.
+    (Starlette's own ``Allow`` names only the first route whose path matches: ``GET`` for a path
+    that also takes ``DELETE``.)"""
+    methods: set[str] = set()
+    for route in request.app.state.routes:
+        match, _ = route.matches(request.scope)
+        if match is not Match.NONE:
+            methods.update(getattr(route, "methods", None) or ())
+    return sorted(methods)
+
+
 def install_error_handlers(app: FastAPI) -> None:
     """Route every exception through the table above."""
 
@@ -181,9 +197,14 @@ def install_error_handlers(app: FastAPI) -> None:
     async def _http(request: Request, exc: StarletteHTTPException) -> JSONResponse:
         code = _HTTP_CODES.get(exc.status_code, "http_error")
         detail = exc.detail if isinstance(exc.detail, str) else str(exc.detail)
+        headers = exc.headers
         if exc.status_code == 404 and detail == "Not Found":
             detail = f"no route {request.method} {request.url.path}"
-        return JSONResponse(error_body(code, detail, None), status_code=exc.status_code, headers=exc.headers)
+        elif exc.status_code == 405:
+            allowed = allowed_methods(request)
+            detail = f"{request.method} is not allowed on {request.url.path}; allowed: {', '.join(allowed)}"
+            headers = {**(headers or {}), "Allow": ", ".join(allowed)}
+        return JSONResponse(error_body(code, detail, None), status_code=exc.status_code, headers=headers)
 
     @app.exception_handler(ClientDisconnect)
     async def _client_left(request: Request, exc: ClientDisconnect) -> Response:

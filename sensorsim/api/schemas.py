@@ -2,11 +2,14 @@
 
 from __future__ import annotations
 
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+from pydantic import BaseModel, ConfigDict, Field, TypeAdapter, field_validator, model_validator
+from pydantic.json_schema import JsonDict
 
+from sensorsim.sensors.config import SensorConfig
 from sensorsim.sensors.pose import TimedPose
+from sensorsim.service.sensors import PRESET_NAME
 
 
 class ErrorOut(BaseModel):
@@ -17,18 +20,24 @@ class ErrorOut(BaseModel):
     field: str | None = Field(None, description="the offending field (dotted path), when there is one")
 
 
-#: ``responses=`` for routes, so the OpenAPI document lists the error shape
-ERRORS: dict[int | str, dict[str, Any]] = {
-    status: {"model": ErrorOut, "description": text}
-    for status, text in (
-        (400, "malformed request (e.g. a body that is not JSON)"),
-        (401, "missing or wrong X-API-Key (only when the server has a key)"),
-        (404, "no such scene or sensor"),
-        (413, "larger than a configured limit"),
-        (415, "unsupported media type"),
-        (422, "invalid input, field named"),
-    )
+#: what each error status means, for the OpenAPI document
+_ERROR_TEXT: dict[int, str] = {
+    400: "malformed request (e.g. a body that is not JSON)",
+    401: "missing or wrong X-API-Key (only when the server has a key)",
+    404: "no such scene or sensor",
+    413: "larger than a configured limit",
+    415: "unsupported media type",
+    422: "invalid input, field named",
+    503: "the native ray caster is not installed",
+    504: "the scan took longer than the configured limit",
+    507: "the server's disk is full: nothing was stored",
 }
+
+
+def errors(*statuses: int) -> dict[int | str, dict[str, Any]]:
+    """``responses=`` of a route: the error statuses it can answer, each with the error shape
+    (every route under ``/v1`` also answers 401 when the server has a key)."""
+    return {status: {"model": ErrorOut, "description": _ERROR_TEXT[status]} for status in (401, *statuses)}
 
 
 class SceneStats(BaseModel):
@@ -63,45 +72,82 @@ class SceneList(BaseModel):
     scenes: list[SceneOut]
 
 
-#: a pose in a request: the one pose model of the sensor layer (what job files use too)
-PoseIn = TimedPose
+class PoseIn(TimedPose):
+    """The pose of a sensor standing still: the one pose model of the sensor layer (what job
+    files use too), without a time."""
+
+    time_s: None = Field(None, description="not given: a single pose has no time (a trajectory's poses do)")
+
+    @field_validator("time_s", mode="before")
+    @classmethod
+    def _no_time(cls, value: object) -> None:
+        if value is not None:
+            raise ValueError("time_s belongs to the poses of a trajectory; a single pose has none")
+        return None
+
+
+class StampedPoseIn(TimedPose):
+    """A pose of a trajectory: the sensor layer's pose model, with its time required."""
+
+    time_s: float = Field(description="seconds; increasing along the trajectory")
+
+
+#: a preset name, as ``GET /v1/sensors`` lists them
+_PRESET = Field(min_length=1, max_length=64, pattern=PRESET_NAME.pattern)
+
+
+#: ``pose`` or ``trajectory``, exactly one of them (not null), as JSON Schema says it
+_ONE_MOTION: JsonDict = {
+    "oneOf": [
+        {
+            "required": [given],
+            "properties": {given: {"type": "object" if given == "pose" else "array"}, other: {"type": "null"}},
+        }
+        for given, other in (("pose", "trajectory"), ("trajectory", "pose"))
+    ]
+}
 
 
 class _SensorRequest(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", json_schema_extra=_ONE_MOTION)
 
-    sensor: str | dict[str, Any] = Field(
+    sensor: Annotated[str, _PRESET] | dict[str, Any] = Field(
         description="a preset name (GET /v1/sensors) or an inline sensor config (the YAML file's content as JSON)"
     )
     pose: PoseIn | None = Field(None, description="one pose (without time_s); give this or trajectory")
-    trajectory: list[PoseIn] | None = Field(
+    trajectory: list[StampedPoseIn] | None = Field(
         None,
-        description="two or more timestamped poses (time_s each, increasing): back-to-back sweeps over their time "
-        "span (a depth camera: one frame per pose)",
+        description="two or more timestamped poses (time_s each, strictly increasing): back-to-back sweeps over "
+        "their time span (a depth camera: one frame per pose)",
         min_length=2,
         max_length=100_000,
     )
     ideal: bool = Field(False, description="turn every random effect off (ground truth)")
-    seed: int | None = Field(None, ge=0, le=2**63 - 1, description="seed of the random effects")
+    seed: int | None = Field(
+        None,
+        ge=0,
+        le=2**53 - 1,
+        description="seed of the random effects (at most 2^53 - 1: exact in every JSON reader)",
+    )
 
-    @field_validator("pose")
+    @field_validator("sensor", mode="before")
     @classmethod
-    def _single_pose_has_no_time(cls, value: PoseIn | None) -> PoseIn | None:
-        if value is not None and value.time_s is not None:
-            raise ValueError("time_s belongs to the poses of a trajectory; a single pose has none")
+    def _preset_name_or_config(cls, value: object) -> object:
+        # one clear message instead of one per member of the union
+        if isinstance(value, str) and not PRESET_NAME.match(value):
+            raise ValueError("a preset name is 1 to 64 lower-case letters, digits, '_' and '-'")
+        if not isinstance(value, (str, dict)):
+            raise ValueError("must be a preset name or a sensor config (a JSON object)")
         return value
 
     @field_validator("trajectory")
     @classmethod
-    def _timestamped_in_order(cls, value: list[PoseIn] | None) -> list[PoseIn] | None:
-        if value is None:
-            return value
-        times = [p.time_s for p in value]
-        if None in times:
-            raise ValueError(f"every pose of a trajectory needs time_s; trajectory[{times.index(None)}] has none")
-        for k in range(1, len(times)):
-            if not times[k] > times[k - 1]:  # type: ignore[operator]
-                raise ValueError(f"time_s must increase: trajectory[{k}] has {times[k]!r} after {times[k - 1]!r}")
+    def _times_increase(cls, value: list[StampedPoseIn] | None) -> list[StampedPoseIn] | None:
+        # the one rule of a request that JSON Schema cannot say (the CI's schemathesis run is told it)
+        for k in range(1, len(value or ())):
+            earlier, later = value[k - 1].time_s, value[k].time_s  # type: ignore[index]
+            if not later > earlier:
+                raise ValueError(f"time_s must increase: trajectory[{k}] has {later!r} after {earlier!r}")
         return value
 
     @model_validator(mode="after")
@@ -110,7 +156,7 @@ class _SensorRequest(BaseModel):
             raise ValueError("give exactly one of 'pose' and 'trajectory'")
         return self
 
-    def poses(self) -> list[PoseIn]:
+    def poses(self) -> list[TimedPose]:
         return [self.pose] if self.pose is not None else list(self.trajectory or [])
 
 
@@ -130,3 +176,19 @@ class DepthRequest(_SensorRequest):
     fields: list[str] | None = Field(
         None, description="extra EXR channels: intensity, range, primitive_id, geometry_id, normal, ...", max_length=16
     )
+
+
+def document_sensor_configs(openapi: dict[str, Any]) -> None:
+    """Put the sensor config models into an OpenAPI document: a request's inline ``sensor`` is
+    validated by the sensor layer (so that its errors name the key path, as for a file), and so
+    is typed as a JSON object in the route; the document shows the configs themselves."""
+    configs = TypeAdapter(SensorConfig).json_schema(ref_template="#/components/schemas/{model}")
+    components = openapi.setdefault("components", {}).setdefault("schemas", {})
+    components.update(configs.pop("$defs"))
+    components["SensorConfig"] = configs
+    for request in ("ScanRequest", "DepthRequest"):
+        sensor = components[request]["properties"]["sensor"]
+        sensor["anyOf"] = [
+            branch if branch.get("type") != "object" else {"$ref": "#/components/schemas/SensorConfig"}
+            for branch in sensor["anyOf"]
+        ]

@@ -169,6 +169,7 @@ def upload_openapi() -> dict[str, Any]:
                             FILE_FIELD: {
                                 "type": "string",
                                 "format": "binary",
+                                "minLength": 1,
                                 "description": "the mesh: OBJ, PLY, STL, GLB or glTF (embedded buffers); "
                                 "the file name's extension, or else the content, tells the format",
                             }

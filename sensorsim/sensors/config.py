@@ -284,6 +284,12 @@ class SpinningLidarConfig(_RangeFields):
             )
         if self.azimuth_resolution_deg is not None:
             columns = 360.0 / self.azimuth_resolution_deg
+            if not columns <= MAX_RAYS_PER_SCAN:  # infinite too, for a subnormal resolution
+                raise _Problem(
+                    "azimuth_resolution_deg",
+                    f"360 / {self.azimuth_resolution_deg!r} = {columns:.6g} columns, more rays per scan than "
+                    f"MAX_RAYS_PER_SCAN ({MAX_RAYS_PER_SCAN})",
+                )
             if abs(columns - round(columns)) > 1e-6 * columns:
                 raise _Problem(
                     "azimuth_resolution_deg",
@@ -476,6 +482,13 @@ class DepthCameraConfig(_Model):
             if missing:
                 raise _Problem(missing[0], f"fx_px, fy_px, cx_px and cy_px go together; {', '.join(missing)} missing")
         _check_ray_count(self.ray_count, "width_px", f"{self.width_px} x {self.height_px} pixels")
+        fx, fy, _, _ = self.intrinsics
+        fx_key = "hfov_deg" if self.hfov_deg is not None else "fx_px"
+        fy_key = "vfov_deg" if self.vfov_deg is not None else fx_key if self.hfov_deg is not None else "fy_px"
+        for key, focal, size in ((fx_key, fx, self.width_px), (fy_key, fy, self.height_px)):
+            # a field of view of 1e-320 degrees: tan() underflows, and no pixel would have a ray
+            if not (focal > 0.0 and math.isfinite(focal) and math.isfinite(size / focal)):
+                raise _Problem(key, f"gives a focal length of {focal!r} px, with which no pixel has a finite ray")
         return self
 
     @property
@@ -485,8 +498,8 @@ class DepthCameraConfig(_Model):
             fx_px, fy_px, cx_px, cy_px = self.fx_px, self.fy_px, self.cx_px, self.cy_px
             assert fx_px is not None and fy_px is not None and cx_px is not None and cy_px is not None, "validated"
             return (fx_px, fy_px, cx_px, cy_px)
-        fx = 0.5 * self.width_px / math.tan(math.radians(self.hfov_deg) / 2.0)
-        fy = fx if self.vfov_deg is None else 0.5 * self.height_px / math.tan(math.radians(self.vfov_deg) / 2.0)
+        fx = _focal_px(self.width_px, self.hfov_deg)
+        fy = fx if self.vfov_deg is None else _focal_px(self.height_px, self.vfov_deg)
         return (fx, fy, 0.5 * (self.width_px - 1), 0.5 * (self.height_px - 1))
 
     @property
@@ -497,6 +510,12 @@ class DepthCameraConfig(_Model):
     @property
     def ray_count(self) -> int:
         return self.width_px * self.height_px
+
+
+def _focal_px(size_px: int, fov_deg: float) -> float:
+    """The focal length of a field of view edge to edge over ``size_px`` (inf when tan underflows)."""
+    half = math.tan(math.radians(fov_deg) / 2.0)
+    return 0.5 * size_px / half if half > 0.0 else math.inf
 
 
 # ---------------------------------------------------------------- loading

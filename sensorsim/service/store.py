@@ -44,7 +44,7 @@ from typing import Any
 
 import numpy as np
 
-from sensorsim.errors import InvalidInputError, LimitExceededError, NotFoundError
+from sensorsim.errors import InvalidInputError, LimitExceededError, NotFoundError, StorageFullError
 from sensorsim.geometry.loading import load_meshes
 from sensorsim.geometry.scene import Scene
 from sensorsim.service.formats import MESH_FORMATS, SNIFF_BYTES, format_from_name, sniff_format
@@ -119,7 +119,12 @@ class PendingUpload:
         self.head = b""
         self._hash = hashlib.sha256()
         self.path = directory / f"{_TEMP_PREFIX}{secrets.token_hex(8)}.part"
-        fd = os.open(self.path, os.O_WRONLY | os.O_CREAT | os.O_EXCL | os.O_CLOEXEC, 0o644)
+        try:
+            fd = os.open(self.path, os.O_WRONLY | os.O_CREAT | os.O_EXCL | os.O_CLOEXEC, 0o644)
+        except OSError as error:
+            if _is_disk_full(error):  # no inode left
+                raise _storage_full() from None
+            raise
         # held until the file is renamed or removed: tells recovery in another process that
         # this file's writer is alive (the lock dies with the process)
         fcntl.flock(fd, fcntl.LOCK_EX)
@@ -140,7 +145,8 @@ class PendingUpload:
         if len(self.head) < SNIFF_BYTES:
             self.head += data[: SNIFF_BYTES - len(self.head)]
         self._hash.update(data)
-        self._file.write(data)
+        with _disk_full_aborts(self):
+            self._file.write(data)
         self.size += len(data)
 
     @property
@@ -148,8 +154,9 @@ class PendingUpload:
         return self._hash.hexdigest()
 
     def _finish_writing(self) -> None:
-        self._file.flush()
-        os.fsync(self._file.fileno())
+        with _disk_full_aborts(self):
+            self._file.flush()
+            os.fsync(self._file.fileno())
 
     def _close(self) -> None:
         if not self._file.closed:
@@ -159,7 +166,10 @@ class PendingUpload:
         if self.done:
             return
         self.done = True
-        self._close()
+        try:
+            self._close()
+        except OSError:
+            pass  # the buffered rest could not be written (a full disk): the file goes anyway
         try:
             os.unlink(self.path)
         except FileNotFoundError:
@@ -318,8 +328,14 @@ class SceneStore:
                 os.replace(upload.path, final)
                 upload.done = True
                 upload._close()
-                _fsync_dir(self.scenes_dir)
-                self._write_sidecar(record)
+                try:
+                    _fsync_dir(self.scenes_dir)
+                    self._write_sidecar(record)
+                except BaseException as error:
+                    _unlink(final)  # a mesh without its sidecar is no scene: back to what was stored
+                    if _is_disk_full(error):
+                        raise _storage_full() from None
+                    raise
             self.cache.put(scene_id, scene)
             return record, True
         finally:
@@ -450,6 +466,26 @@ class _LabelledFile:
 
     def read(self, *args: Any) -> bytes:
         return self._handle.read(*args)
+
+
+def _is_disk_full(error: BaseException) -> bool:
+    return isinstance(error, OSError) and error.errno in (errno.ENOSPC, errno.EDQUOT)
+
+
+def _storage_full() -> StorageFullError:
+    return StorageFullError("file", "the server's disk is full: the upload was not stored (stored scenes are intact)")
+
+
+@contextmanager
+def _disk_full_aborts(upload: PendingUpload) -> Iterator[None]:
+    """A full disk while writing ``upload``: the partial file removed, StorageFullError raised."""
+    try:
+        yield
+    except OSError as error:
+        if not _is_disk_full(error):
+            raise
+        upload.abort()
+        raise _storage_full() from None
 
 
 def _atomic_write(path: Path, data: bytes) -> None:

@@ -17,6 +17,8 @@ from sensorsim.errors import (
     UnsupportedMediaError,
 )
 from sensorsim.service import scans
+from sensorsim.service.sensors import PRESET_NAME
+from sensorsim.service.store import SCENE_ID_PATTERN
 
 POSE = {"position": [0.0, 0.0, 0.0]}
 
@@ -250,3 +252,81 @@ def test_request_bodies_past_the_limit_are_refused(tmp_path):
         )
         assert small_chunked.status_code == 200
         assert client.get("/healthz").status_code == 200
+
+
+@pytest.mark.parametrize(
+    "method, path, allowed",
+    [
+        ("PUT", "/v1/scenes", "GET, POST"),
+        ("OPTIONS", "/v1/scenes/" + "a" * 64, "DELETE, GET"),
+        ("GET", "/v1/scenes/" + "a" * 64 + "/scan", "POST"),
+        ("DELETE", "/v1/sensors/velodyne_vlp16", "GET"),
+    ],
+)
+def test_405_allow_names_every_method_of_the_path(served, method, path, allowed):
+    # Starlette names only the first route of the path: GET for a path that also takes DELETE
+    client, _ = served
+    response = client.request(method, path)
+    body = assert_error(response, 405, error="method_not_allowed")
+    assert response.headers["allow"] == allowed
+    assert allowed in body["detail"]
+
+
+def test_the_document_says_what_the_requests_must_be(served):
+    client, _ = served
+    document = client.get("/openapi.json").json()
+    schemas = document["components"]["schemas"]
+    request = schemas["ScanRequest"]
+    assert {frozenset(branch["required"]) for branch in request["oneOf"]} == {
+        frozenset({"pose"}),
+        frozenset({"trajectory"}),
+    }
+    sensor = request["properties"]["sensor"]["anyOf"]
+    assert sensor[0]["pattern"] == PRESET_NAME.pattern and sensor[0]["minLength"] == 1
+    assert sensor[1] == {"$ref": "#/components/schemas/SensorConfig"}
+    assert {ref["$ref"].rsplit("/", 1)[1] for ref in schemas["SensorConfig"]["oneOf"]} == {
+        "SpinningLidarConfig",
+        "PatternLidarConfig",
+        "DepthCameraConfig",
+    }
+    assert schemas["SpinningLidarConfig"]["properties"]["rotation_hz"]["exclusiveMinimum"] == 0.0
+    assert "time_s" in schemas["StampedPoseIn"]["required"]
+    assert schemas["PoseIn"]["properties"]["time_s"]["type"] == "null"
+    seed = next(b for b in request["properties"]["seed"]["anyOf"] if b.get("type") == "integer")
+    assert seed["maximum"] == 2**53 - 1 and float(seed["maximum"]) == seed["maximum"]  # exact as a double
+    upload_body = document["paths"]["/v1/scenes"]["post"]["requestBody"]["content"]["multipart/form-data"]
+    assert upload_body["schema"]["properties"]["file"]["minLength"] == 1
+    for path in ("/v1/scenes/{scene_id}", "/v1/scenes/{scene_id}/scan"):
+        (parameter,) = [p for p in next(iter(document["paths"][path].values()))["parameters"] if p["in"] == "path"]
+        assert parameter["schema"]["pattern"] == SCENE_ID_PATTERN.pattern
+
+
+def test_each_route_documents_the_statuses_it_can_answer(served):
+    client, _ = served
+    paths = client.get("/openapi.json").json()["paths"]
+
+    def statuses(path, method):
+        return sorted(int(s) for s in paths[path][method]["responses"])
+
+    assert statuses("/v1/scenes", "get") == [200, 401]
+    assert statuses("/v1/scenes", "post") == [200, 201, 400, 401, 413, 415, 422, 503, 507]
+    assert statuses("/v1/scenes/{scene_id}", "delete") == [204, 401, 404, 422]
+    assert statuses("/v1/scenes/{scene_id}/scan", "post") == [200, 400, 401, 404, 413, 422, 503, 504]
+    assert statuses("/v1/sensors/{name}", "get") == [200, 401, 404, 422]
+
+
+@pytest.mark.parametrize(
+    "body, field, words",
+    [
+        ({"sensor": "Velodyne VLP16", "pose": POSE}, "sensor", "lower-case"),
+        ({"sensor": 16, "pose": POSE}, "sensor", "a preset name or a sensor config"),
+        ({"sensor": "velodyne_vlp16", "pose": {**POSE, "time_s": 1.0}}, "pose.time_s", "a single pose has none"),
+        ({"sensor": "velodyne_vlp16", "trajectory": [POSE, {**POSE, "time_s": 1.0}]}, "trajectory[0].time_s", ""),
+        ({"sensor": "velodyne_vlp16", "pose": POSE, "seed": 2**53}, "seed", ""),
+    ],
+)
+def test_request_rules_answer_one_clear_error(served, body, field, words):
+    client, scene_id = served
+    error = assert_error(client.post(f"/v1/scenes/{scene_id}/scan", json=body), 422, field=field)
+    assert words in error["detail"] and error["detail"].startswith(f"{field}: ")
+    assert "constrained-str" not in error["detail"] and "dict[" not in error["detail"]  # not one per union member

@@ -394,3 +394,30 @@ def test_an_error_placed_under_a_prefix_keeps_its_class_message_and_details():
     assert InvalidInputError("sensor.range_max_m", "bad").under("sensor").field == "sensor.range_max_m"
     limit = LimitExceededError("rays", "too many", limit=10, value=20).under("request")
     assert (type(limit), limit.field, limit.limit, limit.value) == (LimitExceededError, "request.rays", 10, 20)
+
+
+@pytest.mark.parametrize("resolution", [5e-324, 1e-300, 360.0 / (config_module.MAX_RAYS_PER_SCAN + 1)])
+def test_a_resolution_too_fine_for_a_scan_is_refused_not_overflowed(resolution):
+    # 360 / 5e-324 is infinite: round() of it raised OverflowError (a 500 over HTTP), found by schemathesis
+    spec = {"type": "spinning_lidar", "channels": [{"elevation_deg": 0.0}], "rotation_hz": 10.0}
+    spec.update(range_min_m=0.5, range_max_m=100.0)
+    with pytest.raises(InvalidInputError) as raised:
+        validate_sensor({**spec, "azimuth_resolution_deg": resolution})
+    assert raised.value.field == "azimuth_resolution_deg" and "MAX_RAYS_PER_SCAN" in raised.value.message
+
+
+@pytest.mark.parametrize(
+    "optics, key",
+    [
+        ({"hfov_deg": 5e-324}, "hfov_deg"),
+        ({"hfov_deg": 60.0, "vfov_deg": 1e-310}, "vfov_deg"),
+        ({"fx_px": 5e-324, "fy_px": 100.0, "cx_px": 0.0, "cy_px": 0.0}, "fx_px"),
+        ({"fx_px": 100.0, "fy_px": 1e-320, "cx_px": 0.0, "cy_px": 0.0}, "fy_px"),
+    ],
+)
+def test_a_focal_length_without_finite_rays_is_refused(optics, key):
+    # a field of view of 5e-324 degrees divided by zero when the intrinsics were asked (a 500), found by schemathesis
+    spec = {"type": "depth_camera", "width_px": 4, "height_px": 3, "depth_min_m": 0.0, "depth_max_m": 10.0}
+    with pytest.raises(InvalidInputError) as raised:
+        validate_sensor({**spec, **optics})
+    assert raised.value.field == key and "finite ray" in raised.value.message

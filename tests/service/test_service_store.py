@@ -2,13 +2,15 @@
 
 from __future__ import annotations
 
+import errno
 import fcntl
 import os
 
 import pytest
 from api_support import room_obj
 
-from sensorsim.errors import InvalidInputError, LimitExceededError, NotFoundError
+import sensorsim.service.store as store_module
+from sensorsim.errors import InvalidInputError, LimitExceededError, NotFoundError, StorageFullError
 from sensorsim.service.scene_cache import LruCache
 from sensorsim.service.store import SceneStore, check_scene_id
 
@@ -118,3 +120,49 @@ def test_lru_cache_bounds_and_order():
         cache.get_or_build("d", lambda: 1 / 0)
     assert "d" not in cache
     assert len(LruCache(0)) == 0
+
+
+def _disk_full(*args, **kwargs):
+    raise OSError(errno.ENOSPC, "No space left on device")
+
+
+def test_a_full_disk_at_the_sidecar_stores_nothing_and_keeps_the_rest(tmp_path, monkeypatch):
+    # the mesh is already renamed into place when the sidecar write fails: it must go again
+    store = store_in(tmp_path)
+    kept, _ = put(store, room_obj())
+    before = sorted(os.listdir(tmp_path / "scenes"))
+    monkeypatch.setattr(store_module, "_atomic_write", _disk_full)
+    with pytest.raises(StorageFullError) as raised:
+        put(store, room_obj(size=5.0))
+    assert raised.value.field == "file" and "disk is full" in raised.value.message
+    monkeypatch.undo()
+    assert sorted(os.listdir(tmp_path / "scenes")) == before
+    assert [r.id for r in store.list()] == [kept.id]
+    assert put(store, room_obj(size=5.0))[1]  # with room again, the same upload is stored
+
+
+def test_a_full_disk_while_writing_removes_the_partial_upload(tmp_path):
+    store = store_in(tmp_path)
+    upload = store.begin_upload("room.obj")
+    upload.write(b"v 0 0 0\n")
+    upload._file = _FullFile(upload._file)
+    with pytest.raises(StorageFullError):
+        upload.write(b"v 1 0 0\n")
+    assert os.listdir(tmp_path / "scenes") == []
+
+
+class _FullFile:
+    """A file whose writes and flushes meet a full disk (its real file still closes)."""
+
+    def __init__(self, real):
+        self._real = real
+        self.closed = False
+
+    write = flush = staticmethod(_disk_full)
+
+    def fileno(self):
+        return self._real.fileno()
+
+    def close(self):
+        self.closed = True
+        self._real.close()

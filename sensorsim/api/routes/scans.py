@@ -12,9 +12,9 @@ from fastapi.responses import Response, StreamingResponse
 from starlette.types import Receive, Scope, Send
 
 from sensorsim.api.compute import ComputePool, Lane
-from sensorsim.api.deps import ComputeDep, MetricsDep, SettingsDep, StoreDep
+from sensorsim.api.deps import ComputeDep, MetricsDep, SceneId, SettingsDep, StoreDep
 from sensorsim.api.errors import domain_error_response
-from sensorsim.api.schemas import ERRORS, DepthRequest, PoseIn, ScanRequest
+from sensorsim.api.schemas import DepthRequest, PoseIn, ScanRequest, errors
 from sensorsim.api.settings import Settings
 from sensorsim.errors import SensorsimError
 from sensorsim.service import framing, scans
@@ -128,12 +128,12 @@ class ProducerStream(StreamingResponse):
     description=_SCAN_DESCRIPTION,
     responses={
         200: {"content": {framing.MEDIA_TYPE: {}, "application/x-pcd": {}}, "description": "the scan"},
-        **ERRORS,
+        **errors(400, 404, 413, 422, 503, 504),
     },
     response_class=Response,
 )
 async def scan(
-    scene_id: str, body: ScanRequest, store: StoreDep, settings: SettingsDep, metrics: MetricsDep, pool: ComputeDep
+    scene_id: SceneId, body: ScanRequest, store: StoreDep, settings: SettingsDep, metrics: MetricsDep, pool: ComputeDep
 ) -> Response:
     plan = await pool.run(
         scans.plan_scan,
@@ -169,11 +169,14 @@ async def scan(
         "highest). NaN where nothing was measured. The header also holds the sensor name, scan start "
         "and pose (`position`, `orientation_xyzw`)."
     ),
-    responses={200: {"content": {scans.EXR_MEDIA_TYPE: {}}, "description": "the image"}, **ERRORS},
+    responses={
+        200: {"content": {scans.EXR_MEDIA_TYPE: {}}, "description": "the image"},
+        **errors(400, 404, 413, 422, 503, 504),
+    },
     response_class=Response,
 )
 async def depth(
-    scene_id: str, body: DepthRequest, store: StoreDep, settings: SettingsDep, metrics: MetricsDep, pool: ComputeDep
+    scene_id: SceneId, body: DepthRequest, store: StoreDep, settings: SettingsDep, metrics: MetricsDep, pool: ComputeDep
 ) -> Response:
     data = await pool.run(
         scans.depth_exr,

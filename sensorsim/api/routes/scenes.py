@@ -6,8 +6,8 @@ from fastapi import APIRouter, Request, Response
 from fastapi.responses import JSONResponse
 from starlette.concurrency import run_in_threadpool
 
-from sensorsim.api.deps import ComputeDep, StoreDep
-from sensorsim.api.schemas import ERRORS, SceneList, SceneOut
+from sensorsim.api.deps import ComputeDep, SceneId, StoreDep
+from sensorsim.api.schemas import SceneList, SceneOut, errors
 from sensorsim.api.uploads import receive_upload, upload_openapi
 
 router = APIRouter(prefix="/v1/scenes", tags=["scenes"])
@@ -23,7 +23,7 @@ router = APIRouter(prefix="/v1/scenes", tags=["scenes"])
         "or 200 with the existing one when the same bytes in the same format were stored before "
         "(the id is content-addressed). The scene is durable on disk before the answer leaves."
     ),
-    responses={200: {"model": SceneOut, "description": "already stored"}, **ERRORS},
+    responses={200: {"model": SceneOut, "description": "already stored"}, **errors(400, 413, 415, 422, 503, 507)},
     openapi_extra=upload_openapi(),
 )
 async def upload_scene(request: Request, store: StoreDep, pool: ComputeDep) -> JSONResponse:
@@ -37,7 +37,7 @@ async def upload_scene(request: Request, store: StoreDep, pool: ComputeDep) -> J
 
 
 @router.get(
-    "", response_model=SceneList, response_model_exclude_none=True, summary="every stored scene", responses=ERRORS
+    "", response_model=SceneList, response_model_exclude_none=True, summary="every stored scene", responses=errors()
 )
 async def list_scenes(store: StoreDep) -> dict:
     records = await run_in_threadpool(store.list)
@@ -49,12 +49,12 @@ async def list_scenes(store: StoreDep) -> dict:
     return {"scenes": listed}
 
 
-@router.get("/{scene_id}", response_model=SceneOut, summary="one stored scene", responses=ERRORS)
-async def get_scene(scene_id: str, store: StoreDep) -> dict:
+@router.get("/{scene_id}", response_model=SceneOut, summary="one stored scene", responses=errors(404, 422))
+async def get_scene(scene_id: SceneId, store: StoreDep) -> dict:
     return (await run_in_threadpool(store.get, scene_id)).to_dict()
 
 
-@router.delete("/{scene_id}", status_code=204, summary="remove a stored scene", responses=ERRORS)
-async def delete_scene(scene_id: str, store: StoreDep) -> Response:
+@router.delete("/{scene_id}", status_code=204, summary="remove a stored scene", responses=errors(404, 422))
+async def delete_scene(scene_id: SceneId, store: StoreDep) -> Response:
     await run_in_threadpool(store.delete, scene_id)
     return Response(status_code=204)
