@@ -7,9 +7,18 @@ generalised winding number, not from a ray cast.
 
 from __future__ import annotations
 
+import os
+import sys
 from pathlib import Path
 
-import numpy as np
+# NumPy's AVX-512 loops of sin, cos, exp, ... (SVML) round differently from the loops other CPUs
+# take, in the last bit; the scan digests (test_scan_hashes.py) are exact, so every machine takes
+# the loops of a machine without AVX-512. It must be set before NumPy loads: nothing has imported
+# it yet (checked).
+os.environ.setdefault("NPY_DISABLE_CPU_FEATURES", "X86_V4 AVX512_ICL AVX512_SPR")
+assert "numpy" not in sys.modules, "NumPy was imported before tests/conftest.py could set its CPU features"
+
+import numpy as np  # noqa: E402 - after its CPU features are set
 import pytest
 import trimesh
 

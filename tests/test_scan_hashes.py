@@ -8,9 +8,11 @@ streamed blocks and the state a generator passed in is left in. These digests ar
 records' bytes and dtype (and an image's values and channels), not over a file.
 
 The cast is part of what is pinned (the native Scene is deterministic across thread counts and
-instruction sets); NumPy's vectorised ``log1p`` and ``tan``/``arctan`` may differ in a last bit on
-a CPU with other SIMD extensions (see sensorsim.sensors.measure, "Randomness"), which can change a
-digest there without anything being wrong.
+instruction sets). NumPy's vectorised ``log1p``, ``tan``, ``arctan``, ... differ in a last bit on a
+CPU with AVX-512, whose loops (SVML) round otherwise (see sensorsim.sensors.measure,
+"Randomness"): tests/conftest.py turns those loops off, so that a machine with AVX-512 computes
+the bits of one without. (``livox_ideal_world_moving_organized`` was taken with them on, and
+retaken without.)
 
 The second half of the file pins what a user gets out of the product's three doors, file bytes
 included: the command line (``sensorsim scan``), a YAML job (``sensorsim run``) and HTTP (the
@@ -192,7 +194,7 @@ DIGESTS = {
     "d435_noise_image": "ab92665aaf6bbbb4482ac7ffd51a6090a54c1273294ddeabcf4a6de27cfd5c6e",
     "d435_noise_moving_cloud_organized": "e23d4999be0e6fe16b2d64e2d961a77731a625dc98bc967752f6450c2c10d039",
     "kinect_noise_image_and_cloud": "899f4b7d73f06944767f20d2ca65c862466e4077e0d09973350135f6ed34782e",
-    "livox_ideal_world_moving_organized": "3e37c7815d85fec38da8c3d775d5b8c8b6d3fa4b352363af750bd69e8080b847",
+    "livox_ideal_world_moving_organized": "31bfbbd2fbe7dea32e360f632137ee2ba993ccd48ab56483ee773a9ed7e923b9",
     "livox_noise_sensor": "3fa2431aed2fbdae28943de4b1a3ec7338fd85f257537e0799a53c0a087cb658",
     "os1_128_ideal_organized": "703c488ccc04a3f23bed3e46859df0e9f9dbe790cd2550d0768b933027521b23",
     "os1_128_noise_sensor": "553319aa4991a763338fb8c9c1f9e6f2bdfe650ce66c8dbf54e40ea0c56146f3",
