@@ -16,18 +16,19 @@ from __future__ import annotations
 import io
 import json
 import os
+import re
 import secrets
 import urllib.error
 import urllib.parse
 import urllib.request
-from collections.abc import Iterator, Sequence
+from collections.abc import Iterable, Iterator, Sequence
 from typing import Any
 
 import numpy as np
 
 from sensorsim.service import framing
 
-__all__ = ["Client", "ApiError", "Scan"]
+__all__ = ["Client", "ApiError", "Scan", "decode_scan"]
 
 
 class ApiError(Exception):
@@ -56,6 +57,87 @@ class Scan:
         """All points of all sweeps, concatenated."""
         dtype = np.dtype([tuple(item) for item in self.header["dtype"]])
         return np.concatenate(self.points) if self.points else np.zeros(0, dtype=dtype)
+
+
+def decode_scan(frames: Iterable[tuple[bytes, bytes]]) -> Scan:
+    """The :class:`Scan` of a ``frames`` stream's (kind, payload) pairs. Raises ApiError for an
+    ``E`` frame (the server's error), a stream cut before its ``Z`` frame (``truncated``) and
+    anything else that is not a well-formed stream (``malformed_stream``, saying what): frames
+    out of order, JSON that does not parse, records that do not fit the header's dtype."""
+    header: dict | None = None
+    sweeps: list[dict] = []
+    points: list[list[np.ndarray]] = []
+    dtype: np.dtype | None = None
+    try:
+        for kind, payload in frames:
+            if kind == framing.ERROR:
+                problem = _json_object(payload, "E")
+                raise ApiError(
+                    200, str(problem.get("error", "error")), str(problem.get("detail", "")), problem.get("field")
+                )
+            if kind == framing.HEADER:
+                if header is not None:
+                    raise _malformed("a second H frame")
+                header = _json_object(payload, "H")
+                dtype = _records_dtype(header.get("dtype"))
+            elif dtype is None:
+                raise _malformed(f"a {kind!r} frame before the H frame")
+            elif kind == framing.SWEEP:
+                sweeps.append(_json_object(payload, "S"))
+                points.append([])
+            elif kind == framing.DATA:
+                if not points:
+                    raise _malformed("a D frame before any S frame")
+                if len(payload) % dtype.itemsize:
+                    raise _malformed(f"a D frame of {len(payload)} bytes, not whole records of {dtype.itemsize}")
+                points[-1].append(np.frombuffer(payload, dtype=dtype))
+            elif kind == framing.END:
+                per_sweep = [np.concatenate(p) if p else np.zeros(0, dtype=dtype) for p in points]
+                assert header is not None, "dtype comes from the header"
+                return Scan(header, sweeps, per_sweep, _json_object(payload, "Z"))
+            else:
+                raise _malformed(f"an unknown frame kind {kind!r}")
+    except framing.FrameError as error:
+        raise ApiError(200, "truncated", str(error)) from None
+    raise ApiError(200, "truncated", "the scan stream ended before its end frame")
+
+
+def _malformed(what: str) -> ApiError:
+    return ApiError(200, "malformed_stream", f"the scan stream is not well formed: {what}")
+
+
+def _json_object(payload: bytes, kind: str) -> dict:
+    try:
+        value = json.loads(payload)
+    except (ValueError, RecursionError):  # UnicodeDecodeError is a ValueError
+        raise _malformed(f"the {kind} frame is not JSON") from None
+    if not isinstance(value, dict):
+        raise _malformed(f"the {kind} frame is not a JSON object")
+    return value
+
+
+#: a record field's format in a header: a plain number, with its byte order (what NumPy's ``str``
+#: of such a dtype gives: ``<f4``, ``<u2``, ``|u1``); nothing else reaches NumPy's dtype parser
+_NUMBER_FORMAT = re.compile(r"[<>|=]?(?:[iu][1248]|f[248]|b1)")
+
+
+def _records_dtype(fields: Any) -> np.dtype:
+    """The records' NumPy dtype from the header's ``[[name, format], ...]``: plain numbers only."""
+    shown = str(fields)[:80]
+    if not isinstance(fields, list) or not fields:
+        raise _malformed(f"the H frame's dtype {shown!r} is not a list of [name, format]")
+    items = []
+    for field in fields:
+        if not (isinstance(field, list) and len(field) == 2 and all(isinstance(part, str) for part in field)):
+            raise _malformed(f"the H frame's dtype {shown!r} is not a list of [name, format]")
+        name, code = field
+        if not name or not _NUMBER_FORMAT.fullmatch(code):
+            raise _malformed(f"the H frame's dtype field {field!r} is not a named number")
+        items.append((name, code))
+    try:
+        return np.dtype(items)
+    except (TypeError, ValueError):  # a name given twice
+        raise _malformed(f"the H frame's dtype {shown!r} is not a record of named numbers") from None
 
 
 class Client:
@@ -148,26 +230,7 @@ class Client:
 
     def scan_frames(self, scene_id: str, sensor: str | dict, **kwargs: Any) -> Scan:
         """A whole ``frames`` scan, decoded (raises ApiError for an ``E`` frame or a cut stream)."""
-        header: dict = {}
-        sweeps: list[dict] = []
-        points: list[list[np.ndarray]] = []
-        dtype = None
-        for kind, payload in self.iter_frames(scene_id, sensor, **kwargs):
-            if kind == framing.HEADER:
-                header = json.loads(payload)
-                dtype = np.dtype([tuple(item) for item in header["dtype"]])
-            elif kind == framing.SWEEP:
-                sweeps.append(json.loads(payload))
-                points.append([])
-            elif kind == framing.DATA:
-                points[-1].append(np.frombuffer(payload, dtype=dtype))
-            elif kind == framing.ERROR:
-                problem = json.loads(payload)
-                raise ApiError(200, problem.get("error", "error"), problem.get("detail", ""), problem.get("field"))
-            elif kind == framing.END:
-                per_sweep = [np.concatenate(p) if p else np.zeros(0, dtype=dtype) for p in points]
-                return Scan(header, sweeps, per_sweep, json.loads(payload))
-        raise ApiError(200, "truncated", "the scan stream ended before its end frame")
+        return decode_scan(self.iter_frames(scene_id, sensor, **kwargs))
 
     def scan(self, scene_id: str, sensor: str | dict, **kwargs: Any) -> np.ndarray:
         """The points of a scan as one NumPy structured array (all sweeps)."""

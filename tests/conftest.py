@@ -19,8 +19,8 @@ os.environ.setdefault("NPY_DISABLE_CPU_FEATURES", "X86_V4 AVX512_ICL AVX512_SPR"
 assert "numpy" not in sys.modules, "NumPy was imported before tests/conftest.py could set its CPU features"
 
 import numpy as np  # noqa: E402 - after its CPU features are set
-import pytest
-import trimesh
+import pytest  # noqa: E402
+import trimesh  # noqa: E402
 
 DATA = Path(__file__).resolve().parent / "data"
 

@@ -61,9 +61,17 @@ def json_frame(kind: bytes, value: Any) -> bytes:
     return frame(kind, json.dumps(value, separators=(",", ":"), allow_nan=False).encode("utf-8"))
 
 
+#: the most one ``read`` asks for: a frame's declared length (up to 4 GiB) is not allocated up front
+READ_CHUNK = 1 << 20
+
+
+class FrameError(ValueError):
+    """A frame stream that ends inside a frame."""
+
+
 def read_frames(stream: BinaryIO) -> Iterator[tuple[bytes, bytes]]:
     """(kind, payload) of each frame of a binary stream (anything with ``read(n)``); raises
-    ValueError on a frame cut short."""
+    FrameError (a ValueError) on a frame cut short."""
     while True:
         prefix = _read_exactly(stream, PREFIX_BYTES, allow_eof=True)
         if prefix is None:
@@ -76,11 +84,11 @@ def read_frames(stream: BinaryIO) -> Iterator[tuple[bytes, bytes]]:
 def _read_exactly(stream: BinaryIO, count: int, *, allow_eof: bool) -> bytes | None:
     parts, have = [], 0
     while have < count:
-        chunk = stream.read(count - have)
+        chunk = stream.read(min(count - have, READ_CHUNK))
         if not chunk:
             if allow_eof and have == 0:
                 return None
-            raise ValueError(f"the frame stream ends inside a frame ({have} of {count} bytes)")
+            raise FrameError(f"the frame stream ends inside a frame ({have} of {count} bytes)")
         parts.append(chunk)
         have += len(chunk)
     return b"".join(parts)

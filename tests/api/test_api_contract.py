@@ -42,7 +42,8 @@ def test_schemathesis_finds_nothing(tmp_path):
         ]
         command += ["--header", f"X-API-Key: {api_key}"]
         run_env = {**os.environ, "SCHEMATHESIS_HOOKS": str(CONTRACT / "hooks.py"), "NO_PROXY": "127.0.0.1"}
-        done = subprocess.run(command, env=run_env, capture_output=True, text=True, timeout=900)
+        # in the test's folder: schemathesis keeps a cache (.schemathesis/) where it runs
+        done = subprocess.run(command, env=run_env, cwd=tmp_path, capture_output=True, text=True, timeout=900)
     report = done.stdout[-6000:] + done.stderr[-2000:]
     assert done.returncode == 0, report
     assert "No issues found" in done.stdout or " passed" in done.stdout, report
