@@ -53,16 +53,6 @@ def seed(text: str) -> int:
     return value
 
 
-def non_negative_float(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        value = -1.0
-    if not (value >= 0.0 and value != float("inf")):
-        raise argparse.ArgumentTypeError(f"must be a finite number >= 0, got {text!r}")
-    return value
-
-
 def numbers(text: str) -> list[float]:
     """``"x,y,z"`` or ``"x,y,z,qx,qy,qz,qw"`` as floats (checked for count and finiteness)."""
     parts = [part.strip() for part in text.split(",")]

@@ -10,12 +10,13 @@ from __future__ import annotations
 import argparse
 import time
 
-from sensorsim.commands.arguments import name_list, non_negative_float, numbers, positive_int, renamed, seed
+from sensorsim.commands.arguments import name_list, numbers, positive_int, renamed, seed
 from sensorsim.errors import InvalidInputError
 from sensorsim.io.formats import CLOUD_FORMATS, IMAGE_FORMATS, FileFormat
 from sensorsim.jobs.outputs import product_of, write_result
 from sensorsim.jobs.scenes import check_scene_spec, open_scene
 from sensorsim.sensors import Pose, load_sensor
+from sensorsim.sensors.materials import BUILTIN_MATERIALS, albedo, check_materials
 from sensorsim.sensors.measure import optional_fields
 from sensorsim.sensors.scan import scan
 
@@ -25,6 +26,28 @@ NEGATIVE_VALUE_OPTIONS = ("--pose",)
 
 def _extensions(formats: dict[str, FileFormat]) -> str:
     return " ".join(f.extension for f in formats.values())
+
+
+def albedo_value(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be an albedo in [0, 1], got {text!r}") from None
+    try:
+        return albedo("--reflectivity", value)
+    except InvalidInputError as error:
+        raise argparse.ArgumentTypeError(error.message) from None
+
+
+def material_map(text: str) -> dict[str, str]:
+    """``"road=asphalt,sign=retroreflective_sheeting"`` -> {geometry name: material name}."""
+    pairs: dict[str, str] = {}
+    for part in name_list(text):
+        name, equals, material = part.partition("=")
+        if not equals or not name.strip() or not material.strip():
+            raise argparse.ArgumentTypeError(f"must be GEOMETRY=MATERIAL pairs separated by commas, got {part!r}")
+        pairs[name.strip()] = material.strip()
+    return pairs
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -72,10 +95,19 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument(
         "--reflectivity",
-        type=non_negative_float,
+        type=albedo_value,
         default=None,
         metavar="R",
-        help="reflectivity of every surface for the intensity model (default 0.5)",
+        help="albedo in [0, 1] of every surface no material describes (default 0.5)",
+    )
+    parser.add_argument(
+        "--materials",
+        type=material_map,
+        default=None,
+        metavar="GEOMETRY=MATERIAL,...",
+        help="materials of geometries by name (built in: "
+        + ", ".join(BUILTIN_MATERIALS)
+        + "; default=NAME for the rest)",
     )
     parser.add_argument(
         "--threads",
@@ -94,6 +126,10 @@ def run(args: argparse.Namespace) -> int:
     pose = Pose.from_values(args.pose, field="--pose")
     optional_fields(args.fields, key="--fields")
     check_scene_spec(args.scene, "--scene")
+    try:
+        check_materials(args.materials)
+    except InvalidInputError as error:
+        raise renamed(error, "materials", "--materials") from None
 
     started = time.perf_counter()
     scene = open_scene(args.scene, threads=args.threads, key="--scene")
@@ -108,6 +144,7 @@ def run(args: argparse.Namespace) -> int:
         seed=args.seed,
         threads=args.threads,
         reflectivity=args.reflectivity,
+        materials=args.materials,
         products=(product,),
     )
     written = time.perf_counter()

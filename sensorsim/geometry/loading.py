@@ -24,6 +24,13 @@ What callers can rely on:
 - **Names** are the file's names: the OBJ object name, the glTF mesh name (trimesh makes
   repeated names unique with a ``_1`` suffix), the file name for single-mesh formats. A mesh
   placed by several nodes gets ``"<node>/<mesh>"`` for each placement.
+- **Surfaces** (:class:`~sensorsim.geometry.surfaces.FileSurface`, ``LoadedMesh.surface``): a
+  glTF mesh's material name and its ``extras.sensorsim`` mapping (trimesh merges mesh extras
+  into the mesh's metadata); a per-face albedo from a ``_REFLECTIVITY`` vertex attribute (glTF,
+  averaged over each face's three vertices) or a PLY face property ``reflectivity`` (a PLY of
+  triangles only: trimesh renumbers triangulated polygons). Per-face values must be finite and
+  in [0, 1]. The sensor layer turns these into reflectivity at its wavelength
+  (:mod:`sensorsim.sensors.materials`).
 - Point clouds, paths and empty meshes inside a scene that also has triangle meshes are left
   out; a file with no triangles at all is an error.
 
@@ -43,6 +50,7 @@ from typing import Any, cast
 import numpy as np
 
 from sensorsim.errors import InvalidInputError
+from sensorsim.geometry.surfaces import FileSurface
 
 __all__ = ["LoadedMesh", "load_meshes", "readable_formats"]
 
@@ -57,11 +65,13 @@ class LoadedMesh:
     name : the mesh's name in the file.
     vertices : (N, 3) float64, read-only, node transforms applied.
     faces : (M, 3) int64, read-only, the file's triangles in the file's order.
+    surface : what the file says about its surface, None when nothing.
     """
 
     name: str
     vertices: np.ndarray
     faces: np.ndarray
+    surface: FileSurface | None = None
 
     def __repr__(self) -> str:
         return f"LoadedMesh(name={self.name!r}, vertices={len(self.vertices)}, faces={len(self.faces)})"
@@ -97,7 +107,8 @@ def load_meshes(source: Any, file_type: str | None = None) -> list[LoadedMesh]:
         # every object into one mesh, and group_material would regroup faces by material
         options.update(split_objects=True, split_groups=False, group_material=False, skip_materials=True)
     elif file_type in ("gltf", "glb"):
-        options.update(skip_materials=True, merge_primitives=False)
+        # materials are read for their names (a LiDAR's reflectivity by material, see module docstring)
+        options.update(skip_materials=False, merge_primitives=False)
     elif file_type == "ply":
         options.update(skip_materials=True, fix_texture=False)
     if resolver is not None:
@@ -151,8 +162,56 @@ def load_meshes(source: Any, file_type: str | None = None) -> list[LoadedMesh]:
             )
         vertices.setflags(write=False)
         faces.setflags(write=False)
-        result.append(LoadedMesh(name=name, vertices=vertices, faces=faces))
+        surface = _surface(geometry, faces, field, f"{label}: mesh {name!r}")
+        result.append(LoadedMesh(name=name, vertices=vertices, faces=faces, surface=surface))
     return result
+
+
+# ---------------------------------------------------------------------------------------------
+# surfaces
+
+
+def _surface(geometry: Any, faces: np.ndarray, field: str, label: str) -> FileSurface | None:
+    """What the file says about a mesh's surface (see the module docstring), None when nothing."""
+    metadata = getattr(geometry, "metadata", None) or {}
+    extras = metadata.get("sensorsim")
+    if extras is not None and not isinstance(extras, dict):
+        raise InvalidInputError(field, f"{label}: extras.sensorsim must be a mapping, got {type(extras).__name__}")
+    material = getattr(getattr(getattr(geometry, "visual", None), "material", None), "name", None)
+    material = material if isinstance(material, str) and material else None
+    face_albedo = None
+    attribute = getattr(geometry, "vertex_attributes", {}).get("_REFLECTIVITY")
+    if attribute is not None:
+        values = np.asarray(attribute, dtype=np.float64).reshape(-1)
+        if values.shape[0] != len(geometry.vertices):
+            raise InvalidInputError(
+                field, f"{label}: _REFLECTIVITY has {values.shape[0]} values for {len(geometry.vertices)} vertices"
+            )
+        face_albedo = values[faces].mean(axis=1) if faces.size else np.zeros(0)
+        where = "_REFLECTIVITY"
+    else:
+        raw = metadata.get("_ply_raw", {}).get("face", {}).get("data", {})
+        if isinstance(raw, dict) and "reflectivity" in raw:
+            values = np.asarray(raw["reflectivity"], dtype=np.float64).reshape(-1)
+            if values.shape[0] != faces.shape[0]:
+                raise InvalidInputError(
+                    field,
+                    f"{label}: the face property reflectivity has {values.shape[0]} values for {faces.shape[0]} "
+                    "triangles (polygon faces are renumbered when triangulated: give triangles)",
+                )
+            face_albedo = values
+            where = "the face property reflectivity"
+    if face_albedo is not None:
+        bad = ~(np.isfinite(face_albedo) & (face_albedo >= 0.0) & (face_albedo <= 1.0))
+        if np.any(bad):
+            first = int(np.flatnonzero(bad)[0])
+            raise InvalidInputError(
+                field, f"{label}: {where} of face {first} is {face_albedo[first]!r}, not an albedo in [0, 1]"
+            )
+        face_albedo = np.ascontiguousarray(face_albedo)
+        face_albedo.setflags(write=False)
+    surface = FileSurface(material=material, extras=extras, face_albedo=face_albedo)
+    return None if surface.empty else surface
 
 
 # ---------------------------------------------------------------------------------------------

@@ -12,6 +12,7 @@ import numpy as np
 from sensorsim.errors import InvalidInputError, NativeCoreMissingError
 from sensorsim.geometry import validation
 from sensorsim.geometry.hits import OUTPUTS, RayHits
+from sensorsim.geometry.surfaces import FileSurface
 
 
 def _core() -> Any:
@@ -183,6 +184,7 @@ class Scene:
         meshes = load_meshes(path)
         scene = cls.from_meshes([(m.vertices, m.faces) for m in meshes], threads=threads, kernel=kernel, simd=simd)
         scene.geometry_names = [m.name for m in meshes]
+        scene.geometry_surfaces = [m.surface for m in meshes]  # materials, per-face albedo
         return scene
 
     def _build(
@@ -211,6 +213,8 @@ class Scene:
         self._face_offsets = offsets[:-1].astype(np.int32)
         self.geometry_count = len(arrays)
         self.geometry_names: list[str] | None = None
+        #: what the file said about each geometry's surface (sensorsim.geometry.surfaces), or None
+        self.geometry_surfaces: list[FileSurface | None] | None = None
         self._stats = dict(self._native.stats())
         self._stats.pop("kernel_id", None)
         self._stats["kernel"] = kernel_name

@@ -19,7 +19,9 @@ and where each frame goes::
     frame: sensor                    # or world: the coordinate frame of the points
     fields: [range]                  # optional point fields / image channels
     ideal: false                     # true: no noise, dropout or quantisation (ground truth)
-    reflectivity: 0.5                # a number, or {geometry name or id: value, default: value}
+    reflectivity: 0.5                # an albedo in [0, 1], or {geometry name or id: albedo, default: albedo}
+    materials: {road: asphalt, sign: retroreflective_sheeting}   # geometry name or id -> material
+                                     #   (built-in name or {reflectivity, retroreflective, retro_gain, ...})
     threads: null                    # cast threads (default: all cores)
 
 The format of each file follows its extension (``sensorsim.jobs.outputs``). Mesh and sensor
@@ -47,6 +49,7 @@ from sensorsim.jobs.outputs import product_of
 from sensorsim.jobs.runner import Frame, plan_frames
 from sensorsim.jobs.scenes import check_scene_spec, scene_path
 from sensorsim.sensors.config import SensorConfig, invalid_input, load_sensor, read_yaml
+from sensorsim.sensors.materials import check_albedos, check_materials
 from sensorsim.sensors.measure import optional_fields, reflectivity_table
 from sensorsim.sensors.pose import Pose, TimedPose, Trajectory, trajectory_of
 
@@ -82,6 +85,7 @@ class JobFile(_Model):
     fields: list[str] = Field(default_factory=list)
     ideal: bool = False
     reflectivity: float | dict[int | str, float] | None = None
+    materials: dict[int | str, str | dict[str, Any]] | None = None
     threads: int | None = Field(default=None, ge=1)
 
 
@@ -115,6 +119,7 @@ class Job:
     reflectivity: Any
     threads: int | None
     source: Path | None = None
+    materials: Any = None
     frames: tuple[Frame, ...] = field(default=())
 
 
@@ -193,6 +198,8 @@ def _resolve(model: JobFile, base: Path, path: Path | None) -> Job:
         )
     else:
         reflectivity_table(model.reflectivity)
+    check_albedos(model.reflectivity)  # albedos in [0, 1]: a retroreflector is a material
+    check_materials(model.materials)
 
     sensors = []
     for index, entry in enumerate(model.sensors):
@@ -259,6 +266,7 @@ def _resolve(model: JobFile, base: Path, path: Path | None) -> Job:
         reflectivity=model.reflectivity,
         threads=model.threads,
         source=path,
+        materials=model.materials,
     )
 
 

@@ -114,6 +114,7 @@ def run_job(
             threads=job.threads,
             start_time_s=frame.start_time_s,
             reflectivity=job.reflectivity,
+            materials=job.materials,
             products=(product_of(frame.path, "output"),),
         )
         count = write_result(frame.path, result, key="output", threads=job.threads)

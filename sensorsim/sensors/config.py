@@ -143,6 +143,8 @@ class PhysicsConfig(_Model):
     detection : the detection model's calibration, or None for every echo detected.
     range_sigma_snr : ``[[snr, sigma_m], ...]``, the range noise against the detection's SNR
         (log-log interpolated, increasing SNR); None keeps ``range_noise_sigma_m``. Needs ``detection``.
+    wavelength_nm : the laser's wavelength, at which materials' reflectances are read
+        (:mod:`sensorsim.sensors.materials`; also with physics off).
     """
 
     enabled: bool = True
@@ -153,6 +155,7 @@ class PhysicsConfig(_Model):
     dual: str | None = None
     detection: DetectionConfig | None = None
     range_sigma_snr: _Tuple[_Tuple[float]] | None = None
+    wavelength_nm: float = Field(default=905.0, gt=0.0, le=20000.0, description="laser wavelength, nm")
 
     @field_validator("subrays")
     @classmethod

@@ -5,7 +5,10 @@ are measured in these steps (physics note 1.6 and 2.2):
 
 1. Sub-ray power ``p_i = w_i * rho_i * |cos theta_i| / R_i**2 * exp(-2 alpha R_i)`` (``w_i`` the
    sub-ray's share of the footprint's energy, ``rho_i`` the reflectivity of the geometry hit);
-   a sub-ray whose hit lies outside ``range_min_m .. range_max_m`` gives nothing.
+   a sub-ray whose hit lies outside ``range_min_m .. range_max_m`` gives nothing. With materials
+   (a :class:`~sensorsim.sensors.materials.SurfaceTable`) ``rho_i`` is the material's at the
+   sensor's wavelength, per face where the file gives per-face values, a retroreflector's gain
+   for a retroreflector, and ``|cos theta_i|`` becomes the Phong factor of a specular material.
 2. Echoes: the hits sorted by range and grouped greedily, each echo taking every hit within
    ``echo_separation_m`` of its nearest one. An echo's range is the power-weighted mean of its
    hits' ranges (two surfaces closer than the separation make one mixed echo between them), its
@@ -43,21 +46,45 @@ import numpy as np
 
 from sensorsim.errors import InvalidInputError
 from sensorsim.geometry.hits import RayHits
+from sensorsim.sensors.explain import Explanation, Reason
 from sensorsim.sensors.lidar_physics import LidarPhysics
+from sensorsim.sensors.materials import SurfaceTable, brdf_factor
 from sensorsim.sensors.measure import Returns, reflectivity_table
 from sensorsim.sensors.return_models import RangeReturns
 
 
-def subray_outputs(fields: tuple[str, ...], reflectivity: Any) -> list[str]:
+def subray_outputs(fields: tuple[str, ...], reflectivity: Any, surfaces: SurfaceTable | None = None) -> list[str]:
     """The cast outputs the echoes need: ranges and normals always (the power's cosine), geometry
-    ids for a per-geometry reflectivity or the field, primitive ids for the field."""
+    ids for a per-geometry reflectivity, materials or the field, primitive ids for the field and
+    for per-face values."""
     wanted = ["t_hit", "primitive_normals"]
     _, table = reflectivity_table(reflectivity)
-    if table is not None or "geometry_id" in fields:
+    if table is not None or surfaces is not None or "geometry_id" in fields:
         wanted.append("geometry_ids")
-    if "primitive_id" in fields:
+    if "primitive_id" in fields or (surfaces is not None and surfaces.needs_primitives):
         wanted.append("primitive_ids")
     return wanted
+
+
+def _surface_factor(
+    hits: RayHits, shape: tuple[int, int], cosine: np.ndarray, reflectivity: Any, surfaces: SurfaceTable | None
+) -> tuple[np.ndarray, np.ndarray | float]:
+    """``(factor, rho)``: (n, N) ``rho_i * cos theta_i`` (or its Phong form) of every sub-ray's
+    hit, and ``rho_i`` (a number when it is one for all)."""
+    if surfaces is not None:
+        geometry = np.asarray(hits.geometry_ids).reshape(shape)
+        primitive = None if hits.primitive_ids is None else np.asarray(hits.primitive_ids).reshape(shape)
+        rho, _, fraction, exponent = surfaces.lookup(geometry, primitive)
+        if surfaces.specular:
+            return rho * brdf_factor(cosine, fraction, exponent), rho
+        return rho * cosine, rho
+    default, table = reflectivity_table(reflectivity)
+    if table is None:
+        return default * cosine, default
+    geometry = np.asarray(hits.geometry_ids).reshape(shape)
+    known = (geometry >= 0) & (geometry < table.shape[0])
+    rho = np.where(known, table[np.clip(geometry, 0, table.shape[0] - 1)], default)
+    return rho * cosine, rho
 
 
 def _grouped(t: np.ndarray, power: np.ndarray, separation: float) -> tuple[np.ndarray, ...]:
@@ -148,6 +175,8 @@ def echo_returns(
     subray_directions: np.ndarray,
     reflectivity: Any,
     rng: np.random.Generator | None,
+    surfaces: SurfaceTable | None = None,
+    explain: bool = False,
 ) -> tuple[RayHits, Returns]:
     """The returns of the beams ``index`` (n) from their sub-rays' ``hits`` (n * N, beam-major, cast
     along ``subray_directions``), as ``(hits, returns)`` with one entry per reportable point
@@ -157,21 +186,16 @@ def echo_returns(
     n = index.shape[0]
     count = physics.subrays
     t = np.asarray(hits.t_hit, dtype=np.float64).reshape(n, count).copy()
+    cast_t = t.copy() if explain else t  # the hits before the gate, for the explanation
     normals = np.asarray(hits.primitive_normals).reshape(n, count, 3)
     directions = subray_directions.reshape(n, count, 3)
     cosine = np.minimum(np.abs(np.einsum("nij,nij->ni", normals.astype(np.float64), directions)), 1.0)
-    default, table = reflectivity_table(reflectivity)
-    if table is None:
-        rho: Any = default
-    else:
-        geometry = np.asarray(hits.geometry_ids).reshape(n, count)
-        known = (geometry >= 0) & (geometry < table.shape[0])
-        rho = np.where(known, table[np.clip(geometry, 0, table.shape[0] - 1)], default)
+    factor, rho = _surface_factor(hits, (n, count), cosine, reflectivity, surfaces)
     usable = np.isfinite(t) & (t >= measurement.range_min_m) & (t <= measurement.range_max_m)
     t[~usable] = np.inf
     alpha = physics.extinction_per_m
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-        power = np.where(usable, physics.weights[None, :] * rho * cosine / (t * t) * np.exp(-2.0 * alpha * t), 0.0)
+        power = np.where(usable, physics.weights[None, :] * factor / (t * t) * np.exp(-2.0 * alpha * t), 0.0)
     exists, echo_power, echo_range, strongest_hit = _grouped(t, power, physics.echo_separation_m)
 
     # the strongest echoes, strongest first (the nearest of equals), as the candidate slots
@@ -223,9 +247,18 @@ def echo_returns(
         step = measurement.resolution_m
         with np.errstate(invalid="ignore"):
             range_m = np.round(range_m / step) * step
-    valid = some & (range_m >= measurement.range_min_m) & (range_m <= measurement.range_max_m)
+    with np.errstate(invalid="ignore"):
+        valid = some & (range_m >= measurement.range_min_m) & (range_m <= measurement.range_max_m)
+    gated = valid
     if dropout:
-        valid &= uniform[:, :, column][line, slot] >= measurement.dropout_probability
+        valid = valid & (uniform[:, :, column][line, slot] >= measurement.dropout_probability)
+    explanation = None
+    if explain:
+        explanation = _explanation(
+            measurement, cast_t, t, c_exists, detected, c_range, c_hit, snr, rho, some, gated, valid, slot
+        )
+        if noisy:
+            explanation.sigma_m = np.where(some, sigma, np.nan)
 
     # a beam's points in range order, the valid ones first
     sort_key = np.where(valid, range_m, np.inf)
@@ -233,6 +266,9 @@ def echo_returns(
     valid = np.take_along_axis(valid, order, axis=1)
     range_m = np.take_along_axis(range_m, order, axis=1)
     slot = np.take_along_axis(slot, order, axis=1)
+    if explanation is not None:
+        for name in ("reason", "range_true", "sigma_m", "snr", "surface_reflectivity"):
+            setattr(explanation, name, np.take_along_axis(getattr(explanation, name), order, axis=1).reshape(-1))
     number = np.cumsum(valid, axis=1).astype(np.uint8)
     total = np.repeat(number[:, -1:], reports, axis=1)
 
@@ -262,5 +298,56 @@ def echo_returns(
         intensity=intensity.reshape(-1).astype(np.float32),
         return_number=np.where(valid, number, 0).reshape(-1).astype(np.uint8),
         number_of_returns=np.where(valid, total, 0).reshape(-1).astype(np.uint8),
+        explanation=explanation,
     )
     return point_hits, returns
+
+
+def _explanation(
+    measurement: RangeReturns,
+    cast_t: np.ndarray,
+    t: np.ndarray,
+    c_exists: np.ndarray,
+    detected: np.ndarray,
+    c_range: np.ndarray,
+    c_hit: np.ndarray,
+    snr: np.ndarray | None,
+    rho: np.ndarray | float,
+    some: np.ndarray,
+    gated: np.ndarray,
+    valid: np.ndarray,
+    slot: np.ndarray,
+) -> Explanation:
+    """(n, K) reasons and figures of each reported entry (see :mod:`sensorsim.sensors.explain`);
+    ``t`` is inf where a sub-ray's hit is not usable (outside the gate), ``cast_t`` as cast."""
+    n, reports = some.shape
+    line = np.arange(n)[:, None]
+    beam_hit = np.asarray(np.isfinite(cast_t).any(axis=1))[:, None]
+    beam_usable = np.asarray(np.isfinite(t).any(axis=1))[:, None]
+    beam_echo = np.asarray(c_exists.any(axis=1))[:, None]
+    beam_detected = np.asarray(detected.any(axis=1))[:, None]
+    reason = np.full((n, reports), Reason.NO_FURTHER_ECHO, dtype=np.uint8)
+    reason[some & valid] = Reason.RETURN
+    reason[some & gated & ~valid] = Reason.DROPOUT
+    reason[some & ~gated] = Reason.OUT_OF_RANGE
+    lost = np.broadcast_to(beam_echo & ~beam_detected, reason.shape)
+    reason[lost] = Reason.BELOW_DETECTION
+    reason[np.broadcast_to(~beam_usable, reason.shape)] = Reason.OUT_OF_RANGE
+    reason[np.broadcast_to(~beam_hit, reason.shape)] = Reason.NO_HIT
+    # the figures of the echo each entry stands for; a beam lost below detection: its strongest echo's
+    source = np.where(some, slot, 0)
+    stands = some | lost
+    range_true = np.where(stands, c_range[line, source], np.nan)
+    gated_out = np.broadcast_to(beam_hit & ~beam_usable, reason.shape)  # the nearest hit, outside the gate
+    range_true = np.where(gated_out, np.min(cast_t, axis=1)[:, None], range_true)
+    snr_entry = np.full((n, reports), np.nan) if snr is None else np.where(stands, snr[line, source], np.nan)
+    sub = c_hit[line, source]
+    rho_entry = np.broadcast_to(rho, t.shape)[line, sub]
+    sigma = np.where(some, measurement.noise_sigma_m, np.nan)
+    return Explanation(
+        reason=reason,
+        range_true=range_true,
+        sigma_m=sigma,
+        snr=snr_entry,
+        surface_reflectivity=np.where(stands, rho_entry, np.nan),
+    )

@@ -27,7 +27,7 @@ MAX_ECHOES = 4
 class LidarPhysics:
     """offsets (N, 2) rad and weights (N,) of the sub-rays; echo_separation_m; return_mode and
     dual as the config has them; detection (None: every echo detected); sigma (None: the
-    config's constant ``range_noise_sigma_m``)."""
+    config's constant ``range_noise_sigma_m``); wavelength_nm for the materials."""
 
     offsets: np.ndarray
     weights: np.ndarray
@@ -36,6 +36,7 @@ class LidarPhysics:
     dual: str | None
     detection: DetectionModel | None
     sigma: RangeSigma | None
+    wavelength_nm: float = 905.0
 
     @property
     def subrays(self) -> int:
@@ -79,4 +80,5 @@ def lidar_physics(config: PhysicsConfig) -> LidarPhysics | None:
         dual=config.dual,
         detection=detection,
         sigma=sigma,
+        wavelength_nm=config.wavelength_nm,
     )

@@ -93,6 +93,7 @@ from sensorsim.io.cloud import FRAMES, OPTIONAL_FIELDS, REQUIRED_FIELDS, CloudMe
 from sensorsim.io.image import DepthImage, ImageMeta, RangeImage
 from sensorsim.sensors import measure_native
 from sensorsim.sensors.beams import BeamSet
+from sensorsim.sensors.explain import Explanation
 from sensorsim.sensors.return_models import Measurement
 from sensorsim.sensors.sensor_models import SensorModel, is_sensor_config, sensor_model
 
@@ -247,6 +248,8 @@ class Returns:
     intensity: np.ndarray | None = None  # (n,) float32
     return_number: np.ndarray | None = None  # (n,) uint8, 1 = nearest, 0 without a return
     number_of_returns: np.ndarray | None = None  # (n,) uint8
+    # With explain on: why each entry is what it is (sensorsim.sensors.explain)
+    explanation: Explanation | None = None
 
     @property
     def count(self) -> int:

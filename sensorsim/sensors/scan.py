@@ -38,6 +38,7 @@ from sensorsim.io.cloud import FRAMES, CloudMeta
 from sensorsim.io.image import DepthImage, RangeImage
 from sensorsim.sensors.beams import BeamSet
 from sensorsim.sensors.echoes import echo_returns, subray_outputs
+from sensorsim.sensors.explain import Reason, explained_fields, thin_explanation, with_explanation
 from sensorsim.sensors.firing import (
     FiringBlock,
     RayCaster,
@@ -47,6 +48,13 @@ from sensorsim.sensors.firing import (
 )
 from sensorsim.sensors.footprint import subray_directions
 from sensorsim.sensors.lidar_physics import LidarPhysics
+from sensorsim.sensors.materials import (
+    DEFAULT_WAVELENGTH_NM,
+    SurfaceTable,
+    check_materials,
+    has_surfaces,
+    surface_table,
+)
 from sensorsim.sensors.measure import (
     IMAGE_CHANNELS,
     Fields,
@@ -130,6 +138,21 @@ def resolve_reflectivity(spec: Reflectivity, scene: RayCaster) -> Reflectivity:
     return resolved
 
 
+def _surfaces(
+    model: SensorModel, reflectivity: Reflectivity, materials: Mapping | None, scene: RayCaster
+) -> SurfaceTable | None:
+    """The scan's materials at the sensor's wavelength, or None when neither the scan nor the
+    scene's file names any (today's number-per-geometry path, which never looks them up)."""
+    check_materials(materials)
+    if not has_surfaces(scene, materials):
+        return None
+    physics = getattr(model.config, "physics", None)
+    wavelength = DEFAULT_WAVELENGTH_NM if physics is None else physics.wavelength_nm
+    names = getattr(scene, "geometry_names", None) or []
+    count = int(getattr(scene, "geometry_count", len(names)))
+    return surface_table(reflectivity, materials, scene, wavelength, count)
+
+
 def _products(model: SensorModel, products: Products) -> tuple[str, ...]:
     if products is None:
         return (model.default_product,)
@@ -193,6 +216,11 @@ class ScanPipeline:
     pose_or_trajectory : a Pose (standing still) or a Trajectory covering the scan (motion distortion).
     frame, fields, ideal, reflectivity, organized : as in :func:`sensorsim.sensors.measure.measure`
         (``reflectivity`` may also name geometries by ``scene.geometry_names``).
+    explain : every beam gives its records, each with its reason and figures
+        (:mod:`sensorsim.sensors.explain`): organized, with the explained fields added.
+    materials : ``{geometry name or id, or "default": material name or inline material}``
+        (:mod:`sensorsim.sensors.materials`); with the scene file's own materials, resolved at
+        the sensor's wavelength into :attr:`surfaces`.
     seed : see the module docstring. threads : for every native stage, ray generation, cast and
         measurement alike (default: all cores). start_time_s : scan start on the trajectory's clock.
 
@@ -214,8 +242,19 @@ class ScanPipeline:
         start_time_s: float = 0.0,
         reflectivity: Reflectivity = None,
         organized: bool = False,
+        materials: Mapping | None = None,
+        explain: bool = False,
     ):
+        self.explain = bool(explain)
+        if self.explain:
+            organized = True
+            fields = explained_fields(optional_fields(fields))
         self.model, self.reflectivity = _prepare(sensor, pose_or_trajectory, reflectivity, scene, frame, fields)
+        #: the scan's materials (None: none anywhere, the plain reflectivity applies)
+        self.surfaces = _surfaces(self.model, self.reflectivity, materials, scene)
+        if self.surfaces is not None:  # what a thin beam (physics off) reads: one number per geometry
+            default, table = self.surfaces.per_geometry()
+            self.reflectivity = {**{g: float(v) for g, v in enumerate(table)}, "default": default}
         self.scene = scene
         self.motion = pose_or_trajectory
         self.frame = frame
@@ -266,10 +305,45 @@ class ScanPipeline:
         if self.physics is not None:
             return self._cast_echoes(block, self.physics)
         hits = self._cast(block, outputs)
+        return CastBlock(block, hits, self._thin_returns(block, hits))
+
+    def _thin_returns(self, block: FiringBlock, hits: RayHits) -> Returns:
+        """The returns of one ray per beam, explained when asked."""
         returns = measure_returns(
             self.beams, hits, ideal=self.ideal, rng=self.rng, index=block.index, threads=self.threads
         )
-        return CastBlock(block, hits, returns)
+        if self.explain:
+            measurement = self.model.measurement
+            low, high = (
+                (measurement.range_min_m, measurement.range_max_m)
+                if isinstance(measurement, RangeReturns)
+                else (measurement.depth_min_m, measurement.depth_max_m)
+            )
+            gauge = returns.range_m if returns.depth_m is None else returns.depth_m
+            sigma = measurement.noise_sigma_m if isinstance(measurement, RangeReturns) and not self.ideal else 0.0
+            default, table = reflectivity_table(self.reflectivity)
+            rho = np.full(block.index.shape[0], default)
+            if table is not None and hits.geometry_ids is not None:
+                geometry = np.asarray(hits.geometry_ids)
+                known = (geometry >= 0) & (geometry < table.shape[0])
+                rho = np.where(known, table[np.clip(geometry, 0, table.shape[0] - 1)], default)
+            returns.explanation = thin_explanation(hits.t_hit, gauge, returns.valid, low, high, sigma, rho)
+            self._refine_misses(returns, block.origins, block.directions, 1)
+        return returns
+
+    def _refine_misses(self, returns: Returns, origins: np.ndarray, directions: np.ndarray, reports: int) -> None:
+        """The beams that hit nothing within the range limit, cast again without it: a surface
+        beyond makes their reason out_of_range (see :mod:`sensorsim.sensors.explain`)."""
+        explanation = returns.explanation
+        assert explanation is not None
+        missed = np.flatnonzero(explanation.reason == Reason.NO_HIT)
+        if missed.shape[0] == 0:
+            return
+        beams = missed // reports
+        again = self.scene.cast_rays(
+            origins[beams], directions[beams], 0.0, np.inf, outputs=["t_hit"], threads=self.threads
+        )
+        explanation.refine_misses(np.asarray(again.t_hit, dtype=np.float64), missed)
 
     def _cast_echoes(self, block: FiringBlock, physics: LidarPhysics) -> CastBlock:
         """Every beam's sub-rays cast adjacent (so the core's packets form), then made into echoes
@@ -286,7 +360,7 @@ class ScanPipeline:
             up = self.beams.pose.rotation_matrix[:, 2]
             directions = subray_directions(block.directions, up, physics.offsets)
             origins = np.repeat(block.origins, count, axis=0)
-        outputs = subray_outputs(optional_fields(self.fields), self.reflectivity)
+        outputs = subray_outputs(optional_fields(self.fields), self.reflectivity, self.surfaces)
         hits = cast_runs(
             self.scene, origins, directions, block.run * count, float(self.beams.range_max_m), outputs, self.threads
         )
@@ -298,9 +372,19 @@ class ScanPipeline:
         measurement = self.model.measurement
         assert isinstance(measurement, RangeReturns)
         point_hits, returns = echo_returns(
-            measurement, physics, block.index, hits, directions, self.reflectivity, self.rng
+            measurement,
+            physics,
+            block.index,
+            hits,
+            directions,
+            self.reflectivity,
+            self.rng,
+            self.surfaces,
+            explain=self.explain,
         )
         reports = physics.reports
+        if self.explain:
+            self._refine_misses(returns, block.origins, block.directions, reports)
         rays = (block.origins, block.directions)
         if reports > 1:
             rays = (np.repeat(block.origins, reports, axis=0), np.repeat(block.directions, reports, axis=0))
@@ -310,7 +394,7 @@ class ScanPipeline:
         """The cloud records of a cast block (its points in firing order)."""
         block = cast.block
         rays = cast.rays if cast.rays is not None else (block.origins, block.directions)
-        return measure_records(
+        cloud = measure_records(
             self.beams,
             cast.hits,
             cast.returns,
@@ -321,6 +405,9 @@ class ScanPipeline:
             rays=rays,
             threads=self.threads,
         )
+        if cast.returns.explanation is not None:
+            cloud = with_explanation(cloud, cast.returns.explanation)
+        return cloud
 
     def record_blocks(self, rays_per_block: int, proceed: Callable[[], bool] | None = None) -> Iterator[ScanBlock]:
         """The cloud, block by block, each block cast and measured when it is asked for."""
@@ -376,6 +463,8 @@ class ScanPipeline:
         wanted = _products(self.model, products)
         if "image" in wanted:
             self._no_physics_image()
+            if self.explain:
+                raise InvalidInputError("explain", "explains the records of a point cloud: ask for the cloud")
         started = time.perf_counter()
         beams = self.beams
         block = next(firing_blocks(beams, beams.ray_count, self.threads))
@@ -395,13 +484,7 @@ class ScanPipeline:
         rng = self.rng
         state = rng.bit_generator.state if rng is not None and len(wanted) > 1 else None
         if "cloud" in wanted:
-            cloud = self.records(
-                CastBlock(
-                    block,
-                    hits,
-                    measure_returns(beams, hits, ideal=self.ideal, rng=rng, index=block.index, threads=self.threads),
-                )
-            )
+            cloud = self.records(CastBlock(block, hits, self._thin_returns(block, hits)))
         if "image" in wanted:
             if state is not None and rng is not None:
                 rng.bit_generator.state = state  # the image reports the very returns the cloud holds
@@ -426,6 +509,8 @@ def scan(
     reflectivity: Reflectivity = None,
     products: Products = None,
     organized: bool = False,
+    materials: Mapping | None = None,
+    explain: bool = False,
 ) -> ScanResult:
     """Scan ``scene`` once with ``sensor`` from ``pose_or_trajectory``: :meth:`ScanPipeline.result`.
 
@@ -444,6 +529,8 @@ def scan(
         start_time_s=start_time_s,
         reflectivity=reflectivity,
         organized=organized,
+        materials=materials,
+        explain=explain,
     )
     return pipeline.result(products)
 
@@ -462,6 +549,8 @@ def scan_blocks(
     start_time_s: float = 0.0,
     reflectivity: Reflectivity = None,
     organized: bool = False,
+    materials: Mapping | None = None,
+    explain: bool = False,
 ) -> Iterator[ScanBlock]:
     """The cloud of one scan, block by block, each block cast and measured when it is asked for.
 
@@ -487,5 +576,7 @@ def scan_blocks(
         start_time_s=start_time_s,
         reflectivity=reflectivity,
         organized=organized,
+        materials=materials,
+        explain=explain,
     )
     yield from pipeline.record_blocks(int(columns_per_block) * pipeline.model.shape[0])

@@ -343,6 +343,7 @@ class SceneStore:
         except InvalidInputError as error:
             raise InvalidInputError("file", f"the mesh is not valid: {error}") from None
         scene.geometry_names = [m.name for m in meshes]
+        scene.geometry_surfaces = [m.surface for m in meshes]  # materials, per-face albedo
         shape: dict[str, Any] = {"names": [m.name for m in meshes], "vertices": sum(len(m.vertices) for m in meshes)}
         finite = [m.vertices[np.isfinite(m.vertices).all(axis=1)] for m in meshes]
         finite = [v for v in finite if len(v)]
