@@ -83,6 +83,17 @@ class _SensorRequest(BaseModel):
     )
     ideal: bool = Field(False, description="turn every random effect off (ground truth)")
     seed: int | None = Field(None, ge=0, le=2**63 - 1, description="seed of the random effects")
+    reflectivity: float | dict[str, float] | None = Field(
+        None,
+        description="albedo in [0, 1] of every surface, or {geometry name: albedo, default: albedo}; "
+        "a retroreflector is a material",
+    )
+    materials: dict[str, str | dict[str, Any]] | None = Field(
+        None,
+        description="{geometry name or 'default': a built-in material name (asphalt, grass, water, "
+        "retroreflective_sheeting, ...) or {reflectivity, retroreflective, retro_gain, specular_fraction, "
+        "specular_exponent}}",
+    )
 
     @field_validator("pose")
     @classmethod
@@ -124,6 +135,12 @@ class ScanRequest(_SensorRequest):
     )
     frame: Literal["sensor", "world"] = Field("sensor", description="frame of x, y, z")
     organized: bool = Field(False, description="one point per ray, NaN where nothing was measured (not for las)")
+    explain: bool = Field(
+        False,
+        description="every beam's records (organized), each with its reason code (0 return, 1 no_hit, "
+        "2 out_of_range, 3 below_detection, 4 dropout, 5 weather, 6 no_further_echo) and the range_true, "
+        "sigma_m, snr and surface_reflectivity computed for it; the end frame counts the beams per reason",
+    )
 
 
 class DepthRequest(_SensorRequest):

@@ -12,13 +12,14 @@ import time
 
 from sensorsim.commands.arguments import name_list, numbers, positive_int, renamed, seed
 from sensorsim.errors import InvalidInputError
-from sensorsim.io.formats import CLOUD_FORMATS, IMAGE_FORMATS, FileFormat
+from sensorsim.io.formats import CLOUD_FORMATS, IMAGE_FORMATS, FileFormat, of_path
 from sensorsim.jobs.outputs import product_of, write_result
 from sensorsim.jobs.scenes import check_scene_spec, open_scene
 from sensorsim.sensors import Pose, load_sensor
+from sensorsim.sensors.explain import reason_counts, summary
 from sensorsim.sensors.materials import BUILTIN_MATERIALS, albedo, check_materials
 from sensorsim.sensors.measure import optional_fields
-from sensorsim.sensors.scan import scan
+from sensorsim.sensors.scan import records_per_beam, scan
 
 #: options whose value may start with "-" (a negative coordinate)
 NEGATIVE_VALUE_OPTIONS = ("--pose",)
@@ -110,6 +111,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         + "; default=NAME for the rest)",
     )
     parser.add_argument(
+        "--explain",
+        action="store_true",
+        help="every beam gives its records (organized), with a reason code and the range, sigma, SNR and "
+        "reflectivity computed for it; prints how many beams ended for each reason",
+    )
+    parser.add_argument(
         "--threads",
         type=positive_int,
         default=None,
@@ -119,6 +126,14 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def run(args: argparse.Namespace) -> int:
     product = product_of(args.out, "--out")
+    if args.explain:
+        file_format = of_path(args.out, key="--out")
+        if product != "cloud" or not file_format.organized:
+            raise InvalidInputError(
+                "--explain",
+                f"explains every beam's records, NaN points included: write a point cloud that holds them "
+                f"({', '.join(f.extension for f in CLOUD_FORMATS.values() if f.organized)}), not {args.out!r}",
+            )
     try:
         config = load_sensor(args.sensor)
     except InvalidInputError as error:
@@ -146,6 +161,7 @@ def run(args: argparse.Namespace) -> int:
         reflectivity=args.reflectivity,
         materials=args.materials,
         products=(product,),
+        explain=args.explain,
     )
     written = time.perf_counter()
     count = write_result(args.out, result, key="--out", threads=args.threads)
@@ -156,4 +172,6 @@ def run(args: argparse.Namespace) -> int:
         f"{config.name}: {count:,} {what} -> {args.out} (scene {1e3 * (loaded - started):.0f} ms, {stages}, "
         f"write {1e3 * (done - written):.1f} ms)"
     )
+    if args.explain and result.cloud is not None:
+        print("explain: " + summary(reason_counts(result.cloud["reason"], records_per_beam(config, args.ideal))))
     return 0

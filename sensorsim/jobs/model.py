@@ -19,6 +19,7 @@ and where each frame goes::
     frame: sensor                    # or world: the coordinate frame of the points
     fields: [range]                  # optional point fields / image channels
     ideal: false                     # true: no noise, dropout or quantisation (ground truth)
+    explain: false                   # true: every beam's records with their reason (sensorsim.sensors.explain)
     reflectivity: 0.5                # an albedo in [0, 1], or {geometry name or id: albedo, default: albedo}
     materials: {road: asphalt, sign: retroreflective_sheeting}   # geometry name or id -> material
                                      #   (built-in name or {reflectivity, retroreflective, retro_gain, ...})
@@ -45,6 +46,7 @@ from typing import Any, Literal
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from sensorsim.errors import InvalidInputError
+from sensorsim.io.formats import of_path
 from sensorsim.jobs.outputs import product_of
 from sensorsim.jobs.runner import Frame, plan_frames
 from sensorsim.jobs.scenes import check_scene_spec, scene_path
@@ -84,6 +86,7 @@ class JobFile(_Model):
     frame: Literal["sensor", "world"] = "sensor"
     fields: list[str] = Field(default_factory=list)
     ideal: bool = False
+    explain: bool = False
     reflectivity: float | dict[int | str, float] | None = None
     materials: dict[int | str, str | dict[str, Any]] | None = None
     threads: int | None = Field(default=None, ge=1)
@@ -120,6 +123,7 @@ class Job:
     threads: int | None
     source: Path | None = None
     materials: Any = None
+    explain: bool = False
     frames: tuple[Frame, ...] = field(default=())
 
 
@@ -222,7 +226,14 @@ def _resolve(model: JobFile, base: Path, path: Path | None) -> Job:
             raise InvalidInputError(f"{key}.output", "no output pattern: give output: for the job or for this sensor")
         output_key = f"{key}.output" if entry.output else "output"
         _check_pattern(output, output_key)
-        product_of(output.format(sensor=name, frame=0, time=0.0), output_key)
+        sample = output.format(sensor=name, frame=0, time=0.0)
+        product = product_of(sample, output_key)
+        if model.explain and (product != "cloud" or not of_path(sample, key=output_key).organized):
+            raise InvalidInputError(
+                "explain",
+                f"explains every beam, NaN points included: {output_key} {output!r} is not a point cloud "
+                "that holds them",
+            )
         sensors.append(JobSensor(name=name, config=config, output=output, key=key))
 
     if (model.poses is None) == (model.trajectory is None):
@@ -267,6 +278,7 @@ def _resolve(model: JobFile, base: Path, path: Path | None) -> Job:
         threads=model.threads,
         source=path,
         materials=model.materials,
+        explain=model.explain,
     )
 
 

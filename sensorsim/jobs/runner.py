@@ -115,6 +115,7 @@ def run_job(
             start_time_s=frame.start_time_s,
             reflectivity=job.reflectivity,
             materials=job.materials,
+            explain=job.explain,
             products=(product_of(frame.path, "output"),),
         )
         count = write_result(frame.path, result, key="output", threads=job.threads)

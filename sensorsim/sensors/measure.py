@@ -30,7 +30,8 @@ False; ``ideal=True`` reports the exact geometry):
 A LiDAR config whose ``physics`` is on measures differently: each beam's footprint is cast as
 sub-rays and made into echoes, detected from the laser radar equation and selected by
 ``return_mode`` (:mod:`sensorsim.sensors.echoes`), which only the scan pipeline
-(:mod:`sensorsim.sensors.scan`) does; the functions here refuse such a config unless ``ideal``.
+(:mod:`sensorsim.sensors.scan`) does; the functions here refuse such a config unless ``ideal``
+(:func:`echo_image` makes the range image of the echoes' returns).
 The records are still made here, from the echoes' returns (which carry their own intensity and
 return numbers).
 
@@ -87,6 +88,7 @@ from typing import Any
 import numpy as np
 
 from sensorsim.errors import InvalidInputError
+from sensorsim.geometry.hits import RayHits
 from sensorsim.geometry.ray_rows import rotate_rows_numpy as rotate_rows
 from sensorsim.geometry.scene import core_available, thread_count
 from sensorsim.io.cloud import FRAMES, OPTIONAL_FIELDS, REQUIRED_FIELDS, CloudMeta, cloud_dtype
@@ -765,6 +767,55 @@ def measure_image(
         image, channels = _native_image(beams, hits, depth, returns, channels_wanted, reflectivity, in_order, threads)
     else:
         image, channels = _numpy_image(beams, hits, depth, returns, channels_wanted, reflectivity)
+    return _image_of(model, beams, image, channels, scan_start_s)
+
+
+def echo_image(
+    beams: BeamSet,
+    hits: Any,
+    returns: Returns,
+    reports: int,
+    *,
+    config: Any = None,
+    fields: Any = None,
+    reflectivity: Any = None,
+    scan_start_s: float = 0.0,
+) -> RangeImage:
+    """The range image of a LiDAR measured with physics on (:mod:`sensorsim.sensors.echoes`):
+    ``returns`` and ``hits`` hold ``reports`` entries per beam (a beam's points nearest first),
+    and each pixel is its beam's first entry, the nearest point it reported (in a dual mode the
+    second point is in the cloud only). The intensity channel is the echo's; other channels as
+    :func:`measure_image`."""
+    model = _model_of(beams, config)
+    channels_wanted = optional_fields(fields, allowed=IMAGE_CHANNELS)
+    rows = np.arange(0, returns.index.shape[0], reports)
+    first = Returns(index=returns.index[rows], valid=returns.valid[rows], range_m=returns.range_m[rows], depth_m=None)
+
+    def take(array: Any) -> Any:
+        return None if array is None else np.asarray(array)[rows]
+
+    first_hits = RayHits(
+        t_hit=take(hits.t_hit),
+        primitive_ids=take(hits.primitive_ids),
+        geometry_ids=take(hits.geometry_ids),
+        primitive_normals=take(hits.primitive_normals),
+    )
+    image, channels = _numpy_image(beams, first_hits, False, first, channels_wanted, reflectivity)
+    if "intensity" in channels and returns.intensity is not None:
+        values = np.zeros(beams.ray_count, dtype=np.float32)
+        values[first.index] = np.where(first.valid, returns.intensity[rows], 0.0)
+        channels["intensity"] = values.reshape(beams.shape)
+    result = _image_of(model, beams, image, channels, scan_start_s)
+    assert isinstance(result, RangeImage)
+    return result
+
+
+def _image_of(
+    model: SensorModel, beams: BeamSet, image: np.ndarray, channels: dict[str, np.ndarray], scan_start_s: float
+) -> RangeImage | DepthImage:
+    """The image of ``model`` from its values (R,) and channels, with its metadata."""
+    measurement = model.measurement
+    depth = measurement.image_kind == "depth"
     shape = beams.shape
     pose = beams.pose
     common = dict(

@@ -62,6 +62,7 @@ from sensorsim.sensors.measure import (
     Returns,
     cast_outputs,
     cloud_meta,
+    echo_image,
     measure_image,
     measure_records,
     measure_returns,
@@ -88,7 +89,8 @@ class ScanResult:
     beams : the BeamSet that was cast. cloud : the point cloud (structured array) or None if not
     asked for. meta : the cloud's metadata (also for an image-only scan). image : the RangeImage
     (LiDAR) or DepthImage (depth camera), or None. seconds : wall time of each stage, ``rays``
-    (make_beams and the firing order), ``cast`` and ``measure``.
+    (make_beams and the firing order), ``cast`` and ``measure`` (with physics on, ``measure`` is
+    ``echoes``, sub-ray hits to returns, and ``records``).
     """
 
     beams: BeamSet
@@ -151,6 +153,21 @@ def _surfaces(
     names = getattr(scene, "geometry_names", None) or []
     count = int(getattr(scene, "geometry_count", len(names)))
     return surface_table(reflectivity, materials, scene, wavelength, count)
+
+
+def records_per_beam(sensor: SensorSpec | SensorModel, ideal: bool) -> int:
+    """Records an organized scan has per beam: 2 for a LiDAR whose physics reports dual returns
+    (and not ideal), else 1."""
+    measurement = sensor_model(sensor).measurement
+    physics = measurement.physics if isinstance(measurement, RangeReturns) else None
+    return 1 if ideal or physics is None else physics.reports
+
+
+def subrays_per_beam(sensor: SensorSpec | SensorModel, ideal: bool) -> int:
+    """Rays a scan casts per beam: its footprint's sub-rays with physics on (and not ideal), else 1."""
+    measurement = sensor_model(sensor).measurement
+    physics = measurement.physics if isinstance(measurement, RangeReturns) else None
+    return 1 if ideal or physics is None else physics.subrays
 
 
 def _products(model: SensorModel, products: Products) -> tuple[str, ...]:
@@ -424,7 +441,9 @@ class ScanPipeline:
         a spinning head with noise or dropout)."""
         beams = self.beams
         outputs = cast_outputs(self.fields, self.reflectivity, intensity=False)
-        self._no_physics_image()
+        if self.physics is not None:  # drawn in firing order, as the cloud's points are
+            block = next(firing_blocks(beams, beams.ray_count, self.threads))
+            return self._echo_image(self._cast_echoes(block, self.physics))
         if in_firing_order:
             block = next(firing_blocks(beams, beams.ray_count, self.threads))
             return self._image(self._cast(block, outputs), block.index)
@@ -433,13 +452,19 @@ class ScanPipeline:
         )
         return self._image(hits, None)
 
-    def _no_physics_image(self) -> None:
-        if self.physics is not None:
-            raise InvalidInputError(
-                "products",
-                "a range image with the sensor's physics on (several returns per beam) is not made yet: "
-                "ask for the cloud, or set ideal",
-            )
+    def _echo_image(self, cast: CastBlock) -> RangeImage:
+        """The range image of a block cast with physics on: each beam's nearest reported point
+        (:func:`~sensorsim.sensors.measure.echo_image`)."""
+        assert self.physics is not None
+        return echo_image(
+            self.beams,
+            cast.hits,
+            cast.returns,
+            self.physics.reports,
+            fields=optional_fields(self.fields, allowed=IMAGE_CHANNELS),
+            reflectivity=self.reflectivity,
+            scan_start_s=self.start_time_s,
+        )
 
     def _image(self, hits: RayHits, order: np.ndarray | None) -> RangeImage | DepthImage:
         """``order`` None: the hits are in the BeamSet's order; else the firing order they were cast in."""
@@ -462,7 +487,6 @@ class ScanPipeline:
         fields and the image's extra channels alike."""
         wanted = _products(self.model, products)
         if "image" in wanted:
-            self._no_physics_image()
             if self.explain:
                 raise InvalidInputError("explain", "explains the records of a point cloud: ask for the cloud")
         started = time.perf_counter()
@@ -470,13 +494,21 @@ class ScanPipeline:
         block = next(firing_blocks(beams, beams.ray_count, self.threads))
         made = time.perf_counter()
 
-        if self.physics is not None:  # a cloud alone (see _no_physics_image)
+        if self.physics is not None:  # one cast and one draw of the echoes for the cloud and the image alike
             subray_hits, directions = self._cast_subrays(block, self.physics)
             cast = time.perf_counter()
-            physics_cloud = self.records(self._echo_block(block, self.physics, subray_hits, directions))
+            echoes = self._echo_block(block, self.physics, subray_hits, directions)
+            measured = time.perf_counter()
+            physics_cloud = self.records(echoes) if "cloud" in wanted else None
+            physics_image = self._echo_image(echoes) if "image" in wanted else None
             done = time.perf_counter()
-            seconds = {"rays": made - started, "cast": cast - made, "measure": done - cast}
-            return ScanResult(beams=beams, cloud=physics_cloud, meta=self.meta(), image=None, seconds=seconds)
+            seconds = {
+                "rays": made - started,
+                "cast": cast - made,
+                "echoes": measured - cast,
+                "records": done - measured,
+            }
+            return ScanResult(beams=beams, cloud=physics_cloud, meta=self.meta(), image=physics_image, seconds=seconds)
         hits = self._cast(block, cast_outputs(self.fields, self.reflectivity, intensity="cloud" in wanted))
         cast = time.perf_counter()
 

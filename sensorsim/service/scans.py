@@ -32,6 +32,7 @@ import threading
 import time
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -39,10 +40,12 @@ from sensorsim.errors import InvalidInputError, LimitExceededError, RequestTimeo
 from sensorsim.io.cloud import CloudMeta, cloud_dtype
 from sensorsim.io.formats import CLOUD_FORMATS, IMAGE_FORMATS, FileFormat
 from sensorsim.sensors.config import SensorConfig
+from sensorsim.sensors.explain import REASON_NAMES, explained_dtype, explained_fields, reason_counts
 from sensorsim.sensors.firing import RayCaster
+from sensorsim.sensors.materials import check_albedos, check_materials
 from sensorsim.sensors.measure import IMAGE_CHANNELS, optional_fields
 from sensorsim.sensors.pose import Pose, TimedPose, Trajectory, trajectory_of
-from sensorsim.sensors.scan import CastBlock, ScanPipeline
+from sensorsim.sensors.scan import CastBlock, ScanPipeline, records_per_beam, subrays_per_beam
 from sensorsim.sensors.sensor_models import SensorModel, sensor_model
 from sensorsim.service import framing, sensors
 from sensorsim.service.store import SceneStore
@@ -85,6 +88,9 @@ class ScanPlan:
     rays_per_sweep: int
     limits: Limits
     started: float = field(default_factory=time.monotonic)
+    reflectivity: Any = None
+    materials: dict[str, Any] | None = None
+    explain: bool = False
 
     @property
     def model(self) -> SensorModel:
@@ -168,28 +174,40 @@ def plan_scan(
     ideal: bool,
     seed: int | None,
     limits: Limits,
+    reflectivity: Any = None,
+    materials: dict[str, Any] | None = None,
+    explain: bool = False,
 ) -> ScanPlan:
     """Check a scan request completely and get its scene (built now if it is not cached).
 
+    The ray limit counts what is cast: every beam's footprint sub-rays with physics on.
     Blocking: call it off the event loop."""
     record = store.get(scene_id)
     if format not in SCAN_FORMATS:
         raise InvalidInputError("format", f"unknown format {format!r}; known: {', '.join(SCAN_FORMATS)}")
     model = sensor_model(sensors.resolve(sensor))
-    dtype = cloud_dtype_for(fields, frame)
+    check_albedos(reflectivity)
+    check_materials(materials)
+    if explain:
+        organized = True
+        fields = list(explained_fields(optional_fields(fields)))
+        dtype = explained_dtype(cloud_dtype_for(fields, frame))
+    else:
+        dtype = cloud_dtype_for(fields, frame)
     rays = model.ray_count
+    cast_per_sweep = rays * subrays_per_beam(model, ideal)
 
     def check_count(count: int) -> None:
         if format != "frames" and count > 1:
             raise InvalidInputError(
                 "format", f"{format!r} holds one sweep and this trajectory makes {count}; use format 'frames'"
             )
-        total = rays * count
+        total = cast_per_sweep * count
         if total > limits.max_rays_per_request:
             raise LimitExceededError(
                 "sensor" if count == 1 else "trajectory",
-                f"the request casts {total} rays ({count} sweep(s) of {rays}), more than the limit of "
-                f"{limits.max_rays_per_request}",
+                f"the request casts {total} rays ({count} sweep(s) of {cast_per_sweep}, footprint sub-rays "
+                f"counted), more than the limit of {limits.max_rays_per_request}",
                 limit=limits.max_rays_per_request,
                 value=total,
             )
@@ -199,7 +217,7 @@ def plan_scan(
         raise InvalidInputError("organized", f"{format.upper()} cannot hold the NaN points of an organized cloud")
     sweeps = _motion(poses, model, _pose_field(poses), check_count)
     scene = store.scene(record.id)
-    return ScanPlan(
+    plan = ScanPlan(
         scene=scene,
         config=model.config,
         sensor_name=sensor if isinstance(sensor, str) else model.name,
@@ -213,7 +231,12 @@ def plan_scan(
         seed=seed,
         rays_per_sweep=rays,
         limits=limits,
+        reflectivity=reflectivity,
+        materials=materials,
+        explain=explain,
     )
+    _pipeline(plan, sweeps[0])  # names in reflectivity and materials checked against the scene now: a 4xx
+    return plan
 
 
 # --------------------------------------------------------------------------------- producing
@@ -255,6 +278,9 @@ def _pipeline(plan: ScanPlan, sweep: Sweep) -> ScanPipeline:
         threads=plan.limits.threads,
         start_time_s=sweep.start_s,
         organized=plan.organized,
+        reflectivity=plan.reflectivity,
+        materials=plan.materials,
+        explain=plan.explain,
     )
 
 
@@ -326,10 +352,13 @@ def _frames(plan: ScanPlan, clock: _Clock, on_rays: Callable[[int], None]) -> It
         "rays_per_sweep": plan.rays_per_sweep,
         "shape": list(plan.model.shape),
         "organized": plan.organized,
+        "explain": plan.explain,
         "ideal": plan.ideal,
     }
     yield framing.json_frame(framing.HEADER, header)
     points = rays = 0
+    per_beam = records_per_beam(plan.model, plan.ideal)
+    reasons = dict.fromkeys(REASON_NAMES.values(), 0)
     try:
         for sweep in plan.sweeps:
             announced = False
@@ -347,6 +376,9 @@ def _frames(plan: ScanPlan, clock: _Clock, on_rays: Callable[[int], None]) -> It
                     )
                     announced = True
                 points += int(records.shape[0])
+                if plan.explain:
+                    for name, beams in reason_counts(records["reason"], per_beam).items():
+                        reasons[name] += beams
                 yield framing.frame(framing.DATA, records.data.cast("B") if records.size else b"")
             rays += plan.rays_per_sweep
             if clock.stop.is_set():
@@ -361,10 +393,15 @@ def _frames(plan: ScanPlan, clock: _Clock, on_rays: Callable[[int], None]) -> It
             },
         )
         return
-    yield framing.json_frame(
-        framing.END,
-        {"points": points, "rays": rays, "sweeps": len(plan.sweeps), "seconds": round(time.monotonic() - started, 6)},
-    )
+    totals: dict[str, object] = {
+        "points": points,
+        "rays": rays,
+        "sweeps": len(plan.sweeps),
+        "seconds": round(time.monotonic() - started, 6),
+    }
+    if plan.explain:
+        totals["reasons"] = reasons  # beams per reason (sensorsim.sensors.explain)
+    yield framing.json_frame(framing.END, totals)
 
 
 def _file(plan: ScanPlan, file_format: FileFormat, clock: _Clock, on_rays: Callable[[int], None]) -> Iterator[bytes]:
@@ -383,7 +420,7 @@ def _file(plan: ScanPlan, file_format: FileFormat, clock: _Clock, on_rays: Calla
         return
     if plan.organized:
         # One record per ray: the header is known from the plan and leaves before any ray is cast.
-        count = plan.rays_per_sweep
+        count = plan.rays_per_sweep * records_per_beam(plan.model, plan.ideal)  # K records a beam in a dual mode
         blocks = _sweep_blocks(pipeline, clock, on_rays)
     else:
         # The header declares the point count: every block is cast and gated first (the count
@@ -417,6 +454,8 @@ def depth_exr(
     ideal: bool = False,
     seed: int | None = None,
     on_rays: Callable[[int], None] = lambda n: None,
+    reflectivity: Any = None,
+    materials: dict[str, Any] | None = None,
 ) -> bytes:
     """An OpenEXR file: a depth camera's z-depth image (intrinsics in the header), or a LiDAR's
     range image (rows = channels, row 0 the highest elevation). NaN where there is no return.
@@ -431,13 +470,17 @@ def depth_exr(
 
     sweeps = _motion(poses, model, _pose_field(poses), one_frame)
     optional_fields(fields, allowed=IMAGE_CHANNELS)  # an unknown channel is a 422 before any work
+    check_albedos(reflectivity)
+    check_materials(materials)
     rays = model.ray_count
-    if rays > limits.max_rays_per_request:
+    cast = rays * subrays_per_beam(model, ideal)
+    if cast > limits.max_rays_per_request:
         raise LimitExceededError(
             "sensor",
-            f"the image casts {rays} rays, more than the limit of {limits.max_rays_per_request}",
+            f"the image casts {cast} rays (footprint sub-rays counted), more than the limit of "
+            f"{limits.max_rays_per_request}",
             limit=limits.max_rays_per_request,
-            value=rays,
+            value=cast,
         )
     scene = store.scene(record.id)
     started = time.monotonic()
@@ -451,6 +494,8 @@ def depth_exr(
         seed=_seed(seed, 0),
         threads=limits.threads,
         start_time_s=sweep.start_s,
+        reflectivity=reflectivity,
+        materials=materials,
     )
     # the image's rays draw in its row-major order, as this route always has (see ScanPipeline.image)
     image = pipeline.image(in_firing_order=False)

@@ -148,6 +148,9 @@ async def scan(
         ideal=body.ideal,
         seed=body.seed,
         limits=_limits(settings),
+        reflectivity=body.reflectivity,
+        materials=body.materials,
+        explain=body.explain,
     )
     stop = threading.Event()
     chunks = scans.scan_chunks(plan, stop, on_rays=metrics.rays_cast.inc)
@@ -186,6 +189,8 @@ async def depth(
         ideal=body.ideal,
         seed=body.seed,
         on_rays=metrics.rays_cast.inc,
+        reflectivity=body.reflectivity,
+        materials=body.materials,
     )
     return Response(
         data,
