@@ -19,6 +19,7 @@ COMMANDS = {
 BENCHES = {
     "numerics": ("sensorsim.bench.numerics", "accuracy against run time of every ray/triangle kernel, to DIR"),
     "scan": ("sensorsim.bench.scan", "points/s end to end (config to file) for an OS1-128, stage by stage"),
+    "physics": ("sensorsim.bench.physics", "LiDAR physics: its figures beside the datasheets', Mrays/s with sub-rays"),
     "service": ("sensorsim.bench.service", "the HTTP service against a real server: first byte, memory, load, crash"),
 }
 
