@@ -24,7 +24,7 @@ import argparse
 import json
 import math
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -50,7 +50,7 @@ class Table:
 
     title: str
     columns: tuple[str, ...]
-    rows: list[tuple[str, ...]]
+    rows: Sequence[tuple[str, ...]]
     note: str = ""
 
 
@@ -88,6 +88,14 @@ def raster(name: str, h_fov_deg: float, v_fov_deg: float, rows: int, columns: in
     )
     data.update(fields)
     return load_sensor(data)
+
+
+def detection_of(preset: str) -> DetectionModel:
+    """The detection model of a preset's physics block."""
+    physics = getattr(load_sensor(preset), "physics", None)
+    if physics is None or physics.detection is None:
+        raise InvalidInputError("preset", f"{preset} has no detection model")
+    return DetectionModel.from_config(physics.detection)
 
 
 def physics_of(preset: str, **changes: Any) -> dict[str, Any]:
@@ -185,9 +193,7 @@ def detection_section(context: Context) -> list[Table]:
     ]
     rows = []
     for preset, rho, datasheet, source in published:
-        config = load_sensor(preset)
-        assert config.physics is not None and config.physics.detection is not None
-        model = DetectionModel.from_config(config.physics.detection)
+        model = detection_of(preset)
         rows.append((preset, f"{rho:.0%}", f"{model.range_at(rho, 0.9):.1f}", datasheet, source))
     ranges = Table(
         "Range at 90 % detection probability, head-on Lambertian target filling the beam, m",
@@ -198,7 +204,7 @@ def detection_section(context: Context) -> list[Table]:
     # measured: the share of beams an OS1-calibrated raster detects on a head-on wall
     os1 = physics_of("ouster_os1_64", subrays=1)
     config = raster("os1_wall", 1.0, 1.0, 30 if context.quick else 60, 30 if context.quick else 60, physics=os1)
-    model = DetectionModel.from_config(load_sensor("ouster_os1_64").physics.detection)  # type: ignore[union-attr]
+    model = detection_of("ouster_os1_64")
     seeds = 1 if context.quick else 3
     measured = []
     curve: list[tuple[float, float, float, float]] = []
@@ -236,7 +242,7 @@ def sigma_section(context: Context) -> list[Table]:
     physics = dict(detection=dict(range_m=40.0, reflectivity=0.1), range_sigma_snr=[list(p) for p in OS1_SIGMA_TABLE])
     side = 30 if context.quick else 60
     config = raster("os1_sigma", 1.0, 1.0, side, side, physics=physics)
-    model = DetectionModel.from_config(config.physics.detection)  # type: ignore[union-attr]
+    model = detection_of("ouster_os1_64")  # the same calibration as the raster: 10 % at 40 m
     rows = []
     for snr, published in ((12.0, 0.10), (100.0, 0.03), (300.0, 0.015)):
         distance = 40.0 * math.sqrt(model.snr_ref * 8.0 / snr)  # an 80 % wall at that SNR
