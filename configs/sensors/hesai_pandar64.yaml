@@ -20,6 +20,8 @@ range_noise_sigma_m: 0.02
 # false-alarm rate 1e-4 at that point are ASSUMED (Ouster's figures; the manual gives none).
 physics:
   enabled: false
+  # the wavelength materials are read at: Pandar64 manual (905 nm)
+  wavelength_nm: 905.0
   subrays: 1
   return_mode: strongest
   dual: last_strongest

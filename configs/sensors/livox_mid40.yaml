@@ -32,6 +32,8 @@ range_noise_sigma_m: 0.02
 # and 254.6 m at 80 % (manual: 260 m).
 physics:
   enabled: false
+  # the wavelength materials are read at: Livox Mid series manual (905 nm)
+  wavelength_nm: 905.0
   divergence_mrad: {horizontal: 0.524, vertical: 4.887}
   subrays: 19
   echo_separation_m: 0.6

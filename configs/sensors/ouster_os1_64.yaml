@@ -27,6 +27,8 @@ range_noise_sigma_m: 0.03
 # repeatability table (SNR 12: 10 cm, 100: 3 cm, > 250: 1.5 cm), read on the detection's SNR.
 physics:
   enabled: false
+  # the wavelength materials are read at: OS1 datasheet (850 nm)
+  wavelength_nm: 850.0
   divergence_mrad: 3.86
   subrays: 19
   echo_separation_m: 0.9

@@ -31,6 +31,8 @@ range_noise_sigma_m: 0.02
 # 80 % targets 141 m, beyond the datasheet's 120 m on cars and foliage.
 physics:
   enabled: false
+  # the wavelength materials are read at: HDL-64E datasheet (905 nm)
+  wavelength_nm: 905.0
   divergence_mrad: 3.4
   subrays: 19
   echo_separation_m: 1.0

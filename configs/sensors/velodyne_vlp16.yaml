@@ -25,6 +25,8 @@ range_noise_sigma_m: 0.03
 # detection model: the datasheet's "up to 100 m" names no reflectivity.
 physics:
   enabled: false
+  # the wavelength materials are read at: VLP-16 datasheet (Class 1 laser, 903 nm)
+  wavelength_nm: 903.0
   divergence_mrad: {horizontal: 3.0, vertical: 1.5}
   subrays: 19
   echo_separation_m: 1.0

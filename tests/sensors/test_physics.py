@@ -352,6 +352,16 @@ def test_physics_presets_carry_their_datasheet_figures():
         assert physics.divergence_pair_mrad == divergence, name
         got = None if physics.detection is None else (physics.detection.range_m, physics.detection.reflectivity)
         assert got == detection, name
+    # the laser wavelengths of the datasheets, at which materials are read
+    wavelengths = {name: load_sensor(name).physics.wavelength_nm for name in expected}
+    assert wavelengths == {
+        "velodyne_vlp16": 903.0,
+        "velodyne_hdl64e": 905.0,
+        "ouster_os1_64": 850.0,
+        "ouster_os1_128": 850.0,
+        "livox_mid40": 905.0,
+        "hesai_pandar64": 905.0,
+    }
 
 
 # ---------------------------------------------------------------- bad values, through every door
