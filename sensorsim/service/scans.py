@@ -352,9 +352,10 @@ def _frames(plan: ScanPlan, clock: _Clock, on_rays: Callable[[int], None]) -> It
         "rays_per_sweep": plan.rays_per_sweep,
         "shape": list(plan.model.shape),
         "organized": plan.organized,
-        "explain": plan.explain,
         "ideal": plan.ideal,
     }
+    if plan.explain:  # only then, so that the header of every other scan keeps its bytes
+        header["explain"] = True
     yield framing.json_frame(framing.HEADER, header)
     points = rays = 0
     per_beam = records_per_beam(plan.model, plan.ideal)
