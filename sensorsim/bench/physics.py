@@ -372,6 +372,8 @@ def speed_section(context: Context) -> list[Table]:
                 f"{total * 1e3:.0f}",
                 f"{beams / total / 1e6:.2f}",
                 f"{beams * subrays / seconds['cast'] / 1e6:.2f}",
+                f"{seconds['cast'] / total:.0%}",
+                f"{seconds.get('subrays', 0.0) / total:.0%}" if physics is not None else "-",
                 f"{echoes / total:.0%}" if physics is not None else "-",
                 f"{total / off_total:.1f}x",
             )
@@ -382,9 +384,10 @@ def speed_section(context: Context) -> list[Table]:
         Table(
             f"One OS1-64 sweep ({base['columns_per_rotation']} columns, {figures[0]['beams']:,} beams) over the street "
             f"({scene.stats['triangles_kept']:,} triangles), best of {context.repeat}",
-            ("case", "scan ms", "Mbeams/s", "cast Mrays/s", "echo stage share", "vs off"),
+            ("case", "scan ms", "Mbeams/s", "cast Mrays/s", "cast", "sub-ray rays", "echo stage", "vs off"),
             rows,
-            "echo stage: sub-ray hits to returns (NumPy: grouping, detection, selection, noise), share of the scan",
+            "shares of the scan: the native cast; the footprint's ray directions (NumPy); the echo stage, sub-ray "
+            "hits to returns (NumPy: grouping, detection, selection, noise)",
         )
     ]
 

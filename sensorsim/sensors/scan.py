@@ -89,8 +89,9 @@ class ScanResult:
     beams : the BeamSet that was cast. cloud : the point cloud (structured array) or None if not
     asked for. meta : the cloud's metadata (also for an image-only scan). image : the RangeImage
     (LiDAR) or DepthImage (depth camera), or None. seconds : wall time of each stage, ``rays``
-    (make_beams and the firing order), ``cast`` and ``measure`` (with physics on, ``measure`` is
-    ``echoes``, sub-ray hits to returns, and ``records``).
+    (make_beams and the firing order), ``cast`` and ``measure`` (with physics on: ``subrays``, the
+    footprint's ray directions, before the cast; and ``echoes``, sub-ray hits to returns, and
+    ``records`` instead of ``measure``).
     """
 
     beams: BeamSet
@@ -370,18 +371,30 @@ class ScanPipeline:
 
     def _cast_subrays(self, block: FiringBlock, physics: LidarPhysics) -> tuple[RayHits, np.ndarray]:
         """The hits of the block's sub-rays (N per beam, beam-major) and their directions."""
+        origins, directions = self._subray_rays(block, physics)
+        return self._cast_subray_rays(block, physics, origins, directions), directions
+
+    def _subray_rays(self, block: FiringBlock, physics: LidarPhysics) -> tuple[np.ndarray, np.ndarray]:
+        """(origins, directions) of the block's sub-rays, N per beam, beam-major."""
         count = physics.subrays
         if count == 1:
-            origins, directions = block.origins, block.directions
-        else:
-            up = self.beams.pose.rotation_matrix[:, 2]
-            directions = subray_directions(block.directions, up, physics.offsets)
-            origins = np.repeat(block.origins, count, axis=0)
+            return block.origins, block.directions
+        up = self.beams.pose.rotation_matrix[:, 2]
+        return np.repeat(block.origins, count, axis=0), subray_directions(block.directions, up, physics.offsets)
+
+    def _cast_subray_rays(
+        self, block: FiringBlock, physics: LidarPhysics, origins: np.ndarray, directions: np.ndarray
+    ) -> RayHits:
         outputs = subray_outputs(optional_fields(self.fields), self.reflectivity, self.surfaces)
-        hits = cast_runs(
-            self.scene, origins, directions, block.run * count, float(self.beams.range_max_m), outputs, self.threads
+        return cast_runs(
+            self.scene,
+            origins,
+            directions,
+            block.run * physics.subrays,
+            float(self.beams.range_max_m),
+            outputs,
+            self.threads,
         )
-        return hits, directions
 
     def _echo_block(
         self, block: FiringBlock, physics: LidarPhysics, hits: RayHits, directions: np.ndarray
@@ -495,7 +508,9 @@ class ScanPipeline:
         made = time.perf_counter()
 
         if self.physics is not None:  # one cast and one draw of the echoes for the cloud and the image alike
-            subray_hits, directions = self._cast_subrays(block, self.physics)
+            origins, directions = self._subray_rays(block, self.physics)
+            footprint = time.perf_counter()
+            subray_hits = self._cast_subray_rays(block, self.physics, origins, directions)
             cast = time.perf_counter()
             echoes = self._echo_block(block, self.physics, subray_hits, directions)
             measured = time.perf_counter()
@@ -504,7 +519,8 @@ class ScanPipeline:
             done = time.perf_counter()
             seconds = {
                 "rays": made - started,
-                "cast": cast - made,
+                "subrays": footprint - made,
+                "cast": cast - footprint,
                 "echoes": measured - cast,
                 "records": done - measured,
             }
