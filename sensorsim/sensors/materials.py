@@ -262,7 +262,6 @@ class SurfaceTable:
     retroreflective : (G,) bool. specular_fraction, specular_exponent : (G,) Phong k_s, n.
     face_start : (G,) int64, where geometry g's per-face values start in ``face_values``, -1 for none.
     face_values : (F,) float64 per-face reflectivity of the geometries that have them.
-    names : (G,) the material each geometry resolved to ("" for a plain number).
     """
 
     default: float
@@ -272,7 +271,6 @@ class SurfaceTable:
     specular_exponent: np.ndarray
     face_start: np.ndarray
     face_values: np.ndarray
-    names: tuple[str, ...]
 
     @property
     def specular(self) -> bool:
@@ -293,12 +291,10 @@ class SurfaceTable:
         """``(reflectivity, retroreflective, specular_fraction, specular_exponent)`` of hits on
         ``geometry`` ids (any shape; ``primitive`` their triangle within it, needed when
         ``face_values`` is not empty)."""
+        if self.reflectivity.shape[0] == 0:  # a scene without geometries: the default everywhere
+            shape = geometry.shape
+            return np.full(shape, self.default), np.zeros(shape, dtype=bool), np.zeros(shape), np.ones(shape)
         known, g = self._index(geometry)
-        if self.reflectivity.shape[0] == 0:
-            known = np.zeros(geometry.shape, dtype=bool)
-            g = np.zeros(geometry.shape, dtype=np.intp)
-            reflectivity = np.full(geometry.shape, self.default)
-            return reflectivity, known, np.zeros(geometry.shape), np.ones(geometry.shape)
         reflectivity = np.where(known, self.reflectivity[g], self.default)
         if self.face_values.shape[0] and primitive is not None:
             start = np.where(known, self.face_start[g], -1)
@@ -381,6 +377,8 @@ def surface_table(
                     where, f"no geometry of that name in the scene ({', '.join(names_of_scene[:5])})"
                 )
             chosen[names_of_scene.index(key)] = material
+        elif int(key) >= geometry_count:
+            raise InvalidInputError(where, f"no geometry {key} in the scene (it has {geometry_count})")
         else:
             chosen[int(key)] = material
     given_default = isinstance(reflectivity, (int, float)) or (
@@ -395,7 +393,6 @@ def surface_table(
     fraction = np.zeros(count)
     exponent = np.ones(count)
     start = np.full(count, -1, dtype=np.int64)
-    resolved = [""] * count
     faces: list[np.ndarray] = []
     offset = 0
     surfaces = list(file_surfaces(scene))
@@ -429,6 +426,5 @@ def surface_table(
         retro[g] = material.retroreflective
         fraction[g] = material.specular_fraction
         exponent[g] = material.specular_exponent
-        resolved[g] = material.name
     values = np.concatenate(faces) if faces else np.zeros(0)
-    return SurfaceTable(default, rho, retro, fraction, exponent, start, values, tuple(resolved))
+    return SurfaceTable(default, rho, retro, fraction, exponent, start, values)

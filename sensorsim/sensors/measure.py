@@ -191,7 +191,9 @@ def reflectivity_table(spec: Any) -> tuple[float, np.ndarray | None]:
 
     spec : None (``DEFAULT_REFLECTIVITY`` everywhere), a number, a mapping ``{geometry id: value}``
         (with an optional ``"default"`` key), or a sequence indexed by geometry id. Values are
-        finite and >= 0 (above 1 for retro-reflectors; the intensity is clipped at 1).
+        finite and >= 0: the factor the received power takes, above 1 for a retroreflector's gain
+        (what materials resolve to; the intensity is clipped at 1). The CLI, jobs and HTTP take
+        albedos in [0, 1] (:func:`sensorsim.sensors.materials.check_albedos`).
     """
     if spec is None:
         return DEFAULT_REFLECTIVITY, None
