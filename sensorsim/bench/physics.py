@@ -98,6 +98,11 @@ def detection_of(preset: str) -> DetectionModel:
     return DetectionModel.from_config(physics.detection)
 
 
+def column_azimuths_deg(h_fov_deg: float, columns: int) -> np.ndarray:
+    """The azimuth of each column of a raster: the centres of its grid cells, column 0 on the +y side."""
+    return 0.5 * h_fov_deg - (np.arange(columns) + 0.5) * (h_fov_deg / columns)
+
+
 def physics_of(preset: str, **changes: Any) -> dict[str, Any]:
     """A preset's physics block, turned on, with ``changes``."""
     physics = load_sensor(preset).model_dump()["physics"]
@@ -147,7 +152,7 @@ def echoes_section(context: Context) -> list[Table]:
     config = raster("vlp16_edge", span_deg, 0.01, 1, columns, physics=physics, range_resolution_m=0.0)
     cloud = scan(scene, config, Pose(), seed=0, organized=True, fields=["number_of_returns"]).cloud
     assert cloud is not None
-    axis = np.linspace(0.5 * span_deg, -0.5 * span_deg, columns)  # column 0 on the +y side
+    axis = column_azimuths_deg(span_deg, columns)
     offset_mm = 20.0 * np.tan(np.radians(axis)) * 1e3
     twice = cloud["number_of_returns"].reshape(columns, 2)[:, 0] == 2
     low, high = (offset_mm[twice].min(), offset_mm[twice].max()) if twice.any() else (math.nan, math.nan)
@@ -312,7 +317,7 @@ def materials_section(context: Context) -> list[Table]:
         cloud = scan(scene, config, Pose(), seed=0, organized=True, materials=materials, fields=["range"]).cloud
         assert cloud is not None
         on_sign = cloud["range"] < 55.0
-        across = 50.0 * np.tan(np.radians(np.linspace(0.5 * span, -0.5 * span, columns)))
+        across = 50.0 * np.tan(np.radians(column_azimuths_deg(span, columns)))
         width = float(across[on_sign].max() - across[on_sign].min()) if on_sign.any() else 0.0
         peak = float(np.nanmax(cloud["intensity"][on_sign])) if on_sign.any() else math.nan
         widths.append((label, f"{width:.3f}", f"{peak:.2f}"))

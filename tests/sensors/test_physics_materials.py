@@ -178,7 +178,8 @@ def test_a_retroreflective_sign_saturates_and_blooms_by_the_footprint():
     half_span = math.atan(0.6 / 50.0)
     physics = dict(divergence_mrad=3.86, subrays=19, echo_separation_m=0.9)
     config = raster(1, columns, 2.0 * math.degrees(half_span), 0.01, **physics)
-    across = 50.0 * np.tan(np.linspace(half_span, -half_span, columns))
+    step = 2.0 * half_span / columns
+    across = 50.0 * np.tan(half_span - (np.arange(columns) + 0.5) * step)  # the raster's cell centres
     footprint = 2.0 * 50.0 * math.tan(0.5 * 3.86e-3)
 
     def seen(materials):
