@@ -11,6 +11,7 @@ import math
 
 import numpy as np
 import pytest
+import yaml
 from api_support import assert_error, make_client, upload, wall_obj
 
 from sensorsim import Scene
@@ -202,3 +203,20 @@ def test_the_service_counts_footprint_subrays_against_the_ray_limit(tmp_path):
         depth = dict(sensor=sensor, pose={"position": [0, 0, 0]}, seed=0)
         body = assert_error(client.post(f"/v1/scenes/{wall}/depth", json=depth), 413)
         assert "547200" in body["detail"]
+
+
+def test_a_job_explains_its_frames_and_refuses_a_format_without_nan(tmp_path, capsys):
+    (tmp_path / "wall.obj").write_bytes(wall_obj(20.0, half=10.0))
+    out = tmp_path / "frame_{frame}.npy"
+    job = dict(scene="wall.obj", sensors=["velodyne_vlp16"], poses=[[0, 0, 0]], output=str(out), explain=True)
+    path = tmp_path / "job.yaml"
+    path.write_text(yaml.safe_dump(job))
+    assert main(["run", str(path), "--quiet"]) == 0
+    cloud = np.load(tmp_path / "frame_0.npy")
+    assert cloud.shape[0] == 16 * 1800
+    counts = reason_counts(cloud["reason"], 1)
+    assert counts["return"] > 0 and counts["no_hit"] > 0 and counts["return"] + counts["no_hit"] == 16 * 1800
+    path.write_text(yaml.safe_dump({**job, "output": str(tmp_path / "frame_{frame}.las")}))
+    assert main(["run", str(path), "--quiet"]) == 2
+    err = capsys.readouterr().err
+    assert "explain" in err and ".las" in err
