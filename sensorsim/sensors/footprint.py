@@ -85,11 +85,13 @@ def subray_directions(directions: np.ndarray, up: np.ndarray, offsets: np.ndarra
         norm[along_up] = np.linalg.norm(horizontal[along_up], axis=1)
     horizontal /= norm[:, None]
     vertical = np.cross(d, horizontal)
-    # d + tan(a_h) h + tan(a_v) v over its length sqrt(1 + tan^2 a_h + tan^2 a_v): d, h, v are orthonormal
+    # d + tan(a_h) h + tan(a_v) v over its length sqrt(1 + tan^2 a_h + tan^2 a_v): d, h, v are
+    # orthonormal. As one product of each sub-ray's three coefficients with each beam's basis
+    # (3.5x as fast as three broadcast sums: docs/decisions.md). NumPy may hand the small products
+    # to BLAS, whose last bits can differ between CPUs (as its vectorised loops' do, see measure.py).
     tan_h = np.tan(offsets[:, 0])
     tan_v = np.tan(offsets[:, 1])
     scale = 1.0 / np.sqrt(1.0 + tan_h * tan_h + tan_v * tan_v)
-    rays = np.multiply(d[:, None, :], scale[None, :, None])
-    rays += (tan_h * scale)[None, :, None] * horizontal[:, None, :]
-    rays += (tan_v * scale)[None, :, None] * vertical[:, None, :]
-    return rays.reshape(-1, 3)
+    coefficients = np.stack([scale, tan_h * scale, tan_v * scale], axis=1)  # (N, 3)
+    basis = np.stack([d, horizontal, vertical], axis=1)  # (n, 3, 3): rows d, h, v
+    return np.matmul(coefficients, basis).reshape(-1, 3)
