@@ -92,6 +92,9 @@ class StampedPoseIn(TimedPose):
     time_s: float = Field(description="seconds; increasing along the trajectory")
 
 
+#: an albedo (Lambertian reflectivity); a retroreflector is a material, not an albedo above 1
+_Albedo = Annotated[float, Field(ge=0.0, le=1.0)]
+
 #: a preset name, as ``GET /v1/sensors`` lists them
 _PRESET = Field(min_length=1, max_length=64, pattern=PRESET_NAME.pattern)
 
@@ -128,6 +131,17 @@ class _SensorRequest(BaseModel):
         ge=0,
         le=2**53 - 1,
         description="seed of the random effects (at most 2^53 - 1: exact in every JSON reader)",
+    )
+    reflectivity: _Albedo | dict[str, _Albedo] | None = Field(
+        None,
+        description="albedo in [0, 1] of every surface, or {geometry name: albedo, default: albedo}; "
+        "a retroreflector is a material",
+    )
+    materials: dict[str, str | dict[str, Any]] | None = Field(
+        None,
+        description="{geometry name or 'default': a built-in material name (asphalt, grass, water, "
+        "retroreflective_sheeting, ...) or {reflectivity, retroreflective, retro_gain, specular_fraction, "
+        "specular_exponent}}",
     )
 
     @field_validator("sensor", mode="before")
@@ -170,6 +184,12 @@ class ScanRequest(_SensorRequest):
     )
     frame: Literal["sensor", "world"] = Field("sensor", description="frame of x, y, z")
     organized: bool = Field(False, description="one point per ray, NaN where nothing was measured (not for las)")
+    explain: bool = Field(
+        False,
+        description="every beam's records (organized), each with its reason code (0 return, 1 no_hit, "
+        "2 out_of_range, 3 below_detection, 4 dropout, 5 weather, 6 no_further_echo) and the range_true, "
+        "sigma_m, snr and surface_reflectivity computed for it; the end frame counts the beams per reason",
+    )
 
 
 class DepthRequest(_SensorRequest):
