@@ -29,6 +29,7 @@ Exception classes are matched most specific first (``MalformedRequestError`` is 
 from __future__ import annotations
 
 import logging
+import re
 from collections.abc import Sequence
 from typing import Any
 
@@ -114,9 +115,14 @@ def domain_error_response(exc: BaseException) -> JSONResponse:
     return JSONResponse(error_body(code, detail, field), status_code=status, headers=headers)
 
 
+#: the tag pydantic puts in an error's location for the member of a union it tried
+#: (``constrained-float``, ``dict[str,float]``, ``function-after[...]``, ``float``): not a field
+_UNION_MEMBER = re.compile(r"^(?:[a-z]+-[a-z-]+|\w+\[.*\]|str|int|float|bool|list|dict)(?:\[.*\])?$")
+
+
 def validation_field(loc: Sequence[Any]) -> str | None:
-    """``("body", "pose", "position", 1)`` -> ``"pose.position[1]"``."""
-    parts = list(loc)
+    """``("body", "pose", "position", 1)`` -> ``"pose.position[1]"`` (a union member's tag left out)."""
+    parts = [part for part in loc if not (isinstance(part, str) and _UNION_MEMBER.match(part))]
     if parts and parts[0] in ("body", "path", "query", "header", "cookie"):
         parts = parts[1:]
     text = ""
@@ -155,6 +161,7 @@ def validation_response(errors: Sequence[dict]) -> JSONResponse:
                 ),
                 status_code=400,
             )
+    errors = _one_per_union(errors)
     messages = []
     for e in errors[:5]:
         field = validation_field(e.get("loc", ()))
@@ -180,6 +187,26 @@ def allowed_methods(request: Request) -> list[str]:
         if match is not Match.NONE:
             methods.update(getattr(route, "methods", None) or ())
     return sorted(methods)
+
+
+def _one_per_union(errors: list[dict]) -> list[dict]:
+    """One error per field of a union: a value that fails every member gives one error each; the
+    member whose type matched (the failure that is not ``*_type``) says what is wrong."""
+    by_field: dict[str | None, list[dict]] = {}
+    for e in errors:
+        by_field.setdefault(validation_field(e.get("loc", ())), []).append(e)
+    kept = []
+    for field, group in by_field.items():
+        mismatched = [str(e.get("type", "")).endswith("_type") for e in group]
+        deeper = field is not None and any(
+            other is not None and other.startswith((field + ".", field + "[")) for other in by_field
+        )
+        if all(mismatched) and deeper:
+            continue  # a member whose type did not match, beside one that matched and failed inside
+        if len(group) > 1 and any(mismatched):
+            group = [e for e, wrong in zip(group, mismatched) if not wrong][:1] or group[:1]
+        kept.extend(group)
+    return kept
 
 
 def install_error_handlers(app: FastAPI) -> None:

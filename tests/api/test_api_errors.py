@@ -323,6 +323,8 @@ def test_each_route_documents_the_statuses_it_can_answer(served):
         ({"sensor": "velodyne_vlp16", "pose": {**POSE, "time_s": 1.0}}, "pose.time_s", "a single pose has none"),
         ({"sensor": "velodyne_vlp16", "trajectory": [POSE, {**POSE, "time_s": 1.0}]}, "trajectory[0].time_s", ""),
         ({"sensor": "velodyne_vlp16", "pose": POSE, "seed": 2**53}, "seed", ""),
+        ({"sensor": "velodyne_vlp16", "pose": POSE, "reflectivity": 1.5}, "reflectivity", "less than or equal to 1"),
+        ({"sensor": "velodyne_vlp16", "pose": POSE, "reflectivity": {"a": -1}}, "reflectivity.a", "greater than"),
     ],
 )
 def test_request_rules_answer_one_clear_error(served, body, field, words):
