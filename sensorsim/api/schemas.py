@@ -124,6 +124,11 @@ class ScanRequest(_SensorRequest):
     )
     frame: Literal["sensor", "world"] = Field("sensor", description="frame of x, y, z")
     organized: bool = Field(False, description="one point per ray, NaN where nothing was measured (not for las)")
+    weather: dict[str, Any] | None = Field(
+        None,
+        description="weather on a LiDAR: fog_visibility_m, rain_mm_h, snow_mm_h (turns its detection model on; "
+        "the points gain weather_return, 1 for a return of the medium)",
+    )
 
 
 class DepthRequest(_SensorRequest):

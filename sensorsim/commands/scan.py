@@ -17,7 +17,9 @@ from sensorsim.jobs.outputs import product_of, write_result
 from sensorsim.jobs.scenes import check_scene_spec, open_scene
 from sensorsim.sensors import Pose, load_sensor
 from sensorsim.sensors.measure import optional_fields
-from sensorsim.sensors.scan import scan
+from sensorsim.sensors.scan import scan, weather_physics
+from sensorsim.sensors.sensor_models import sensor_model
+from sensorsim.sensors.weather import parse_weather
 
 #: options whose value may start with "-" (a negative coordinate)
 NEGATIVE_VALUE_OPTIONS = ("--pose",)
@@ -78,6 +80,14 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help="reflectivity of every surface for the intensity model (default 0.5)",
     )
     parser.add_argument(
+        "--weather",
+        type=str,
+        default=None,
+        metavar="KEY=VALUE[,KEY=VALUE]",
+        help="weather on a LiDAR (turns its detection model on): fog_visibility_m, rain_mm_h, snow_mm_h; "
+        "the cloud gains weather_return (1: a return of the fog, rain or snow)",
+    )
+    parser.add_argument(
         "--threads",
         type=positive_int,
         default=None,
@@ -93,6 +103,11 @@ def run(args: argparse.Namespace) -> int:
         raise renamed(error, "sensor", "--sensor") from None
     pose = Pose.from_values(args.pose, field="--pose")
     optional_fields(args.fields, key="--fields")
+    weather = None if args.weather is None else parse_weather(args.weather)
+    try:
+        weather_physics(sensor_model(config), weather, args.ideal)
+    except InvalidInputError as error:
+        raise renamed(error, "weather", "--weather") from None
     check_scene_spec(args.scene, "--scene")
 
     started = time.perf_counter()
@@ -109,6 +124,7 @@ def run(args: argparse.Namespace) -> int:
         threads=args.threads,
         reflectivity=args.reflectivity,
         products=(product,),
+        weather=weather,
     )
     written = time.perf_counter()
     count = write_result(args.out, result, key="--out", threads=args.threads)

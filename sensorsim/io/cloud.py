@@ -60,6 +60,7 @@ OPTIONAL_FIELDS: dict[str, np.dtype] = {
     "normal_y": np.dtype("<f4"),
     "normal_z": np.dtype("<f4"),
     "incidence_deg": np.dtype("<f4"),
+    "weather_return": np.dtype("u1"),
 }
 
 KNOWN_FIELDS: dict[str, np.dtype] = {**REQUIRED_FIELDS, **OPTIONAL_FIELDS}

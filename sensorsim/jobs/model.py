@@ -21,6 +21,7 @@ and where each frame goes::
     ideal: false                     # true: no noise, dropout or quantisation (ground truth)
     reflectivity: 0.5                # a number, or {geometry name or id: value, default: value}
     threads: null                    # cast threads (default: all cores)
+    weather: {fog_visibility_m: 50}  # optional: fog, rain_mm_h, snow_mm_h on every LiDAR
 
 The format of each file follows its extension (``sensorsim.jobs.outputs``). Mesh and sensor
 paths are relative to the job file; output paths are relative to the current directory (where
@@ -49,6 +50,9 @@ from sensorsim.jobs.scenes import check_scene_spec, scene_path
 from sensorsim.sensors.config import SensorConfig, invalid_input, load_sensor, read_yaml
 from sensorsim.sensors.measure import optional_fields, reflectivity_table
 from sensorsim.sensors.pose import Pose, TimedPose, Trajectory, trajectory_of
+from sensorsim.sensors.scan import weather_physics
+from sensorsim.sensors.sensor_models import sensor_model
+from sensorsim.sensors.weather import Weather, as_weather
 
 PLACEHOLDERS = ("sensor", "frame", "time")
 
@@ -83,6 +87,7 @@ class JobFile(_Model):
     ideal: bool = False
     reflectivity: float | dict[int | str, float] | None = None
     threads: int | None = Field(default=None, ge=1)
+    weather: dict[str, Any] | None = Field(default=None, description="fog_visibility_m, rain_mm_h, snow_mm_h")
 
 
 # ---------------------------------------------------------------- the resolved job
@@ -116,6 +121,7 @@ class Job:
     threads: int | None
     source: Path | None = None
     frames: tuple[Frame, ...] = field(default=())
+    weather: Weather | None = None
 
 
 def load_job(source: Any, *, base_dir: str | Path | None = None) -> Job:
@@ -217,6 +223,9 @@ def _resolve(model: JobFile, base: Path, path: Path | None) -> Job:
         _check_pattern(output, output_key)
         product_of(output.format(sensor=name, frame=0, time=0.0), output_key)
         sensors.append(JobSensor(name=name, config=config, output=output, key=key))
+    weather = as_weather(model.weather, "weather")
+    for sensor in sensors:
+        weather_physics(sensor_model(sensor.config), weather, model.ideal)
 
     if (model.poses is None) == (model.trajectory is None):
         both = model.poses is not None
@@ -259,6 +268,7 @@ def _resolve(model: JobFile, base: Path, path: Path | None) -> Job:
         reflectivity=model.reflectivity,
         threads=model.threads,
         source=path,
+        weather=weather,
     )
 
 

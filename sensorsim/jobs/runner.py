@@ -115,6 +115,7 @@ def run_job(
             start_time_s=frame.start_time_s,
             reflectivity=job.reflectivity,
             products=(product_of(frame.path, "output"),),
+            weather=job.weather,
         )
         count = write_result(frame.path, result, key="output", threads=job.threads)
         written.append((Path(frame.path), count))

@@ -421,6 +421,54 @@ class PatternLidarConfig(_RangeFields):
 # ---------------------------------------------------------------- depth camera
 
 
+class ActiveStereoConfig(_Model):
+    """Active stereo (Intel RealSense D4xx): depth from the disparity ``d = f B / Z`` between the
+    left imager (the depth image's) and a second one ``baseline_m`` to its right, with the noise in
+    the disparity (see :mod:`sensorsim.sensors.depth_models.stereo`)."""
+
+    kind: Literal["active_stereo"]
+    baseline_m: float = Field(gt=0.0, description="distance between the two imagers, metres")
+    subpixel_px: float = Field(default=0.08, ge=0.0, description="1-sigma disparity noise, pixels (Intel: 0.08)")
+    disparity_step_px: float = Field(default=1.0 / 32.0, ge=0.0, description="disparity quantum, px; 0: none")
+    disparity_search_px: float = Field(default=126.0, gt=0.0, description="largest disparity searched (MinZ), px")
+    occlusion: bool = Field(default=False, description="cast a second ray per pixel toward the right imager")
+
+
+class TimeOfFlightConfig(_Model):
+    """Time of flight (Azure Kinect DK): range noise from the signal, low-signal and saturated
+    pixels invalidated, flying pixels at depth edges (see :mod:`sensorsim.sensors.depth_models.tof`)."""
+
+    kind: Literal["time_of_flight"]
+    sigma_ref_m: float = Field(default=0.017, gt=0.0, description="1-sigma at the reference point, metres")
+    range_ref_m: float = Field(default=3.86, gt=0.0, description="reference range (the spec's far end), metres")
+    reflectivity_ref: float = Field(default=0.15, gt=0.0, le=1.0, description="reference reflectivity")
+    low_signal_ratio: float = Field(default=0.25, ge=0.0, description="invalid below this x the reference signal")
+    saturation_range_m: float | None = Field(default=None, gt=0.0, description="a white target nearer saturates")
+    edge_mode: Literal["invalidate", "mix"] = Field(default="invalidate", description="what a depth edge gives")
+    edge_threshold_m: float = Field(default=0.05, gt=0.0, description="depth step that makes an edge, metres")
+    edge_samples: int = Field(default=3, ge=2, le=8, description="n x n sub-rays of an edge pixel")
+
+
+class StructuredLightConfig(_Model):
+    """Structured light (Kinect v1): Nguyen et al.'s axial and lateral noise, or the Redwood model
+    of Open3D's DepthNoiseSimulator (see :mod:`sensorsim.sensors.depth_models.structured_light`)."""
+
+    kind: Literal["structured_light"]
+    model: Literal["nguyen", "redwood"] = "nguyen"
+    distortion_model_path: str | None = Field(
+        default=None, min_length=1, description="redwood: a Redwood distortion model file (None: no distortion)"
+    )
+
+    @model_validator(mode="after")
+    def _check(self) -> StructuredLightConfig:
+        if self.distortion_model_path is not None and self.model != "redwood":
+            raise _Problem("distortion_model_path", "belongs to model 'redwood'")
+        return self
+
+
+DepthPrinciple = Annotated[ActiveStereoConfig | TimeOfFlightConfig | StructuredLightConfig, Field(discriminator="kind")]
+
+
 class DepthCameraConfig(_Model):
     """A pinhole depth camera looking along body +x (image u to the right = -y, v down = -z).
 
@@ -430,7 +478,10 @@ class DepthCameraConfig(_Model):
     at the image centre, ``((width - 1) / 2, (height - 1) / 2)``.
 
     Depth is z-depth, the distance along the optical axis. The optional axial noise has standard
-    deviation ``axial_noise_c0_m + axial_noise_c1 * z + axial_noise_c2_per_m * z**2``.
+    deviation ``axial_noise_c0_m + axial_noise_c1 * z + axial_noise_c2_per_m * z**2``; or
+    ``principle`` (``kind``: ``active_stereo``, ``time_of_flight`` or ``structured_light``) models
+    the sensor by how it measures (:mod:`sensorsim.sensors.depth_models`), in its image; the two
+    exclude each other.
     """
 
     type: Literal["depth_camera"]
@@ -450,6 +501,7 @@ class DepthCameraConfig(_Model):
     axial_noise_c1: float = Field(default=0.0, ge=0.0)
     axial_noise_c2_per_m: float = Field(default=0.0, ge=0.0)
     dropout_probability: float = Field(default=0.0, ge=0.0, le=1.0)
+    principle: DepthPrinciple | None = None
 
     @field_validator("depth_max_m")
     @classmethod
@@ -476,6 +528,10 @@ class DepthCameraConfig(_Model):
             if missing:
                 raise _Problem(missing[0], f"fx_px, fy_px, cx_px and cy_px go together; {', '.join(missing)} missing")
         _check_ray_count(self.ray_count, "width_px", f"{self.width_px} x {self.height_px} pixels")
+        if self.principle is not None:
+            noise = [k for k in ("axial_noise_c0_m", "axial_noise_c1", "axial_noise_c2_per_m") if getattr(self, k)]
+            if noise:
+                raise _Problem("principle", f"models the noise itself: leave out {', '.join(noise)}")
         return self
 
     @property

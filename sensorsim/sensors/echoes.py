@@ -46,6 +46,7 @@ from sensorsim.geometry.hits import RayHits
 from sensorsim.sensors.lidar_physics import LidarPhysics
 from sensorsim.sensors.measure import Returns, reflectivity_table
 from sensorsim.sensors.return_models import RangeReturns
+from sensorsim.sensors.weather import WeatherEchoes
 
 
 def subray_outputs(fields: tuple[str, ...], reflectivity: Any) -> list[str]:
@@ -148,12 +149,16 @@ def echo_returns(
     subray_directions: np.ndarray,
     reflectivity: Any,
     rng: np.random.Generator | None,
+    weather: WeatherEchoes | None = None,
 ) -> tuple[RayHits, Returns]:
     """The returns of the beams ``index`` (n) from their sub-rays' ``hits`` (n * N, beam-major, cast
     along ``subray_directions``), as ``(hits, returns)`` with one entry per reportable point
     (n * K, K = ``physics.reports``, beam-major): ``returns.index`` repeats each beam K times and
     ``hits`` holds each point's range (t_hit), surface normal and ids, as
-    :func:`~sensorsim.sensors.measure.measure_records` takes them. See the module docstring."""
+    :func:`~sensorsim.sensors.measure.measure_records` takes them. ``weather`` (None: none) adds
+    the medium's extinction to every echo and its own echoes to every beam's, and the points these
+    make are flagged in ``returns.weather_return`` (:mod:`sensorsim.sensors.weather`). See the
+    module docstring."""
     n = index.shape[0]
     count = physics.subrays
     t = np.asarray(hits.t_hit, dtype=np.float64).reshape(n, count).copy()
@@ -169,9 +174,11 @@ def echo_returns(
         rho = np.where(known, table[np.clip(geometry, 0, table.shape[0] - 1)], default)
     usable = np.isfinite(t) & (t >= measurement.range_min_m) & (t <= measurement.range_max_m)
     t[~usable] = np.inf
-    alpha = physics.extinction_per_m
+    alpha = physics.extinction_per_m + (0.0 if weather is None else weather.extinction_per_m)
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
         power = np.where(usable, physics.weights[None, :] * rho * cosine / (t * t) * np.exp(-2.0 * alpha * t), 0.0)
+    if weather is not None:  # the medium's echoes join the sub-rays' hits as further columns
+        t, power = weather.joined(t, power)
     exists, echo_power, echo_range, strongest_hit = _grouped(t, power, physics.echo_separation_m)
 
     # the strongest echoes, strongest first (the nearest of equals), as the candidate slots
@@ -239,13 +246,15 @@ def echo_returns(
     noiseless = c_range[line, slot]
     with np.errstate(invalid="ignore", over="ignore"):
         intensity = np.clip(c_power[line, slot] * noiseless * noiseless * np.exp(2.0 * alpha * noiseless), 0.0, 1.0)
-    sub = (np.arange(n)[:, None] * count + c_hit[line, slot]).reshape(-1)  # the sub-ray standing for each point
+    medium = c_hit[line, slot] >= count  # an echo of the weather's (no surface: ids -1, normal 0)
+    sub = (np.arange(n)[:, None] * count + np.minimum(c_hit[line, slot], count - 1)).reshape(-1)
+    surface = (valid & ~medium).reshape(-1)
 
     def take(array: np.ndarray | None, missing: Any) -> np.ndarray | None:
         if array is None:
             return None
         values = np.asarray(array).reshape(n * count, *np.shape(array)[1:])[sub]
-        return np.where(valid.reshape((-1,) + (1,) * (values.ndim - 1)), values, missing).astype(values.dtype)
+        return np.where(surface.reshape((-1,) + (1,) * (values.ndim - 1)), values, missing).astype(values.dtype)
 
     flat_valid = valid.reshape(-1)
     point_hits = RayHits(
@@ -262,5 +271,6 @@ def echo_returns(
         intensity=intensity.reshape(-1).astype(np.float32),
         return_number=np.where(valid, number, 0).reshape(-1).astype(np.uint8),
         number_of_returns=np.where(valid, total, 0).reshape(-1).astype(np.uint8),
+        weather_return=None if weather is None else (valid & medium).reshape(-1).astype(np.uint8),
     )
     return point_hits, returns

@@ -69,7 +69,9 @@ Fields. Every cloud has x, y, z, intensity, ring, time; ``fields`` adds optional
 ``geometry_id`` (-1 for none), ``return_number`` and ``number_of_returns`` (single return: 1, 1;
 with physics on, each beam's points nearest first),
 ``normal_x/y/z`` (``"normal"`` for all three: the unit geometric normal of the surface hit,
-turned to face the sensor, in the cloud's frame) and ``incidence_deg`` (``theta``, 0..90).
+turned to face the sensor, in the cloud's frame), ``incidence_deg`` (``theta``, 0..90) and
+``weather_return`` (1 for a point the scan's weather returned, :mod:`sensorsim.sensors.weather`;
+0 otherwise, and always without weather).
 x, y, z are float32 in the sensor frame at scan start (REP 103, ``beams.pose``), or float64 in
 the world frame (``frame="world"``; float32 would lose centimetres at national-grid coordinates).
 ``time`` is float32 seconds since scan start. With ``organized=True`` every ray gives a record
@@ -247,6 +249,7 @@ class Returns:
     intensity: np.ndarray | None = None  # (n,) float32
     return_number: np.ndarray | None = None  # (n,) uint8, 1 = nearest, 0 without a return
     number_of_returns: np.ndarray | None = None  # (n,) uint8
+    weather_return: np.ndarray | None = None  # (n,) uint8, 1: the weather's echo (sensorsim.sensors.weather)
 
     @property
     def count(self) -> int:
@@ -596,6 +599,10 @@ def _records(
         cloud = _numpy_cloud(beams, hits, returns, optional, frame, organized, reflectivity, rays)
     if returns.intensity is not None:
         _echo_fields(cloud, returns, organized)
+    if "weather_return" in optional:
+        rows = slice(None) if organized else np.flatnonzero(returns.valid)
+        flags = returns.weather_return
+        cloud["weather_return"] = 0 if flags is None else np.where(returns.valid[rows], flags[rows], 0)
     return cloud
 
 

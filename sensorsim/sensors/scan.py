@@ -37,6 +37,8 @@ from sensorsim.geometry.hits import RayHits
 from sensorsim.io.cloud import FRAMES, CloudMeta
 from sensorsim.io.image import DepthImage, RangeImage
 from sensorsim.sensors.beams import BeamSet
+from sensorsim.sensors.config import DepthCameraConfig, PatternLidarConfig, SpinningLidarConfig
+from sensorsim.sensors.depth_models import DepthView, apply_principle, needs_surface
 from sensorsim.sensors.echoes import echo_returns, subray_outputs
 from sensorsim.sensors.firing import (
     FiringBlock,
@@ -46,9 +48,10 @@ from sensorsim.sensors.firing import (
     firing_blocks,
 )
 from sensorsim.sensors.footprint import subray_directions
-from sensorsim.sensors.lidar_physics import LidarPhysics
+from sensorsim.sensors.lidar_physics import LidarPhysics, lidar_physics
 from sensorsim.sensors.measure import (
     IMAGE_CHANNELS,
+    INTENSITY_REFERENCE_RANGE_M,
     Fields,
     Reflectivity,
     Returns,
@@ -63,6 +66,7 @@ from sensorsim.sensors.measure import (
 from sensorsim.sensors.pose import Pose, Trajectory
 from sensorsim.sensors.return_models import RangeReturns
 from sensorsim.sensors.sensor_models import SensorModel, SensorSpec, make_beams, sensor_model
+from sensorsim.sensors.weather import REASON_WEATHER_RETURN, Weather, WeatherModel, as_weather
 
 PRODUCTS = ("cloud", "image")
 
@@ -160,6 +164,27 @@ def _prepare(
     return model, reflectivity
 
 
+def weather_physics(model: SensorModel, weather: Weather | None, ideal: bool) -> LidarPhysics | None:
+    """The physics a scan of ``model`` in ``weather`` measures with: None without weather or for a
+    depth camera (weather acts on LiDARs only); else the sensor's physics, turned on with its
+    config's figures when the config has it off. Refuses an ideal scan and a LiDAR without
+    ``physics.detection`` (weather enters through the detection model), naming ``weather``."""
+    if weather is None or not isinstance(model.measurement, RangeReturns):
+        return None
+    if ideal:
+        raise InvalidInputError("weather", "an ideal scan has no weather: leave out ideal or weather")
+    config = getattr(model.config, "physics", None)
+    if config is None or config.detection is None:
+        raise InvalidInputError(
+            "weather",
+            f"needs the sensor's detection model, and sensor {model.name!r} has no physics.detection "
+            "(give it one, e.g. {range_m: 100.0, reflectivity: 0.1}, or leave out weather)",
+        )
+    if model.measurement.physics is not None:
+        return model.measurement.physics
+    return lidar_physics(config.model_copy(update={"enabled": True}))
+
+
 @dataclass(frozen=True)
 class CastBlock:
     """One block of a scan, cast and gated: its rays (``block``, firing order), their hits and
@@ -195,6 +220,10 @@ class ScanPipeline:
         (``reflectivity`` may also name geometries by ``scene.geometry_names``).
     seed : see the module docstring. threads : for every native stage, ray generation, cast and
         measurement alike (default: all cores). start_time_s : scan start on the trajectory's clock.
+    weather : None, a :class:`~sensorsim.sensors.weather.Weather` or a mapping of its keys; on a
+        LiDAR it needs the detection model and turns the sensor's physics on with its config's
+        figures (a config without ``physics.detection`` is refused), and the cloud gains the
+        ``weather_return`` field; a depth camera is not affected; an ideal scan refuses it.
 
     Every argument is checked here; the BeamSet is made when first needed (:attr:`beams`), and
     rays are cast only as blocks are asked for.
@@ -214,8 +243,11 @@ class ScanPipeline:
         start_time_s: float = 0.0,
         reflectivity: Reflectivity = None,
         organized: bool = False,
+        weather: object = None,
     ):
         self.model, self.reflectivity = _prepare(sensor, pose_or_trajectory, reflectivity, scene, frame, fields)
+        self.weather = as_weather(weather)
+        weather_physics(self.model, self.weather, bool(ideal))  # checked before any ray is made
         self.scene = scene
         self.motion = pose_or_trajectory
         self.frame = frame
@@ -230,6 +262,29 @@ class ScanPipeline:
         self.physics: LidarPhysics | None = None
         if not self.ideal and isinstance(measurement, RangeReturns):
             self.physics = measurement.physics
+        #: the weather's effects on this LiDAR (None: no weather, or not a LiDAR)
+        self.weather_model: WeatherModel | None = None
+        if self.weather is not None and isinstance(measurement, RangeReturns):
+            self._weather_on(measurement)
+
+    def _weather_on(self, measurement: RangeReturns) -> None:
+        """Weather acts through the detection model (:func:`weather_physics`); its particles draw
+        from a key taken once from the scan's generator."""
+        physics = weather_physics(self.model, self.weather, self.ideal)
+        assert physics is not None and physics.detection is not None and self.weather is not None
+        self.physics = physics
+        config = self.model.config
+        assert isinstance(config, (SpinningLidarConfig, PatternLidarConfig)) and config.physics is not None
+        self.fields = tuple(optional_fields(self.fields)) + (REASON_WEATHER_RETURN,)
+        assert self.rng is not None
+        self.weather_model = WeatherModel(
+            self.weather,
+            detection=physics.detection,
+            divergence_rad=1e-3 * float(np.mean(config.physics.divergence_pair_mrad)),
+            range_min_m=measurement.range_min_m,
+            range_max_m=measurement.range_max_m,
+            key=self.rng.integers(0, 2**63, size=2, dtype=np.uint64),
+        )
 
     @cached_property
     def beams(self) -> BeamSet:
@@ -255,6 +310,7 @@ class ScanPipeline:
         """Each block of ``rays_per_block`` rays of the firing order (a spinning head's: whole
         columns), cast and gated when it is asked for. ``proceed()`` is asked before each block is
         cast; False ends the scan there (a client that has gone)."""
+        self._no_principle_cloud()
         outputs = cast_outputs(self.fields, self.reflectivity)
         for block in firing_blocks(self.beams, rays_per_block, self.threads):
             if proceed is not None and not proceed():
@@ -297,8 +353,15 @@ class ScanPipeline:
     ) -> CastBlock:
         measurement = self.model.measurement
         assert isinstance(measurement, RangeReturns)
+        weather = None
+        if self.weather_model is not None:
+            beam_t = np.asarray(hits.t_hit, dtype=np.float64).reshape(block.index.shape[0], physics.subrays)
+            positions = block.start + np.arange(block.index.shape[0])
+            weather = self.weather_model.echoes(
+                np.max(np.where(np.isfinite(beam_t), beam_t, np.inf), axis=1), positions
+            )
         point_hits, returns = echo_returns(
-            measurement, physics, block.index, hits, directions, self.reflectivity, self.rng
+            measurement, physics, block.index, hits, directions, self.reflectivity, self.rng, weather
         )
         reports = physics.reports
         rays = (block.origins, block.directions)
@@ -330,13 +393,76 @@ class ScanPipeline:
                 meta = self.meta()
             yield ScanBlock(cloud=self.records(cast), meta=meta, start=cast.start, stop=cast.stop)
 
+    @cached_property
+    def principle(self) -> DepthCameraConfig | None:
+        """The depth camera's config when its principle model runs (it has one, not ideal)."""
+        config = self.model.config
+        if self.ideal or not isinstance(config, DepthCameraConfig) or config.principle is None:
+            return None
+        return config
+
+    def _surface_channels(self) -> tuple[str, ...]:
+        """The image channels the principle model reads (they leave the image unless asked for)."""
+        config = self.principle
+        if config is None:
+            return ()
+        reflectance, incidence = needs_surface(config)
+        return (("intensity", "range") if reflectance else ()) + (("incidence_deg",) if incidence else ())
+
+    def _image_fields(self) -> tuple[str, ...]:
+        return tuple(optional_fields(self.fields, allowed=IMAGE_CHANNELS)) + self._surface_channels()
+
+    def _no_principle_cloud(self) -> None:
+        if self.principle is not None:
+            raise InvalidInputError(
+                "products",
+                f"depth camera {self.model.name!r} models its principle "
+                f"({self.principle.principle.kind if self.principle.principle else ''}) in its image: "
+                "ask for the image, or set ideal",
+            )
+
+    def _principled(self, image: DepthImage, config: DepthCameraConfig) -> DepthImage:
+        """``image`` as the config's principle model reports it (:mod:`sensorsim.sensors.depth_models`)."""
+        channels = dict(image.channels)
+        reflectance = incidence = None
+        if "intensity" in self._surface_channels():
+            # the intensity channel is rho cos(theta) (R_ref / max(r, R_ref))**2: undo the range term
+            distance = np.asarray(channels["range"], dtype=np.float64)
+            scale = (
+                np.maximum(np.nan_to_num(distance, nan=0.0), INTENSITY_REFERENCE_RANGE_M) / INTENSITY_REFERENCE_RANGE_M
+            ) ** 2
+            reflectance = np.asarray(channels["intensity"], dtype=np.float64) * scale
+        if "incidence_deg" in self._surface_channels():
+            incidence = np.radians(np.asarray(channels["incidence_deg"], dtype=np.float64))
+        pose = self.beams.pose
+        t_max = float(self.beams.range_max_m)
+
+        def cast(origins: np.ndarray, directions: np.ndarray) -> np.ndarray:
+            hits = cast_runs(self.scene, origins, directions, 1, t_max, ["t_hit"], self.threads)
+            return np.asarray(hits.t_hit, dtype=np.float64)
+
+        view = DepthView(
+            depth_m=np.asarray(image.values, dtype=np.float64),
+            intrinsics=config.intrinsics,
+            position=np.asarray(pose.position, dtype=np.float64),
+            rotation=np.asarray(pose.rotation_matrix, dtype=np.float64),
+            cast=cast,
+            reflectance=reflectance,
+            incidence_rad=incidence,
+        )
+        assert self.rng is not None
+        values = apply_principle(config, view, self.rng)
+        asked = optional_fields(self.fields, allowed=IMAGE_CHANNELS)
+        kept = {name: channel for name, channel in channels.items() if name in asked}
+        return DepthImage(values, image.meta, kept)
+
     def image(self, *, in_firing_order: bool = True) -> RangeImage | DepthImage:
         """The scan's image: a depth camera's z-depth, a LiDAR's range image. The rays draw their
         random numbers in firing order, as :func:`scan` does, or (``in_firing_order=False``) in the
         image's row-major order, as the service's depth route always has (the two differ only for
         a spinning head with noise or dropout)."""
         beams = self.beams
-        outputs = cast_outputs(self.fields, self.reflectivity, intensity=False)
+        outputs = cast_outputs(self._image_fields(), self.reflectivity, intensity=False)
         self._no_physics_image()
         if in_firing_order:
             block = next(firing_blocks(beams, beams.ray_count, self.threads))
@@ -357,10 +483,10 @@ class ScanPipeline:
     def _image(self, hits: RayHits, order: np.ndarray | None) -> RangeImage | DepthImage:
         """``order`` None: the hits are in the BeamSet's order; else the firing order they were cast in."""
         index = None if order is None or fires_in_beamset_order(self.beams) else order
-        return measure_image(  # index None: the BeamSet's order, which lets the image be written in place
+        image = measure_image(  # index None: the BeamSet's order, which lets the image be written in place
             self.beams,
             hits,
-            fields=optional_fields(self.fields, allowed=IMAGE_CHANNELS),
+            fields=self._image_fields(),
             ideal=self.ideal,
             rng=self.rng,
             reflectivity=self.reflectivity,
@@ -368,6 +494,10 @@ class ScanPipeline:
             scan_start_s=self.start_time_s,
             threads=self.threads,
         )
+        config = self.principle
+        if config is not None and isinstance(image, DepthImage):
+            return self._principled(image, config)
+        return image
 
     def result(self, products: Products = None) -> ScanResult:
         """The whole scan, cast once: the cloud, the image or both (``products``; default the
@@ -376,6 +506,8 @@ class ScanPipeline:
         wanted = _products(self.model, products)
         if "image" in wanted:
             self._no_physics_image()
+        if "cloud" in wanted:
+            self._no_principle_cloud()
         started = time.perf_counter()
         beams = self.beams
         block = next(firing_blocks(beams, beams.ray_count, self.threads))
@@ -388,7 +520,8 @@ class ScanPipeline:
             done = time.perf_counter()
             seconds = {"rays": made - started, "cast": cast - made, "measure": done - cast}
             return ScanResult(beams=beams, cloud=physics_cloud, meta=self.meta(), image=None, seconds=seconds)
-        hits = self._cast(block, cast_outputs(self.fields, self.reflectivity, intensity="cloud" in wanted))
+        fields = self._image_fields() if "image" in wanted and self.principle is not None else self.fields
+        hits = self._cast(block, cast_outputs(fields, self.reflectivity, intensity="cloud" in wanted))
         cast = time.perf_counter()
 
         cloud, image = None, None
@@ -426,10 +559,11 @@ def scan(
     reflectivity: Reflectivity = None,
     products: Products = None,
     organized: bool = False,
+    weather: object = None,
 ) -> ScanResult:
     """Scan ``scene`` once with ``sensor`` from ``pose_or_trajectory``: :meth:`ScanPipeline.result`.
 
-    Arguments as :class:`ScanPipeline`; products : "cloud", "image" or both (default: the cloud
+    Arguments as :class:`ScanPipeline` (``weather`` included); products : "cloud", "image" or both (default: the cloud
     for a LiDAR, the image for a depth camera).
     """
     pipeline = ScanPipeline(
@@ -444,6 +578,7 @@ def scan(
         start_time_s=start_time_s,
         reflectivity=reflectivity,
         organized=organized,
+        weather=weather,
     )
     return pipeline.result(products)
 
@@ -462,6 +597,7 @@ def scan_blocks(
     start_time_s: float = 0.0,
     reflectivity: Reflectivity = None,
     organized: bool = False,
+    weather: object = None,
 ) -> Iterator[ScanBlock]:
     """The cloud of one scan, block by block, each block cast and measured when it is asked for.
 
@@ -487,5 +623,6 @@ def scan_blocks(
         start_time_s=start_time_s,
         reflectivity=reflectivity,
         organized=organized,
+        weather=weather,
     )
     yield from pipeline.record_blocks(int(columns_per_block) * pipeline.model.shape[0])

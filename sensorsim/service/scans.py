@@ -42,8 +42,9 @@ from sensorsim.sensors.config import SensorConfig
 from sensorsim.sensors.firing import RayCaster
 from sensorsim.sensors.measure import IMAGE_CHANNELS, optional_fields
 from sensorsim.sensors.pose import Pose, TimedPose, Trajectory, trajectory_of
-from sensorsim.sensors.scan import CastBlock, ScanPipeline
+from sensorsim.sensors.scan import CastBlock, ScanPipeline, weather_physics
 from sensorsim.sensors.sensor_models import SensorModel, sensor_model
+from sensorsim.sensors.weather import REASON_WEATHER_RETURN, Weather, as_weather
 from sensorsim.service import framing, sensors
 from sensorsim.service.store import SceneStore
 
@@ -85,6 +86,7 @@ class ScanPlan:
     rays_per_sweep: int
     limits: Limits
     started: float = field(default_factory=time.monotonic)
+    weather: Weather | None = None
 
     @property
     def model(self) -> SensorModel:
@@ -168,6 +170,7 @@ def plan_scan(
     ideal: bool,
     seed: int | None,
     limits: Limits,
+    weather: object = None,
 ) -> ScanPlan:
     """Check a scan request completely and get its scene (built now if it is not cached).
 
@@ -176,6 +179,9 @@ def plan_scan(
     if format not in SCAN_FORMATS:
         raise InvalidInputError("format", f"unknown format {format!r}; known: {', '.join(SCAN_FORMATS)}")
     model = sensor_model(sensors.resolve(sensor))
+    checked_weather = as_weather(weather)
+    if weather_physics(model, checked_weather, ideal) is not None:  # the cloud flags the weather's points
+        fields = [*(fields or []), REASON_WEATHER_RETURN]
     dtype = cloud_dtype_for(fields, frame)
     rays = model.ray_count
 
@@ -213,6 +219,7 @@ def plan_scan(
         seed=seed,
         rays_per_sweep=rays,
         limits=limits,
+        weather=checked_weather,
     )
 
 
@@ -255,6 +262,7 @@ def _pipeline(plan: ScanPlan, sweep: Sweep) -> ScanPipeline:
         threads=plan.limits.threads,
         start_time_s=sweep.start_s,
         organized=plan.organized,
+        weather=plan.weather,
     )
 
 
