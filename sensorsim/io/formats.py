@@ -95,6 +95,7 @@ FORMATS: dict[str, FileFormat] = {
         FileFormat("npy", "cloud", "application/x-npy", "sensorsim.io.npz", "write_npy", _npy_chunks),
         FileFormat("npz", "cloud", "application/x-npz", "sensorsim.io.npz", "write_npz", npz.npz_chunks),
         FileFormat("exr", "image", "image/x-exr", "sensorsim.io.exr", "write_exr", file_bytes="exr_bytes"),
+        FileFormat("png", "image", "image/png", "sensorsim.io.png", "write_png", file_bytes="png_bytes"),
     )
 }
 

@@ -5,6 +5,9 @@ ranges along the beam. A depth image is a pinhole camera's; its values are z-dep
 along the optical axis, not along the ray). Both are in metres, with NaN where there is no
 measurement (``+-inf`` is turned into NaN here, so a raw ``t_hit`` can be passed).
 
+:func:`depth_16uc1` gives a depth image as ROS's 16UC1 (REP 118): uint16 millimetres, 0 where
+there is no measurement; the PNG writer (:mod:`sensorsim.io.png`) stores that.
+
 Extra channels have the image's shape: floating ones are stored as float32 (float16 stays
 half), unsigned integers as uint32 and signed ones (ids, -1 for none) as int32, when their
 values fit.
@@ -146,3 +149,17 @@ class DepthImage(SensorImage):
         super().__post_init__()
         if self.meta.kind != "depth":
             raise InvalidInputError("meta.kind", f"a DepthImage has kind 'depth', got {self.meta.kind!r}")
+
+
+#: Largest depth 16UC1 holds, metres (65535 mm); farther is written 0, as no measurement.
+MAX_16UC1_M = 65.535
+
+
+def depth_16uc1(image: SensorImage) -> np.ndarray:
+    """(H, W) uint16 millimetres of ``image`` (REP 118's 16UC1): rounded to the nearest mm, 0 where
+    the image has NaN, a value <= 0 (or rounding to 0 mm) or one beyond ``MAX_16UC1_M``."""
+    values = np.asarray(image.values, dtype=np.float64)
+    with np.errstate(invalid="ignore"):
+        millimetres = np.round(values * 1000.0)
+        valid = np.isfinite(millimetres) & (millimetres > 0.0) & (millimetres <= 65535.0)
+    return np.where(valid, millimetres, 0.0).astype(np.uint16)

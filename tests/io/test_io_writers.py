@@ -547,8 +547,8 @@ def test_extra_fields_are_carried_after_the_known_ones(tmp_path):
 
 
 def test_one_registry_names_every_format_its_product_media_type_and_writers():
-    assert list(FORMATS) == ["pcd", "ply", "las", "npy", "npz", "exr"]
-    assert set(CLOUD_FORMATS) | set(IMAGE_FORMATS) == set(FORMATS) and set(IMAGE_FORMATS) == {"exr"}
+    assert list(FORMATS) == ["pcd", "ply", "las", "npy", "npz", "exr", "png"]
+    assert set(CLOUD_FORMATS) | set(IMAGE_FORMATS) == set(FORMATS) and set(IMAGE_FORMATS) == {"exr", "png"}
     for file_format in FORMATS.values():
         assert file_format.extension == "." + file_format.name and "/" in file_format.media_type
         assert callable(file_format.writer_function())
