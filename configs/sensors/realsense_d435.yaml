@@ -15,3 +15,17 @@ depth_max_m: 10.0
 # Datasheet depth RMS error model: rms(z) = z^2 * subpixel / (focal length in px * baseline), with
 # subpixel 0.08 (typical) and a 50 mm baseline: 0.08 / (674.4 px * 0.050 m) = 0.00237 per metre.
 axial_noise_c2_per_m: 0.00237
+# Active stereo by principle (off: set principle.enabled to true and remove axial_noise_c2_per_m
+# to simulate it; ideal scans never do; it makes the image, not a cloud). Intel's tuning
+# whitepaper (rev. 1.9, 3e) and the D400 datasheet: baseline 50 mm, subpixel 0.08 (typical), a
+# 126-pixel disparity search (MinZ = f B / 126: 0.268 m at this resolution and field of view,
+# the datasheet's 0.28 m), the invalid band B f / Z at the left edge. Disparity step 1/32 px:
+# ASSUMED (five fractional bits). occlusion: the right imager's shadow, one more ray per pixel.
+principle:
+  kind: active_stereo
+  enabled: false
+  baseline_m: 0.050
+  subpixel_px: 0.08
+  disparity_step_px: 0.03125
+  disparity_search_px: 126.0
+  occlusion: true

@@ -421,7 +421,14 @@ class PatternLidarConfig(_RangeFields):
 # ---------------------------------------------------------------- depth camera
 
 
-class ActiveStereoConfig(_Model):
+class _PrincipleConfig(_Model):
+    """What every principle model has: ``enabled`` (presets carry their datasheet figures with
+    ``enabled: false``, so that a scan of a preset is today's unless asked for more)."""
+
+    enabled: bool = True
+
+
+class ActiveStereoConfig(_PrincipleConfig):
     """Active stereo (Intel RealSense D4xx): depth from the disparity ``d = f B / Z`` between the
     left imager (the depth image's) and a second one ``baseline_m`` to its right, with the noise in
     the disparity (see :mod:`sensorsim.sensors.depth_models.stereo`)."""
@@ -434,7 +441,7 @@ class ActiveStereoConfig(_Model):
     occlusion: bool = Field(default=False, description="cast a second ray per pixel toward the right imager")
 
 
-class TimeOfFlightConfig(_Model):
+class TimeOfFlightConfig(_PrincipleConfig):
     """Time of flight (Azure Kinect DK): range noise from the signal, low-signal and saturated
     pixels invalidated, flying pixels at depth edges (see :mod:`sensorsim.sensors.depth_models.tof`)."""
 
@@ -449,7 +456,7 @@ class TimeOfFlightConfig(_Model):
     edge_samples: int = Field(default=3, ge=2, le=8, description="n x n sub-rays of an edge pixel")
 
 
-class StructuredLightConfig(_Model):
+class StructuredLightConfig(_PrincipleConfig):
     """Structured light (Kinect v1): Nguyen et al.'s axial and lateral noise, or the Redwood model
     of Open3D's DepthNoiseSimulator (see :mod:`sensorsim.sensors.depth_models.structured_light`)."""
 
@@ -480,8 +487,8 @@ class DepthCameraConfig(_Model):
     Depth is z-depth, the distance along the optical axis. The optional axial noise has standard
     deviation ``axial_noise_c0_m + axial_noise_c1 * z + axial_noise_c2_per_m * z**2``; or
     ``principle`` (``kind``: ``active_stereo``, ``time_of_flight`` or ``structured_light``) models
-    the sensor by how it measures (:mod:`sensorsim.sensors.depth_models`), in its image; the two
-    exclude each other.
+    the sensor by how it measures (:mod:`sensorsim.sensors.depth_models`), in its image, when its
+    ``enabled`` (the default); an enabled principle excludes the axial noise terms.
     """
 
     type: Literal["depth_camera"]
@@ -528,7 +535,7 @@ class DepthCameraConfig(_Model):
             if missing:
                 raise _Problem(missing[0], f"fx_px, fy_px, cx_px and cy_px go together; {', '.join(missing)} missing")
         _check_ray_count(self.ray_count, "width_px", f"{self.width_px} x {self.height_px} pixels")
-        if self.principle is not None:
+        if self.principle is not None and self.principle.enabled:
             noise = [k for k in ("axial_noise_c0_m", "axial_noise_c1", "axial_noise_c2_per_m") if getattr(self, k)]
             if noise:
                 raise _Problem("principle", f"models the noise itself: leave out {', '.join(noise)}")

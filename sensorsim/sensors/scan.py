@@ -397,7 +397,9 @@ class ScanPipeline:
     def principle(self) -> DepthCameraConfig | None:
         """The depth camera's config when its principle model runs (it has one, not ideal)."""
         config = self.model.config
-        if self.ideal or not isinstance(config, DepthCameraConfig) or config.principle is None:
+        if self.ideal or not isinstance(config, DepthCameraConfig):
+            return None
+        if config.principle is None or not config.principle.enabled:
             return None
         return config
 

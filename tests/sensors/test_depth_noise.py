@@ -308,3 +308,32 @@ def test_depth_16uc1_is_millimetres_with_0_for_invalid(tmp_path):
     assert (raw[:, 0] == 0).all()
     assert raw[:, 1:].copy().view(">u2").astype(int).tolist() == [[1234, 0, 0], [0, 0, 65535]]
     assert any(body.startswith(b"units\x00mm") for body in chunks[b"tEXt"])
+
+
+def enabled(preset: str, **drop) -> object:
+    """The preset with its principle turned on (and the named axial noise terms set to 0)."""
+    data = load_sensor(preset).model_dump()
+    data["principle"]["enabled"] = True
+    data.update(drop)
+    return load_sensor(data)
+
+
+def test_depth_presets_carry_their_principle():
+    d435 = load_sensor("realsense_d435")
+    assert d435.principle is not None and not d435.principle.enabled
+    assert (d435.principle.kind, d435.principle.baseline_m, d435.principle.subpixel_px) == ("active_stereo", 0.05, 0.08)
+    with pytest.raises(InvalidInputError, match="axial_noise_c2_per_m"):
+        enabled("realsense_d435")
+    # at its 1280 px and 87 deg, f = 674.4 px: RMS 9.49 mm at 2 m, MinZ 0.268 m (the datasheet's 0.28 m)
+    config = enabled("realsense_d435", axial_noise_c2_per_m=0.0)
+    values = scan(scene_of(plane(2.0)), config, ORIGIN, seed=1).image.values[:, 100:].astype(np.float64)
+    assert np.sqrt(np.nanmean((values - 2.0) ** 2)) == pytest.approx(4.0 * 0.08 / (674.42 * 0.05), rel=0.05)
+    assert min_z_m(config.intrinsics[0], config.principle) == pytest.approx(0.268, abs=1e-3)
+    azure = enabled("azure_kinect_nfov", axial_noise_c0_m=0.0)
+    assert azure.principle.kind == "time_of_flight" and azure.principle.sigma_ref_m == 0.017
+    image = scan(scene_of(plane(3.0)), azure, ORIGIN, seed=1, reflectivity=0.5).image.values
+    assert 0.5 < np.isfinite(image).mean() and np.nanstd(image) < 0.017
+    kinect = load_sensor("kinect_v1")
+    assert kinect.principle.enabled and kinect.principle.model == "nguyen"
+    values = scan(scene_of(plane(2.0)), kinect, ORIGIN, seed=1).image.values
+    assert np.std(values) * 1e3 == pytest.approx(6.06, rel=0.03)
