@@ -244,10 +244,9 @@ def test_tof_flying_pixel_over_a_step_mixes_to_1_20_m_or_is_invalid():
 def test_tof_noise_and_low_signal_from_the_spec_corner():
     config = camera(tof(), 160, 120, 75.0)
     # 90 % at 1 m: sigma = 17 mm (1 / 3.86) sqrt(0.15 / 0.9) = 1.80 mm (note 4.4)
-    values = scan(scene_of(plane(1.0)), config, ORIGIN, seed=2, reflectivity=0.9).image.values[10:-10, 10:-10]
-    axial = np.cos(np.arctan(np.hypot(*np.meshgrid(np.arange(160) - 79.5, np.arange(120) - 59.5)) / 104.3))
-    assert np.std(values) * 1e3 == pytest.approx(1.80, rel=0.1)
-    assert np.isfinite(axial).all()
+    # (the central 40 x 40 pixels, within 13 deg of the axis: cos theta > 0.97)
+    values = scan(scene_of(plane(1.0)), config, ORIGIN, seed=2, reflectivity=0.9).image.values[40:80, 60:100]
+    assert np.std(values) * 1e3 == pytest.approx(1.80, rel=0.05)
     # 2 % at 3 m: a quarter of the corner's signal is 2.5e-3; 0.02 / 9 = 2.2e-3 is too little
     dark = scan(scene_of(plane(3.0)), config, ORIGIN, seed=2, reflectivity=0.02).image.values
     assert not np.isfinite(dark).any()
