@@ -35,7 +35,7 @@ from sensorsim.sensors.scan import scan
 
 DEPTHS_M = (0.5, 1.0, 2.0, 4.0)
 ORIGIN = Pose([0.0, 0.0, 0.0])
-STEREO = {"kind": "active_stereo", "baseline_m": 0.05, "subpixel_px": 0.08}
+STEREO: dict = {"kind": "active_stereo", "baseline_m": 0.05, "subpixel_px": 0.08}
 
 
 def _plane(depth_m: float) -> Scene:
@@ -64,7 +64,7 @@ def _open3d_sigma(depth_m: float, model_path: str) -> float:
     except ImportError:
         return math.nan
     clean = np.full((480, 640), depth_m, dtype=np.float32)
-    simulator = open3d.t.io.DepthNoiseSimulator(model_path)
+    simulator = open3d.t.io.DepthNoiseSimulator(Path(model_path))
     out = np.asarray(simulator.simulate(open3d.t.geometry.Image(clean), 1.0).as_tensor().numpy())[..., 0]
     return float(np.std(out[out > 0]))
 
@@ -80,7 +80,7 @@ def _ones_model(path: Path) -> str:
 def rows() -> list[dict]:
     """One row per model and depth: measured, expected, and what the expectation is."""
     out: list[dict] = []
-    stereo = ActiveStereoConfig(**STEREO)
+    stereo = ActiveStereoConfig(kind="active_stereo", baseline_m=0.05, subpixel_px=0.08)
     for depth in DEPTHS_M:
         values = _image(STEREO, depth, 848, 480, 90.0)[:, 100:]
         measured = float(np.sqrt(np.nanmean((values - depth) ** 2)))
@@ -125,7 +125,8 @@ def table(data: list[dict]) -> str:
     for r in data:
         ratio = r["measured"] / r["expected"] if r["expected"] else math.nan
         lines.append(
-            f"{r['model']:<26}{r['depth_m']:>6.2f}{r['measured']:>11.5f}{r['expected']:>11.5f}{ratio:>7.3f}  {r['source']}"
+            f"{r['model']:<26}{r['depth_m']:>6.2f}{r['measured']:>11.5f}{r['expected']:>11.5f}{ratio:>7.3f}"
+            f"  {r['source']}"
         )
     lines.append("sigma and RMS in metres; the band in pixels; MinZ: the nearest plane (1 mm steps) with depth")
     return "\n".join(lines)
