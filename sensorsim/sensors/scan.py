@@ -185,6 +185,17 @@ def weather_physics(model: SensorModel, weather: Weather | None, ideal: bool) ->
     return lidar_physics(config.model_copy(update={"enabled": True}))
 
 
+def principle_camera(model: SensorModel, ideal: bool) -> DepthCameraConfig | None:
+    """The config of a depth camera whose principle model runs (it has one enabled and the scan
+    is not ideal), else None. Such a camera makes its image only."""
+    config = model.config
+    if ideal or not isinstance(config, DepthCameraConfig):
+        return None
+    if config.principle is None or not config.principle.enabled:
+        return None
+    return config
+
+
 @dataclass(frozen=True)
 class CastBlock:
     """One block of a scan, cast and gated: its rays (``block``, firing order), their hits and
@@ -395,13 +406,8 @@ class ScanPipeline:
 
     @cached_property
     def principle(self) -> DepthCameraConfig | None:
-        """The depth camera's config when its principle model runs (it has one, not ideal)."""
-        config = self.model.config
-        if self.ideal or not isinstance(config, DepthCameraConfig):
-            return None
-        if config.principle is None or not config.principle.enabled:
-            return None
-        return config
+        """The depth camera's config when its principle model runs (:func:`principle_camera`)."""
+        return principle_camera(self.model, self.ideal)
 
     def _surface_channels(self) -> tuple[str, ...]:
         """The image channels the principle model reads (they leave the image unless asked for)."""

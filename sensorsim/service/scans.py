@@ -42,7 +42,7 @@ from sensorsim.sensors.config import SensorConfig
 from sensorsim.sensors.firing import RayCaster
 from sensorsim.sensors.measure import IMAGE_CHANNELS, optional_fields
 from sensorsim.sensors.pose import Pose, TimedPose, Trajectory, trajectory_of
-from sensorsim.sensors.scan import CastBlock, ScanPipeline, weather_physics
+from sensorsim.sensors.scan import CastBlock, ScanPipeline, principle_camera, weather_physics
 from sensorsim.sensors.sensor_models import SensorModel, sensor_model
 from sensorsim.sensors.weather import REASON_WEATHER_RETURN, Weather, as_weather
 from sensorsim.service import framing, sensors
@@ -179,6 +179,10 @@ def plan_scan(
     if format not in SCAN_FORMATS:
         raise InvalidInputError("format", f"unknown format {format!r}; known: {', '.join(SCAN_FORMATS)}")
     model = sensor_model(sensors.resolve(sensor))
+    if principle_camera(model, ideal) is not None:
+        raise InvalidInputError(
+            "sensor", f"depth camera {model.name!r} models its principle in its image: ask POST /depth, or set ideal"
+        )
     checked_weather = as_weather(weather)
     if weather_physics(model, checked_weather, ideal) is not None:  # the cloud flags the weather's points
         fields = [*(fields or []), REASON_WEATHER_RETURN]

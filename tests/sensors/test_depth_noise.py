@@ -336,3 +336,19 @@ def test_depth_presets_carry_their_principle():
     assert kinect.principle.enabled and kinect.principle.model == "nguyen"
     values = scan(scene_of(plane(2.0)), kinect, ORIGIN, seed=1).image.values
     assert np.std(values) * 1e3 == pytest.approx(6.06, rel=0.03)
+
+
+def test_http_depth_of_a_principle_camera_and_its_scan_refused(tmp_path):
+    from api_support import assert_error, make_client, upload, wall_obj
+
+    from sensorsim.api import Settings, create_app
+
+    app = create_app(Settings(data_dir=tmp_path / "data"))
+    with make_client(app) as client:
+        wall = upload(client, wall_obj(2.0), "wall.obj").json()["id"]
+        request = dict(sensor="kinect_v1", pose={"position": [0, 0, 0]}, seed=1)
+        response = client.post(f"/v1/scenes/{wall}/scan", json={**request, "format": "npy"})
+        body = assert_error(response, 422, error="invalid_input")
+        assert body["field"] == "sensor" and "/depth" in body["detail"]
+        response = client.post(f"/v1/scenes/{wall}/depth", json=request)
+        assert response.status_code == 200 and response.content[:4] == b"v/1\x01"  # OpenEXR
