@@ -70,7 +70,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         default=[],
         metavar="NAME,...",
         help="optional fields / image channels: range, primitive_id, geometry_id, normal, "
-        "incidence_deg, return_number, number_of_returns (images also intensity)",
+        "incidence_deg, return_number, number_of_returns, weather_return (images also intensity)",
     )
     parser.add_argument(
         "--reflectivity",

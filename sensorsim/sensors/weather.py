@@ -168,7 +168,10 @@ def parse_weather(text: str, field: str = "--weather") -> Weather:
             data[key] = float(number)
         except ValueError:
             raise InvalidInputError(f"{field} {key}", f"must be a number, got {number.strip()!r}") from None
-    weather = as_weather(data, field)
+    try:
+        weather = as_weather(data, field)
+    except InvalidInputError as error:  # "--weather KEY", as the parsing errors name it
+        raise InvalidInputError(str(error.field).replace(f"{field}.", f"{field} ", 1), error.message) from None
     assert weather is not None
     return weather
 

@@ -236,8 +236,8 @@ def test_without_weather_the_cloud_is_unchanged_and_has_no_flag(wall_40m):
     [
         ("fog=50", "--weather fog", "fog"),
         ("fog_visibility_m=fifty", "--weather fog_visibility_m", "fifty"),
-        ("rain_mm_h=-1", "--weather.rain_mm_h", "-1"),
-        ("fog_visibility_m=nan", "--weather.fog_visibility_m", "nan"),
+        ("rain_mm_h=-1", "--weather rain_mm_h", "-1"),
+        ("fog_visibility_m=nan", "--weather fog_visibility_m", "nan"),
         ("snow_mm_h=1,snow_mm_h=2", "--weather snow_mm_h", "twice"),
         ("rain_mm_h", "--weather", "KEY=VALUE"),
         ("", "--weather", "at least one"),
