@@ -495,7 +495,7 @@ def test_unknown_extension_is_rejected_naming_the_field(tmp_path):
         write_cloud(io.BytesIO(), scan(3), sensor_meta())
     assert error.value.field == "format"
     with pytest.raises(InvalidInputError) as error:
-        write_image(tmp_path / "depth.png", np.ones((2, 2)), meta=ImageMeta("range"))
+        write_image(tmp_path / "depth.tiff", np.ones((2, 2)), meta=ImageMeta("range"))
     assert error.value.field == "path"
 
 

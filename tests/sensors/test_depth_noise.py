@@ -352,3 +352,16 @@ def test_http_depth_of_a_principle_camera_and_its_scan_refused(tmp_path):
         assert body["field"] == "sensor" and "/depth" in body["detail"]
         response = client.post(f"/v1/scenes/{wall}/depth", json=request)
         assert response.status_code == 200 and response.content[:4] == b"v/1\x01"  # OpenEXR
+
+
+def test_cli_writes_a_principle_cameras_16uc1_png(tmp_path, capsys):
+    from sensorsim.cli import main
+
+    out = tmp_path / "kinect.png"
+    base = ["scan", "--scene", "builtin:street", "--sensor", "kinect_v1", "--pose", "0,0,1.5", "--seed", "1"]
+    assert main([*base, "--out", str(out)]) == 0
+    data = out.read_bytes()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n" and data[12:16] == b"IHDR"
+    assert struct.unpack(">IIBB", data[16:26]) == (640, 480, 16, 0)
+    assert main([*base, "--out", str(tmp_path / "kinect.pcd")]) == 2  # its principle makes an image
+    assert "ask for the image" in capsys.readouterr().err
