@@ -324,3 +324,31 @@ def test_http_scan_in_weather_and_its_errors(tmp_path):
             f"/v1/scenes/{wall}/scan", json={**request, "format": "frames", "weather": {"rain_mm_h": 9}}
         )
         assert frames.status_code == 200
+
+
+@pytest.mark.parametrize("distance_m, share, tolerance", [(26.2, 0.904, 0.01), (30.0, 0.099, 0.01), (35.0, 0.0, 0.004)])
+def test_fog_of_alpha_006_through_the_os1_detection_model(distance_m, share, tolerance):
+    # T-FOG3: the OS1 calibration (10 % at 40 m, P_d 0.9, P_fa 1e-4), a white wall head-on in fog of
+    # alpha = 0.06 (Koschmieder visibility 3.912 / 0.06 = 65.2 m): P_d = 0.904 at 26.2 m, 0.099 at
+    # 30 m, 3.1e-3 at 35 m (note 2.3). The fog's echo (SNR 0.88 for this sensor) is weaker than the
+    # wall's and rarely detected, so the wall's share is its P_d.
+    sensor = load_sensor(
+        {
+            "type": "pattern_lidar",
+            "name": "os1_like",
+            "pattern": {"kind": "raster", "h_fov_deg": 2.0, "v_fov_deg": 2.0, "columns": 100, "rows": 100},
+            "scan_duration_s": 0.1,
+            "range_min_m": 0.8,
+            "range_max_m": 120.0,
+            "physics": {"enabled": False, "detection": {"range_m": 40.0, "reflectivity": 0.1}},
+        }
+    )
+    vertices = np.array([[distance_m, -9, -9], [distance_m, 9, -9], [distance_m, 9, 9], [distance_m, -9, 9]])
+    wall = Scene(vertices, np.array([[0, 1, 2], [0, 2, 3]]))
+    weather = Weather(fog_visibility_m=3.912 / 0.06)
+    assert weather.extinction_per_m() == pytest.approx(0.06, rel=1e-12)
+    seen = 0
+    for seed in range(10):
+        cloud = scan(wall, sensor, Pose([0.0, 0.0, 0.0]), seed=seed, reflectivity=1.0, weather=weather).cloud
+        seen += int(np.count_nonzero(cloud["weather_return"] == 0))
+    assert seen / 100_000 == pytest.approx(share, abs=tolerance)
