@@ -190,6 +190,11 @@ class ScanRequest(_SensorRequest):
         "2 out_of_range, 3 below_detection, 4 dropout, 5 weather, 6 no_further_echo) and the range_true, "
         "sigma_m, snr and surface_reflectivity computed for it; the end frame counts the beams per reason",
     )
+    weather: dict[str, Any] | None = Field(
+        None,
+        description="weather on a LiDAR: fog_visibility_m, rain_mm_h, snow_mm_h (turns its detection model on; "
+        "the points gain weather_return, 1 for a return of the medium)",
+    )
 
 
 class DepthRequest(_SensorRequest):

@@ -19,7 +19,9 @@ from sensorsim.sensors import Pose, load_sensor
 from sensorsim.sensors.explain import reason_counts, summary
 from sensorsim.sensors.materials import BUILTIN_MATERIALS, albedo, check_materials
 from sensorsim.sensors.measure import optional_fields
-from sensorsim.sensors.scan import records_per_beam, scan
+from sensorsim.sensors.scan import records_per_beam, scan, weather_physics
+from sensorsim.sensors.sensor_models import sensor_model
+from sensorsim.sensors.weather import parse_weather
 
 #: options whose value may start with "-" (a negative coordinate)
 NEGATIVE_VALUE_OPTIONS = ("--pose",)
@@ -92,7 +94,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         default=[],
         metavar="NAME,...",
         help="optional fields / image channels: range, primitive_id, geometry_id, normal, "
-        "incidence_deg, return_number, number_of_returns (images also intensity)",
+        "incidence_deg, return_number, number_of_returns, weather_return (images also intensity)",
     )
     parser.add_argument(
         "--reflectivity",
@@ -115,6 +117,14 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         action="store_true",
         help="every beam gives its records (organized), with a reason code and the range, sigma, SNR and "
         "reflectivity computed for it; prints how many beams ended for each reason",
+    )
+    parser.add_argument(
+        "--weather",
+        type=str,
+        default=None,
+        metavar="KEY=VALUE[,KEY=VALUE]",
+        help="weather on a LiDAR (turns its detection model on): fog_visibility_m, rain_mm_h, snow_mm_h; "
+        "the cloud gains weather_return (1: a return of the fog, rain or snow)",
     )
     parser.add_argument(
         "--threads",
@@ -140,6 +150,11 @@ def run(args: argparse.Namespace) -> int:
         raise renamed(error, "sensor", "--sensor") from None
     pose = Pose.from_values(args.pose, field="--pose")
     optional_fields(args.fields, key="--fields")
+    weather = None if args.weather is None else parse_weather(args.weather)
+    try:
+        weather_physics(sensor_model(config), weather, args.ideal)
+    except InvalidInputError as error:
+        raise renamed(error, "weather", "--weather") from None
     check_scene_spec(args.scene, "--scene")
     try:
         check_materials(args.materials)
@@ -162,6 +177,7 @@ def run(args: argparse.Namespace) -> int:
         materials=args.materials,
         products=(product,),
         explain=args.explain,
+        weather=weather,
     )
     written = time.perf_counter()
     count = write_result(args.out, result, key="--out", threads=args.threads)

@@ -24,6 +24,7 @@ and where each frame goes::
     materials: {road: asphalt, sign: retroreflective_sheeting}   # geometry name or id -> material
                                      #   (built-in name or {reflectivity, retroreflective, retro_gain, ...})
     threads: null                    # cast threads (default: all cores)
+    weather: {fog_visibility_m: 50}  # optional: fog, rain_mm_h, snow_mm_h on every LiDAR
 
 The format of each file follows its extension (``sensorsim.jobs.outputs``). Mesh and sensor
 paths are relative to the job file; output paths are relative to the current directory (where
@@ -54,6 +55,9 @@ from sensorsim.sensors.config import SensorConfig, invalid_input, load_sensor, r
 from sensorsim.sensors.materials import check_albedos, check_materials
 from sensorsim.sensors.measure import optional_fields, reflectivity_table
 from sensorsim.sensors.pose import Pose, TimedPose, Trajectory, trajectory_of
+from sensorsim.sensors.scan import weather_physics
+from sensorsim.sensors.sensor_models import sensor_model
+from sensorsim.sensors.weather import Weather, as_weather
 
 PLACEHOLDERS = ("sensor", "frame", "time")
 
@@ -90,6 +94,7 @@ class JobFile(_Model):
     reflectivity: float | dict[int | str, float] | None = None
     materials: dict[int | str, str | dict[str, Any]] | None = None
     threads: int | None = Field(default=None, ge=1)
+    weather: dict[str, Any] | None = Field(default=None, description="fog_visibility_m, rain_mm_h, snow_mm_h")
 
 
 # ---------------------------------------------------------------- the resolved job
@@ -125,6 +130,7 @@ class Job:
     materials: Any = None
     explain: bool = False
     frames: tuple[Frame, ...] = field(default=())
+    weather: Weather | None = None
 
 
 def load_job(source: Any, *, base_dir: str | Path | None = None) -> Job:
@@ -235,6 +241,9 @@ def _resolve(model: JobFile, base: Path, path: Path | None) -> Job:
                 "that holds them",
             )
         sensors.append(JobSensor(name=name, config=config, output=output, key=key))
+    weather = as_weather(model.weather, "weather")
+    for sensor in sensors:
+        weather_physics(sensor_model(sensor.config), weather, model.ideal)
 
     if (model.poses is None) == (model.trajectory is None):
         both = model.poses is not None
@@ -279,6 +288,7 @@ def _resolve(model: JobFile, base: Path, path: Path | None) -> Job:
         source=path,
         materials=model.materials,
         explain=model.explain,
+        weather=weather,
     )
 
 

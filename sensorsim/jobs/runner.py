@@ -117,6 +117,7 @@ def run_job(
             materials=job.materials,
             explain=job.explain,
             products=(product_of(frame.path, "output"),),
+            weather=job.weather,
         )
         count = write_result(frame.path, result, key="output", threads=job.threads)
         written.append((Path(frame.path), count))

@@ -45,8 +45,16 @@ from sensorsim.sensors.firing import RayCaster
 from sensorsim.sensors.materials import check_albedos, check_materials
 from sensorsim.sensors.measure import IMAGE_CHANNELS, optional_fields
 from sensorsim.sensors.pose import Pose, TimedPose, Trajectory, trajectory_of
-from sensorsim.sensors.scan import CastBlock, ScanPipeline, records_per_beam, subrays_per_beam
+from sensorsim.sensors.scan import (
+    CastBlock,
+    ScanPipeline,
+    principle_camera,
+    records_per_beam,
+    subrays_per_beam,
+    weather_physics,
+)
 from sensorsim.sensors.sensor_models import SensorModel, sensor_model
+from sensorsim.sensors.weather import REASON_WEATHER_RETURN, Weather, as_weather
 from sensorsim.service import framing, sensors
 from sensorsim.service.store import SceneStore
 
@@ -91,6 +99,7 @@ class ScanPlan:
     reflectivity: Any = None
     materials: dict[str, Any] | None = None
     explain: bool = False
+    weather: Weather | None = None
 
     @property
     def model(self) -> SensorModel:
@@ -177,6 +186,7 @@ def plan_scan(
     reflectivity: Any = None,
     materials: dict[str, Any] | None = None,
     explain: bool = False,
+    weather: object = None,
 ) -> ScanPlan:
     """Check a scan request completely and get its scene (built now if it is not cached).
 
@@ -188,6 +198,13 @@ def plan_scan(
     model = sensor_model(sensors.resolve(sensor))
     check_albedos(reflectivity)
     check_materials(materials)
+    if principle_camera(model, ideal) is not None:
+        raise InvalidInputError(
+            "sensor", f"depth camera {model.name!r} models its principle in its image: ask POST /depth, or set ideal"
+        )
+    checked_weather = as_weather(weather)
+    if weather_physics(model, checked_weather, ideal) is not None:  # the cloud flags the weather's points
+        fields = [*(fields or []), REASON_WEATHER_RETURN]
     if explain:
         organized = True
         fields = list(explained_fields(optional_fields(fields)))
@@ -234,6 +251,7 @@ def plan_scan(
         reflectivity=reflectivity,
         materials=materials,
         explain=explain,
+        weather=checked_weather,
     )
     _pipeline(plan, sweeps[0])  # names in reflectivity and materials checked against the scene now: a 4xx
     return plan
@@ -281,6 +299,7 @@ def _pipeline(plan: ScanPlan, sweep: Sweep) -> ScanPipeline:
         reflectivity=plan.reflectivity,
         materials=plan.materials,
         explain=plan.explain,
+        weather=plan.weather,
     )
 
 

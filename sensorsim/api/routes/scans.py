@@ -151,6 +151,7 @@ async def scan(
         reflectivity=body.reflectivity,
         materials=body.materials,
         explain=body.explain,
+        weather=body.weather,
     )
     stop = threading.Event()
     chunks = scans.scan_chunks(plan, stop, on_rays=metrics.rays_cast.inc)
