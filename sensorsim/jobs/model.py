@@ -46,7 +46,7 @@ from sensorsim.errors import InvalidInputError
 from sensorsim.jobs.outputs import product_of
 from sensorsim.jobs.runner import Frame, plan_frames
 from sensorsim.jobs.scenes import check_scene_spec, scene_path
-from sensorsim.sensors.config import SensorConfig, invalid_input, load_sensor, read_yaml
+from sensorsim.sensors.config import SensorConfig, invalid_input, is_sensor_path, load_sensor, read_yaml
 from sensorsim.sensors.measure import optional_fields, reflectivity_table
 from sensorsim.sensors.pose import Pose, TimedPose, Trajectory, trajectory_of
 
@@ -198,7 +198,7 @@ def _resolve(model: JobFile, base: Path, path: Path | None) -> Job:
     for index, entry in enumerate(model.sensors):
         key = f"sensors[{index}]"
         spec = entry.sensor
-        if isinstance(spec, str) and (spec.endswith((".yaml", ".yml")) or "/" in spec or "\\" in spec):
+        if isinstance(spec, str) and is_sensor_path(spec):
             spec = str(base / spec) if not Path(spec).is_absolute() else spec
         try:
             config = load_sensor(spec)

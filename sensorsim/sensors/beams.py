@@ -45,17 +45,20 @@ class SensorFrameRays(NamedTuple):
     axial_factor: np.ndarray | None  # (R,) float64 for depth cameras
     firing_times_s: np.ndarray  # (U,) float64, the distinct values of time_s
     firing_index: np.ndarray  # (R,) intp into firing_times_s
+    origins: np.ndarray | None = None  # (R, 3) float64 where each beam starts; None: the body origin
 
 
 @dataclass(frozen=True, eq=False)
 class BeamSet:
     """The rays of one scan (R rays). Arrays are read-only; see the module docstring for layout and frames.
 
-    origins           : (R, 3) float64, world, where each ray starts (the body origin at its firing time)
+    origins           : (R, 3) float64, world, where each ray starts (the body origin at its firing time,
+                        or the channel's beam origin there when the config gives one)
     directions        : (R, 3) float64, world, unit
     directions_sensor : (R, 3) float64, unit, body frame of the pose each ray fired from
     ring              : (R,) uint16, 0 = lowest elevation (Velodyne numbering)
-    column            : (R,) int32, column of the ray in ``shape``
+    column            : (R,) int32, column of the ray: its place in ``shape``, or for a spinning head
+                        with a column window its column of the rotation
     time_s            : (R,) float64, firing time in seconds since scan start
     shape             : (rows, cols), rows * cols == R
     range_min_m, range_max_m : distances along the ray that the sensor can report. For a depth camera
@@ -65,7 +68,8 @@ class BeamSet:
     axial_factor      : (R,) float64 or None. Depth cameras only: cosine of each ray's angle to the
                         optical axis (body +x), so ``z_depth = t_hit * axial_factor`` for these unit rays
     config            : the sensor config the beams came from (or None)
-    still             : every ray fired from ``pose`` (the sensor stood still): ``origins`` are all
+    still             : every ray fired from ``pose`` (the sensor stood still, its beams from the body
+                        origin; False for beams with origins of their own): ``origins`` are all
                         ``pose.position`` (one row seen R times, a stride-0 view: copy it before
                         writing) and ``directions`` are ``directions_sensor`` turned by ``pose``,
                         so a return at ``t`` is ``t * directions_sensor`` in the sensor frame

@@ -40,6 +40,7 @@ from pydantic import (
 )
 
 from sensorsim.errors import InvalidInputError
+from sensorsim.sensors.calibration import Calibration, calibration_of, parse_text
 
 #: Most rays one scan may have, checked when a config is validated. A BeamSet holds about 90 bytes
 #: per ray (three float64 vectors, time, ring, column), so this cap (2**24, a 4096 x 4096 depth
@@ -248,6 +249,18 @@ class ChannelConfig(_Model):
     firing_offset_us: float | None = Field(
         default=None, ge=0.0, description="delay after the column's start at which this channel fires, microseconds"
     )
+    origin_m: _Tuple[float] | None = Field(
+        default=None,
+        description="where the beam starts, metres, in the head's frame at head angle 0 (it turns with the head); "
+        "left out: the body origin",
+    )
+
+    @field_validator("origin_m")
+    @classmethod
+    def _origin(cls, value: tuple[float, ...] | None) -> tuple[float, ...] | None:
+        if value is not None and len(value) != 3:
+            raise ValueError(f"must be [x, y, z] in metres, got {list(value)!r}")
+        return value
 
 
 class SpinningLidarConfig(_RangeFields):
@@ -260,6 +273,11 @@ class SpinningLidarConfig(_RangeFields):
     each channel fires ``firing_offset_us`` after that (0 when not given). The head angle at a
     beam's firing time is ``start_azimuth_deg`` turned by ``rotation_hz`` in ``spin_direction``;
     azimuth 0 is body +x, and angles are counter-clockwise seen from above (REP 103).
+
+    A channel with ``origin_m`` starts its beam there instead of at the body origin: a point fixed
+    in the spinning head, given at head angle 0 and turned with the head (a vendor calibration's
+    beam origin, see :mod:`sensorsim.sensors.calibration`). ``column_window`` fires only the columns
+    ``first .. last`` of each rotation (Ouster's column window), at their own times.
     """
 
     type: Literal["spinning_lidar"]
@@ -271,6 +289,10 @@ class SpinningLidarConfig(_RangeFields):
     rotation_hz: float = Field(gt=0.0)
     spin_direction: Literal["clockwise", "counterclockwise"] = "clockwise"
     start_azimuth_deg: float = Field(default=0.0, ge=-360.0, le=360.0)
+    column_window: _Tuple[int] | None = Field(
+        default=None,
+        description="[first, last] column fired (inclusive; last < first wraps past column 0); left out: all",
+    )
 
     @model_validator(mode="after")
     def _check(self) -> SpinningLidarConfig:
@@ -291,7 +313,14 @@ class SpinningLidarConfig(_RangeFields):
                     "give columns_per_rotation instead",
                 )
         key = "columns_per_rotation" if self.columns_per_rotation is not None else "azimuth_resolution_deg"
-        _check_ray_count(self.ray_count, key, f"{len(self.channels)} channels x {self.columns} columns")
+        if self.column_window is not None:
+            window = self.column_window
+            if len(window) != 2 or not all(0 <= column < self.columns for column in window):
+                raise _Problem(
+                    "column_window",
+                    f"must be [first, last], each a column 0..{self.columns - 1}, got {list(window)!r}",
+                )
+        _check_ray_count(self.ray_count, key, f"{len(self.channels)} channels x {self.fired_columns} columns")
         period_us = 1e6 * self.column_period_s
         for index, channel in enumerate(self.channels):
             if channel.firing_offset_us is not None and not channel.firing_offset_us < period_us:
@@ -311,6 +340,14 @@ class SpinningLidarConfig(_RangeFields):
         return int(round(360.0 / self.azimuth_resolution_deg))
 
     @property
+    def fired_columns(self) -> int:
+        """Columns fired per rotation: the column window's, or every column."""
+        if self.column_window is None:
+            return self.columns
+        first, last = self.column_window
+        return (last - first) % self.columns + 1
+
+    @property
     def column_period_s(self) -> float:
         return 1.0 / (self.columns * self.rotation_hz)
 
@@ -321,12 +358,12 @@ class SpinningLidarConfig(_RangeFields):
 
     @property
     def shape(self) -> tuple[int, int]:
-        """(rows, columns) of the range image: one row per channel."""
-        return (len(self.channels), self.columns)
+        """(rows, columns) of the range image: one row per channel, one column per fired column."""
+        return (len(self.channels), self.fired_columns)
 
     @property
     def ray_count(self) -> int:
-        return len(self.channels) * self.columns
+        return len(self.channels) * self.fired_columns
 
 
 # ---------------------------------------------------------------- pattern LiDAR
@@ -524,13 +561,25 @@ def list_presets() -> list[str]:
     return sorted(path.stem for path in folder.glob("*.yaml"))
 
 
-def load_sensor(spec: Any) -> SpinningLidarConfig | PatternLidarConfig | DepthCameraConfig:
-    """A validated sensor config from a preset name, a YAML file, a mapping, or a config (returned as is).
+#: file endings that make a name a path, not a preset: YAML configs and vendor calibrations
+#: (Velodyne db.yaml, Ouster metadata JSON, Hesai CSV)
+SENSOR_FILE_SUFFIXES = (".yaml", ".yml", ".json", ".csv")
 
-    A ``str`` that ends in ``.yaml``/``.yml`` or contains a path separator is a file path; any other
-    ``str`` is a preset name. Raises :class:`InvalidInputError` naming the key path on any problem.
-    A preset is parsed once per process (again if its file changes): the same name gives the same
-    (frozen) config object, whose rays ``make_beams`` can then reuse.
+
+def is_sensor_path(spec: str) -> bool:
+    """True when a sensor named by ``spec`` is a file (see :func:`load_sensor`), not a preset."""
+    return spec.lower().endswith(SENSOR_FILE_SUFFIXES) or "/" in spec or "\\" in spec
+
+
+def load_sensor(spec: Any) -> SpinningLidarConfig | PatternLidarConfig | DepthCameraConfig:
+    """A validated sensor config from a preset name, a file, a mapping, or a config (returned as is).
+
+    A ``str`` that ends in ``.yaml``/``.yml``/``.json``/``.csv`` or contains a path separator is a
+    file path; any other ``str`` is a preset name. A file or mapping is a sensorsim config or a
+    vendor calibration, told by its content (:mod:`sensorsim.sensors.calibration`: Ouster
+    metadata, a Velodyne db.yaml, a Hesai CSV). Raises :class:`InvalidInputError` naming the key
+    path on any problem. A preset is parsed once per process (again if its file changes): the
+    same name gives the same (frozen) config object, whose rays ``make_beams`` can then reuse.
     """
     if isinstance(spec, _CONFIG_TYPES):
         return spec
@@ -539,49 +588,76 @@ def load_sensor(spec: Any) -> SpinningLidarConfig | PatternLidarConfig | DepthCa
     if isinstance(spec, Path):
         return _load_file(spec)
     if isinstance(spec, str):
-        if spec.endswith((".yaml", ".yml")) or "/" in spec or "\\" in spec:
+        if is_sensor_path(spec):
             return _load_file(Path(spec))
         return _load_preset(spec)
     raise InvalidInputError(
-        "sensor", f"must be a preset name, a YAML file path or a mapping, got {type(spec).__name__}"
+        "sensor",
+        f"must be a preset name, a file path (YAML, or a vendor calibration) or a mapping, got {type(spec).__name__}",
     )
 
 
 def validate_sensor(data: Any, *, origin: str | None = None):
-    """Validate a mapping (parsed YAML or JSON) as a sensor config; ``origin`` names its file in messages."""
+    """Validate a mapping (parsed YAML or JSON) as a sensor config, or as a vendor calibration
+    (:mod:`sensorsim.sensors.calibration`) when it is one; ``origin`` names its file in messages."""
     if not isinstance(data, Mapping):
         where = f" in {origin}" if origin else ""
         raise InvalidInputError(
             "sensor", f"a sensor config must be a mapping of keys{where}, got {type(data).__name__}"
         )
-    data = dict(data)
+    calibration = calibration_of(data, origin)
+    data = dict(data) if calibration is None else calibrated_document(calibration)
     try:
         return _ADAPTER.validate_python(data)
     except ValidationError as error:
         raise invalid_input(error, data, origin) from None
 
 
+def calibrated_document(calibration: Calibration) -> dict[str, Any]:
+    """The config mapping of a vendor calibration: its preset's keys, with the file's in their place."""
+    base = _load_preset(calibration.preset).model_dump(mode="json", exclude_none=True)
+    if "columns_per_rotation" in calibration.keys:
+        base.pop("azimuth_resolution_deg", None)  # the file says the columns; the two exclude each other
+    base.update(calibration.keys)
+    return base
+
+
 def read_yaml(path: Path) -> Any:
     """Parse one YAML file strictly: duplicate keys are an error, ``1e-3`` is a float (not a string)."""
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise InvalidInputError("sensor", f"no such file: {path}") from None
-    except OSError as error:
-        raise InvalidInputError("sensor", f"cannot read {path}: {error.strerror or error}") from None
+    return parse_yaml(_read_text(path), path.name)
+
+
+def parse_yaml(text: str, name: str) -> Any:
+    """Parse YAML text strictly (see :func:`read_yaml`); ``name`` names its file in messages."""
     try:
         return yaml.load(text, Loader=_StrictLoader)  # noqa: S506 - a SafeLoader subclass
     except _DuplicateKey as error:
-        raise InvalidInputError(error.key, f"appears twice ({path.name}, line {error.line})") from None
+        raise InvalidInputError(error.key, f"appears twice ({name}, line {error.line})") from None
     except yaml.YAMLError as error:
         mark = getattr(error, "problem_mark", None)
         where = f", line {mark.line + 1} column {mark.column + 1}" if mark is not None else ""
         problem = getattr(error, "problem", None) or str(error).splitlines()[0]
-        raise InvalidInputError("sensor", f"{path.name} is not valid YAML{where}: {problem}") from None
+        raise InvalidInputError("sensor", f"{name} is not valid YAML{where}: {problem}") from None
+
+
+def _read_text(path: Path) -> str:
+    try:
+        return path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise InvalidInputError("sensor", f"no such file: {path}") from None
+    except UnicodeDecodeError:
+        raise InvalidInputError("sensor", f"{path.name} is not text (UTF-8)") from None
+    except OSError as error:
+        raise InvalidInputError("sensor", f"cannot read {path}: {error.strerror or error}") from None
 
 
 def _load_file(path: Path):
-    return validate_sensor(read_yaml(path), origin=path.name)
+    """A config or vendor calibration file: JSON and Hesai CSVs by their text, anything else as YAML."""
+    text = _read_text(path)
+    document = parse_text(text, path.name)
+    if document is None:
+        document = parse_yaml(text, path.name)
+    return validate_sensor(document, origin=path.name)
 
 
 #: preset file -> ((mtime_ns, size) when parsed, its config): configs are frozen, so one parse

@@ -16,8 +16,9 @@ and :mod:`~sensorsim.sensors.depth_camera` in the body frame with their firing t
 :func:`make_beams` places them in the world. With a fixed :class:`Pose` every ray starts at its
 position. With a :class:`Trajectory` each ray fires from the pose at ``start_time_s + time_s``
 (motion distortion); the trajectory is sampled once per distinct firing time (once per column
-for a spinning head without firing offsets, once for a camera), not once per ray. Sensor models
-never cast rays.
+for a spinning head without firing offsets, once for a camera), not once per ray. Beams with
+origins of their own (a vendor calibration's beam origins) start there, placed by the same pose.
+Sensor models never cast rays.
 
 The body-frame rays of a spinning head or a depth camera depend on its config alone, so the last
 few are kept (``BODY_RAYS_CACHE_BYTES`` in all) for the very config objects they were made from:
@@ -364,9 +365,13 @@ def make_beams(
     if positions.shape[0] == 1:  # one pose for every ray: one matrix product, one origin (a read-only view)
         origins = np.broadcast_to(positions[0], (count, 3))
         directions = ray_rows.rotate_rows(rays.directions, rotations[0].T, threads)
+        if rays.origins is not None:  # beams with origins of their own (a vendor calibration)
+            origins = ray_rows.rotate_rows(rays.origins, rotations[0].T, threads) + positions[0]
     else:
         origins = positions[index]
         directions = np.einsum("nij,nj->ni", rotations[index], rays.directions)
+        if rays.origins is not None:
+            origins = origins + np.einsum("nij,nj->ni", rotations[index], rays.origins)
     return BeamSet(
         origins=origins,
         directions=np.ascontiguousarray(directions),
@@ -380,5 +385,5 @@ def make_beams(
         pose=pose,
         axial_factor=rays.axial_factor,
         config=model.config,
-        still=isinstance(pose_or_trajectory, Pose),
+        still=isinstance(pose_or_trajectory, Pose) and rays.origins is None,
     )
