@@ -12,7 +12,10 @@ from sensorsim.errors import SensorsimError
 
 #: subcommand -> (module with add_arguments(parser) and run(args), help)
 COMMANDS = {
-    "sensors": ("sensorsim.commands.sensors", "list the sensor presets"),
+    "sensors": (
+        "sensorsim.commands.sensors",
+        "list the sensor presets; `sensors import FILE`: a vendor calibration as YAML",
+    ),
     "scan": ("sensorsim.commands.scan", "scan a mesh with one sensor from one pose, to a file"),
     "run": ("sensorsim.commands.run", "run a YAML job: a scene, sensors, poses or a trajectory, output files"),
 }

@@ -37,8 +37,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--sensor",
         required=True,
-        metavar="NAME|YAML",
-        help="a preset name (see `sensorsim sensors`) or a sensor YAML file",
+        metavar="NAME|FILE",
+        help="a preset name (see `sensorsim sensors`), a sensor YAML file, or a vendor calibration "
+        "(Ouster metadata JSON, Velodyne db.yaml, Hesai angle-correction CSV)",
     )
     parser.add_argument(
         "--pose",

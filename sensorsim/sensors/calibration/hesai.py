@@ -15,8 +15,10 @@ firing times are shifted by their earliest so that every ``firing_offset_us`` is
 columns start that much earlier, which only moves the scan's clock).
 
 Not read: Hesai's optical-centre distance correction (off by default in the SDK), and the
-channel-configuration files of the QT128; rotation, columns, ranges, noise and physics come from
-the Pandar64 preset whatever the channel count.
+channel-configuration files of the QT128. The files do not give the rotation: every import spins
+at 10 Hz in 1800 columns (the Pandar64's default), so a firetime file whose channels fire over
+more than one such column (the PandarQT's, over 134 us) is refused; ranges, noise and physics
+come from the Pandar64 preset whatever the channel count.
 
 A mapping holds the files' text: ``{hesai_angle_correction_csv: TEXT, hesai_firetime_csv: TEXT}``
 (the second is optional), which is how the HTTP API and a job's inline ``sensor:`` take them.
@@ -37,6 +39,11 @@ FIRETIMES = "hesai_firetime_csv"
 
 #: Hesai's forward axis is its +y: azimuth 0 of its files is 90 degrees counter-clockwise of +x
 START_AZIMUTH_DEG = 90.0
+
+#: the rotation every import gets (the files do not say it): the Pandar64 preset's 10 Hz and
+#: 0.2 degree columns, the default of Hesai's mechanical heads
+ROTATION_HZ = 10.0
+COLUMNS_PER_ROTATION = 1800
 
 
 def is_hesai(document: Mapping) -> bool:
@@ -103,6 +110,15 @@ def hesai_calibration(document: Mapping, origin: str | None = None) -> Calibrati
         if len(firing) != len(angles):
             raise read.problem(FIRETIMES, f"has {len(firing)} channels, the angle correction {len(angles)}")
     earliest = min(values[0] for values in firing.values()) if firing else 0.0
+    if firing is not None:
+        spread = max(values[0] for values in firing.values()) - earliest
+        period_us = 1e6 / (ROTATION_HZ * COLUMNS_PER_ROTATION)
+        if not spread < period_us:
+            raise read.problem(
+                FIRETIMES,
+                f"the channels fire over {spread:g} us, not within one column ({period_us:.4g} us at "
+                f"{COLUMNS_PER_ROTATION} columns and {ROTATION_HZ:g} Hz, the rotation an import gets)",
+            )
 
     channels = []
     for channel in range(1, len(angles) + 1):
@@ -111,7 +127,7 @@ def hesai_calibration(document: Mapping, origin: str | None = None) -> Calibrati
             raise read.problem(
                 ANGLES, f"channel {channel}: elevation {elevation!r} or azimuth {azimuth!r} out of range"
             )
-        entry: dict[str, object] = {"elevation_deg": elevation, "azimuth_offset_deg": -azimuth}
+        entry: dict[str, object] = {"elevation_deg": elevation, "azimuth_offset_deg": 0.0 - azimuth}
         if firing is not None:
             entry["firing_offset_us"] = firing[channel][0] - earliest
         channels.append(entry)
@@ -119,7 +135,9 @@ def hesai_calibration(document: Mapping, origin: str | None = None) -> Calibrati
         "name": f"hesai_{len(angles)}ch_calibrated",
         "source": f"Hesai angle correction ({len(angles)} channels)"
         + (" and firetime correction" if firing is not None else "")
-        + f"; rotation, columns, ranges, noise and physics from the {PRESET} preset",
+        + f"; ranges, noise and physics from the {PRESET} preset",
+        "rotation_hz": ROTATION_HZ,
+        "columns_per_rotation": COLUMNS_PER_ROTATION,
         "start_azimuth_deg": START_AZIMUTH_DEG,
         "channels": channels,
     }

@@ -139,7 +139,7 @@ def ouster_calibration(document: Mapping, origin: str | None = None) -> Calibrat
             -distance_mm * direction[1],
             beam_z_mm - distance_mm * direction[2] + shift_z_mm,
         )
-        channel: dict[str, object] = {"elevation_deg": altitude, "azimuth_offset_deg": -azimuth}
+        channel: dict[str, object] = {"elevation_deg": altitude, "azimuth_offset_deg": 0.0 - azimuth}
         channel["origin_m"] = [1e-3 * value for value in origin_mm]
         channels.append(channel)
 
