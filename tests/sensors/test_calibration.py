@@ -191,3 +191,72 @@ def test_the_api_answers_4xx_naming_the_key_of_a_malformed_calibration(served):
         field="sensor.hesai_angle_correction_csv",
     )
     assert client.get("/healthz").status_code == 200
+
+
+# ---------------------------------------------------------------- the config keys behind them
+
+
+def _head(**channel) -> dict:
+    return {
+        "type": "spinning_lidar",
+        "channels": [{"elevation_deg": -5.0, **channel}, {"elevation_deg": 5.0, "azimuth_offset_deg": 1.5}],
+        "columns_per_rotation": 360,
+        "rotation_hz": 10.0,
+        "range_min_m": 0.1,
+        "range_max_m": 50.0,
+    }
+
+
+def test_a_head_without_origins_makes_the_rays_it_made_before():
+    """No origin_m: no origins are made and the sensor stands still as before; an all-zero
+    origin_m gives the same directions, bit for bit, and origins at the body position."""
+    pose = Pose([1.0, 2.0, 3.0], [0.0, 0.0, 0.3826834323650898, 0.9238795325112867])
+    plain = make_beams(load_sensor(_head()), pose)
+    assert plain.still
+    zero = make_beams(load_sensor(_head(origin_m=[0.0, 0.0, 0.0])), pose)
+    assert not zero.still
+    assert np.array_equal(zero.directions, plain.directions)
+    assert np.array_equal(zero.directions_sensor, plain.directions_sensor)
+    np.testing.assert_allclose(zero.origins, plain.origins, rtol=0, atol=1e-15)
+
+
+def test_an_origin_turns_with_the_head():
+    """A point 0.1 m forward of the axis at head angle 0 is 0.1 m along the head's angle later:
+    with a clockwise spin, a quarter turn in puts it at -y."""
+    config = load_sensor(_head(origin_m=[0.1, 0.0, 0.02]))
+    beams = make_beams(config, Pose([0.0, 0.0, 0.0]))
+    rows, columns = beams.shape
+    origins = beams.origins.reshape(rows, columns, 3)[1]  # row 1: the lower channel, which has the origin
+    np.testing.assert_allclose(origins[0], [0.1, 0.0, 0.02], rtol=0, atol=1e-15)
+    np.testing.assert_allclose(origins[columns // 4], [0.0, -0.1, 0.02], rtol=0, atol=1e-15)
+    np.testing.assert_allclose(beams.origins.reshape(rows, columns, 3)[0], 0.0)  # the other channel: none
+
+
+@pytest.mark.parametrize(
+    "channel, field",
+    [
+        ({"origin_m": [0.1, 0.0]}, "channels[0].origin_m"),
+        ({"origin_m": [0.1, float("nan"), 0.0]}, "channels[0].origin_m[1]"),
+        ({"origin_m": [0.1, float("inf"), 0.0]}, "channels[0].origin_m[1]"),
+        ({"origin_m": ["0.1", 0.0, 0.0]}, "channels[0].origin_m[0]"),
+        ({"origin_m": 0.1}, "channels[0].origin_m"),
+    ],
+)
+def test_a_bad_origin_is_refused(channel, field):
+    with pytest.raises(InvalidInputError) as caught:
+        load_sensor(_head(**channel))
+    assert caught.value.field == field, caught.value
+
+
+@pytest.mark.parametrize("window", [[0], [0, 360], [-1, 5], [1, 2, 3], ["0", 5]])
+def test_a_bad_column_window_is_refused(window):
+    with pytest.raises(InvalidInputError) as caught:
+        load_sensor({**_head(), "column_window": window})
+    assert caught.value.field.startswith("column_window"), caught.value
+
+
+def test_a_column_window_sets_the_shape():
+    config = load_sensor({**_head(), "column_window": [350, 9]})  # wraps past column 0
+    assert config.shape == (2, 20) and config.ray_count == 40
+    beams = make_beams(config, Pose([0.0, 0.0, 0.0]))
+    assert beams.column.reshape(beams.shape)[0].tolist() == [*range(10), *range(350, 360)]

@@ -18,6 +18,7 @@ from sensorsim.sensors import Pose, load_sensor, make_beams
 CALIB = Path(__file__).resolve().parents[1] / "data" / "calib"
 HEADS = [
     ("velodyne_VLP16db.yaml", "VLP-16", 16),
+    ("velodyne_VLP16_hires_db.yaml", "VLP-16", 16),  # the Puck Hi-Res: +-10 degrees
     ("velodyne_32db.yaml", "HDL-32E", 32),
     ("velodyne_VeloView-VLP-32C.yaml", "VLP-32C", 32),
     ("velodyne_64e_utexas.yaml", "HDL-64E", 64),
