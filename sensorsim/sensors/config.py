@@ -680,7 +680,7 @@ def _load_preset(name: str):
         parsed = _presets.get(path)
     if parsed is not None and parsed[0] == stamp:
         return parsed[1]
-    config = _load_file(path)
+    config = validate_sensor(read_yaml(path), origin=path.name)  # a preset is a sensorsim YAML config
     with _presets_lock:
         _presets[path] = (stamp, config)
     return config
