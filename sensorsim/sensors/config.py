@@ -434,6 +434,12 @@ class PatternLidarConfig(_RangeFields):
                     "scan_duration_s", f"a rosette scan needs a positive duration, got {self.scan_duration_s!r}"
                 )
             count = pattern.points_per_second * self.scan_duration_s
+            if not count <= MAX_RAYS_PER_SCAN:  # inf too (1e308 points/s over 10 s), which round() cannot take
+                raise _Problem(
+                    "pattern.points_per_second",
+                    f"{pattern.points_per_second!r} points/s x {self.scan_duration_s!r} s = {count:.6g} rays per scan, "
+                    f"more than MAX_RAYS_PER_SCAN ({MAX_RAYS_PER_SCAN})",
+                )
             if round(count) < 1:
                 raise _Problem(
                     "pattern.points_per_second",

@@ -421,3 +421,15 @@ def test_a_focal_length_without_finite_rays_is_refused(optics, key):
     with pytest.raises(InvalidInputError) as raised:
         validate_sensor({**spec, **optics})
     assert raised.value.field == key and "finite ray" in raised.value.message
+
+
+def test_a_rosette_whose_point_count_overflows_is_refused():
+    """1e308 points/s over 10 s is inf points (schemathesis found it): refused naming the key,
+    not an OverflowError (a 500 over HTTP)."""
+    data = _rosette()
+    data["scan_duration_s"] = 10.0
+    data["pattern"]["points_per_second"] = 1e308
+    with pytest.raises(InvalidInputError) as caught:
+        load_sensor(data)
+    assert caught.value.field == "pattern.points_per_second"
+    assert "MAX_RAYS_PER_SCAN" in caught.value.message
