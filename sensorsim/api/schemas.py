@@ -124,6 +124,11 @@ class ScanRequest(_SensorRequest):
     )
     frame: Literal["sensor", "world"] = Field("sensor", description="frame of x, y, z")
     organized: bool = Field(False, description="one point per ray, NaN where nothing was measured (not for las)")
+    layout: str = Field(
+        "sensorsim",
+        description="point record: sensorsim's, or a ROS driver's (velodyne, ouster_original, ouster_native, livox; "
+        "their fields only: give no fields), for frames, pointcloud2 and the pcd, ply, npy, npz files",
+    )
 
 
 class DepthRequest(_SensorRequest):

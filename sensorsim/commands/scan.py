@@ -9,10 +9,13 @@ from __future__ import annotations
 
 import argparse
 import time
+from dataclasses import replace
 
 from sensorsim.commands.arguments import name_list, non_negative_float, numbers, positive_int, renamed, seed
 from sensorsim.errors import InvalidInputError
-from sensorsim.io.formats import CLOUD_FORMATS, IMAGE_FORMATS, FileFormat
+from sensorsim.io.formats import CLOUD_FORMATS, IMAGE_FORMATS, FileFormat, of_path
+from sensorsim.io.layouts import DEFAULT_LAYOUT, LAYOUT_NAMES, fields_for, point_layout
+from sensorsim.io.ros2 import frame_name
 from sensorsim.jobs.outputs import product_of, write_result
 from sensorsim.jobs.scenes import check_scene_spec, open_scene
 from sensorsim.sensors import Pose, load_sensor
@@ -71,6 +74,13 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "incidence_deg, return_number, number_of_returns (images also intensity)",
     )
     parser.add_argument(
+        "--layout",
+        choices=LAYOUT_NAMES,
+        default=DEFAULT_LAYOUT,
+        help="point record of a cloud file: sensorsim's, or a ROS driver's (velodyne XYZIRT, ouster-ros "
+        "original / native, livox CustomMsg points); default sensorsim",
+    )
+    parser.add_argument(
         "--reflectivity",
         type=non_negative_float,
         default=None,
@@ -92,7 +102,11 @@ def run(args: argparse.Namespace) -> int:
     except InvalidInputError as error:
         raise renamed(error, "sensor", "--sensor") from None
     pose = Pose.from_values(args.pose, field="--pose")
+    layout = point_layout(args.layout, "--layout")
     optional_fields(args.fields, key="--fields")
+    fields = args.fields if layout is None else fields_for(layout, args.fields, "--fields")
+    if layout is not None and product == "cloud" and not of_path(args.out, key="--out").driver_layouts:
+        raise InvalidInputError("--layout", f"{args.out!r} holds sensorsim's fields only, not layout {layout.name!r}")
     check_scene_spec(args.scene, "--scene")
 
     started = time.perf_counter()
@@ -103,7 +117,7 @@ def run(args: argparse.Namespace) -> int:
         config,
         pose,
         frame=args.frame,
-        fields=args.fields,
+        fields=fields,
         ideal=args.ideal,
         seed=args.seed,
         threads=args.threads,
@@ -111,7 +125,10 @@ def run(args: argparse.Namespace) -> int:
         products=(product,),
     )
     written = time.perf_counter()
-    count = write_result(args.out, result, key="--out", threads=args.threads)
+    if layout is not None and result.cloud is not None:
+        result = replace(result, cloud=layout.records(result.cloud, rows=result.beams.shape[0]))
+    frame_id = config.frame_id if config.frame_id is not None else frame_name(config.name)
+    count = write_result(args.out, result, key="--out", threads=args.threads, frame_id=frame_id)
     done = time.perf_counter()
     what = "points" if product == "cloud" else "valid pixels"
     stages = ", ".join(f"{name} {seconds * 1e3:.1f} ms" for name, seconds in result.seconds.items())

@@ -1,4 +1,4 @@
-"""File outputs: point clouds (PCD, PLY, LAS, NPY, NPZ), range and depth images (OpenEXR).
+"""File outputs: point clouds (PCD, PLY, LAS, NPY, NPZ, a ROS 2 PointCloud2 message), range and depth images (OpenEXR).
 
 ``write_cloud`` and ``write_image`` pick the format from the file name's extension, or from
 ``format=``, in the one registry of formats (:mod:`sensorsim.io.formats`). Each format's module
@@ -45,17 +45,19 @@ def write_cloud(
     """Writes a cloud (structured array, see ``sensorsim.io.cloud``) with its metadata.
 
     path_or_file : a path, or a binary file object (its ``name`` gives the extension if
-        ``format`` is not given). format : "pcd", "ply", "las", "npy" or "npz".
+        ``format`` is not given). format : "pcd", "ply", "las", "npy", "npz" or "pointcloud2".
     options : passed to the format's writer (LAS: ``scale``, ``offset``, ``intensity_max``,
-        ``creation_date``; NPZ: ``compress``).
+        ``creation_date``; NPZ: ``compress``; PointCloud2: ``frame_id``).
     Raises ``InvalidInputError`` naming "format" or "path" for an unknown format and
     "cloud.FIELD" for a missing or mistyped field.
     """
     name = format_of(path_or_file, format, CLOUD_FORMATS)
     if not isinstance(meta, CloudMeta):
         raise InvalidInputError("meta", f"must be a CloudMeta, got {type(meta).__name__}")
-    cloud = validate_cloud(cloud)
-    writer = CLOUD_FORMATS[name].writer_function()
+    file_format = CLOUD_FORMATS[name]
+    if not file_format.keeps_padding:  # the format checks the records itself (a driver layout's, padded)
+        cloud = validate_cloud(cloud)
+    writer = file_format.writer_function()
     if name == "npy":
         writer(path_or_file, cloud, **options)
     else:

@@ -38,6 +38,7 @@ from typing import Any
 import numpy as np
 
 from sensorsim.errors import InvalidInputError
+from sensorsim.io.layouts import packed_driver_dtype
 
 #: Fields every cloud has, in the order the Velodyne XYZIRT layout puts them.
 REQUIRED_FIELDS: dict[str, np.dtype] = {
@@ -158,6 +159,7 @@ def cloud_dtype(optional: Iterable[str] = (), *, xyz: Any = np.float32) -> np.dt
 def layout(dtype: Any) -> np.dtype:
     """The dtype writers put a cloud of this dtype in: checked, canonical order, packed, little-endian.
 
+    A driver layout's record (:mod:`sensorsim.io.layouts`, padded or not) is taken as it is, packed.
     Raises ``InvalidInputError`` naming ``cloud.FIELD`` for a missing required field, a known
     field of the wrong type, or an extra that is not a numeric scalar with a plain name.
     """
@@ -166,6 +168,9 @@ def layout(dtype: Any) -> np.dtype:
     dtype = np.dtype(dtype)
     if dtype.names is None:
         raise InvalidInputError("cloud", f"must be a structured array with named fields, got dtype {dtype}")
+    driver = packed_driver_dtype(dtype)
+    if driver is not None:  # a driver's record (sensorsim.io.layouts): its fields as they are, packed
+        return driver
     present = {name: field_dtype(dtype, name) for name in field_names(dtype)}
     missing = [name for name in REQUIRED_FIELDS if name not in present]
     if missing:

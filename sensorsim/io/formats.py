@@ -19,13 +19,14 @@ from typing import Any, Literal
 import numpy as np
 
 from sensorsim.errors import InvalidInputError
-from sensorsim.io import npz, pcd, ply
+from sensorsim.io import npz, pcd, ply, ros2
 from sensorsim.io.cloud import CloudMeta
 
 Product = Literal["cloud", "image"]
 
-#: ``chunks(blocks, dtype, count, meta)``: a file as byte chunks, for ``count`` points in blocks
-Chunks = Callable[[Iterable[np.ndarray], np.dtype, int, CloudMeta], Iterator[bytes]]
+#: ``chunks(blocks, dtype, count, meta, **options)``: a file as byte chunks, for ``count`` points in
+#: blocks (options: ``frame_id`` for a format that ``takes_frame_id``)
+Chunks = Callable[..., Iterator[bytes]]
 
 
 def _npy_chunks(blocks: Iterable[np.ndarray], dtype: np.dtype, count: int, meta: CloudMeta) -> Iterator[bytes]:
@@ -48,6 +49,9 @@ class FileFormat:
     file_bytes : the function of ``module`` that gives one whole file as bytes (an image's).
     needs_every_point : the header needs every point first (LAS: the bounds), so a stream of it
         comes once the last block is in. organized : can hold an organized cloud's NaN points.
+    takes_frame_id : its writer and encoder take ``frame_id=`` (the ROS frame, from the sensor's config).
+    driver_layouts : can hold a driver's point record (:mod:`sensorsim.io.layouts`); keeps_padding :
+        holds it with its padding (the others hold its fields packed).
     """
 
     name: str
@@ -59,6 +63,9 @@ class FileFormat:
     file_bytes: str | None = None
     needs_every_point: bool = False
     organized: bool = True
+    takes_frame_id: bool = False
+    driver_layouts: bool = True
+    keeps_padding: bool = False
 
     @property
     def extension(self) -> str:
@@ -91,9 +98,20 @@ FORMATS: dict[str, FileFormat] = {
             _las_chunks,
             needs_every_point=True,
             organized=False,
+            driver_layouts=False,
         ),
         FileFormat("npy", "cloud", "application/x-npy", "sensorsim.io.npz", "write_npy", _npy_chunks),
         FileFormat("npz", "cloud", "application/x-npz", "sensorsim.io.npz", "write_npz", npz.npz_chunks),
+        FileFormat(
+            "pointcloud2",
+            "cloud",
+            "application/x-ros2-pointcloud2",  # one sensor_msgs/msg/PointCloud2 message, CDR (sensorsim.io.ros2)
+            "sensorsim.io.ros2",
+            "write_pointcloud2",
+            ros2.file_chunks,
+            takes_frame_id=True,
+            keeps_padding=True,
+        ),
         FileFormat("exr", "image", "image/x-exr", "sensorsim.io.exr", "write_exr", file_bytes="exr_bytes"),
     )
 }

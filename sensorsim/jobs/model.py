@@ -21,6 +21,11 @@ and where each frame goes::
     ideal: false                     # true: no noise, dropout or quantisation (ground truth)
     reflectivity: 0.5                # a number, or {geometry name or id: value, default: value}
     threads: null                    # cast threads (default: all cores)
+    layout: sensorsim                # or a driver's point record: velodyne, ouster_original, ouster_native, livox
+    depth_encoding: 32FC1            # a bag's depth images: 32FC1 (metres) or 16UC1 (millimetres)
+
+An ``output`` ending in ``.mcap`` makes the job one ROS 2 bag of every sensor
+(:mod:`sensorsim.jobs.bag`) instead of a file per frame.
 
 The format of each file follows its extension (``sensorsim.jobs.outputs``). Mesh and sensor
 paths are relative to the job file; output paths are relative to the current directory (where
@@ -43,6 +48,8 @@ from typing import Any, Literal
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from sensorsim.errors import InvalidInputError
+from sensorsim.io.layouts import DEFAULT_LAYOUT, PointLayout, fields_for, point_layout
+from sensorsim.jobs.bag import check_bag_outputs, is_bag
 from sensorsim.jobs.outputs import product_of
 from sensorsim.jobs.runner import Frame, plan_frames
 from sensorsim.jobs.scenes import check_scene_spec, scene_path
@@ -83,6 +90,8 @@ class JobFile(_Model):
     ideal: bool = False
     reflectivity: float | dict[int | str, float] | None = None
     threads: int | None = Field(default=None, ge=1)
+    layout: str = Field(default=DEFAULT_LAYOUT, description="point layout: sensorsim, or a driver's")
+    depth_encoding: Literal["32FC1", "16UC1"] = Field(default="32FC1", description="a bag's depth images")
 
 
 # ---------------------------------------------------------------- the resolved job
@@ -116,6 +125,9 @@ class Job:
     threads: int | None
     source: Path | None = None
     frames: tuple[Frame, ...] = field(default=())
+    layout: PointLayout | None = None  # a driver's point record (None: sensorsim's own)
+    depth_encoding: str = "32FC1"
+    bag: Path | None = None  # the ROS 2 bag every frame goes to (None: a file per frame)
 
 
 def load_job(source: Any, *, base_dir: str | Path | None = None) -> Job:
@@ -144,6 +156,7 @@ def load_job(source: Any, *, base_dir: str | Path | None = None) -> Job:
     except ValidationError as error:
         raise invalid_input(error, data, path.name if path else None, root="job") from None
     job = _resolve(model, base, path)
+    job = replace(job, bag=check_bag_outputs(job))
     return replace(job, frames=tuple(plan_frames(job)))
 
 
@@ -186,7 +199,8 @@ def _normalise(data: dict) -> dict:
 def _resolve(model: JobFile, base: Path, path: Path | None) -> Job:
     scene = scene_path(model.scene, base)
     check_scene_spec(scene, "scene")
-    fields = optional_fields(model.fields, key="fields")
+    layout = point_layout(model.layout, "layout")
+    fields = fields_for(layout, optional_fields(model.fields, key="fields"), "fields")
     if isinstance(model.reflectivity, Mapping):  # names are resolved against the scene when it is open
         reflectivity_table(
             {(k if not isinstance(k, str) or k == "default" else 0): v for k, v in model.reflectivity.items()}
@@ -215,7 +229,11 @@ def _resolve(model: JobFile, base: Path, path: Path | None) -> Job:
             raise InvalidInputError(f"{key}.output", "no output pattern: give output: for the job or for this sensor")
         output_key = f"{key}.output" if entry.output else "output"
         _check_pattern(output, output_key)
-        product_of(output.format(sensor=name, frame=0, time=0.0), output_key)
+        if not is_bag(output):
+            filled = output.format(sensor=name, frame=0, time=0.0)
+            product_of(filled, output_key)
+            if layout is not None and filled.lower().endswith(".las"):
+                raise InvalidInputError(output_key, f"LAS holds sensorsim's fields only, not layout {layout.name!r}")
         sensors.append(JobSensor(name=name, config=config, output=output, key=key))
 
     if (model.poses is None) == (model.trajectory is None):
@@ -259,6 +277,8 @@ def _resolve(model: JobFile, base: Path, path: Path | None) -> Job:
         reflectivity=model.reflectivity,
         threads=model.threads,
         source=path,
+        layout=layout,
+        depth_encoding=model.depth_encoding,
     )
 
 

@@ -1,6 +1,6 @@
 """A scan result to a file: the extension says what is written and how.
 
-``.pcd .ply .las .npy .npz`` get the point cloud (``sensorsim.io.write_cloud``); ``.exr`` gets the
+``.pcd .ply .las .npy .npz .pointcloud2`` get the point cloud (``sensorsim.io.write_cloud``); ``.exr`` gets the
 image: a depth camera's z-depth image, or a LiDAR's range image (rows = channels, row 0 the
 highest), NaN where there is no return (``sensorsim.io.write_image``). A depth camera may also
 write a cloud (its valid pixels as points); a LiDAR an image. The formats are those of the one
@@ -27,10 +27,16 @@ def product_of(path: str | os.PathLike[str], key: str = "out") -> Product:
     return of_path(path, key=key).product
 
 
-def write_result(path: str | os.PathLike[str], result: ScanResult, key: str = "out", threads: int | None = None) -> int:
+def write_result(
+    path: str | os.PathLike[str],
+    result: ScanResult,
+    key: str = "out",
+    threads: int | None = None,
+    frame_id: str | None = None,
+) -> int:
     """Writes ``result`` to ``path``, making missing parent folders; returns the number of points
     (cloud) or valid pixels (image) written. threads : the scan's thread count, for the writers
-    that compress on threads (EXR)."""
+    that compress on threads (EXR). frame_id : the sensor's ROS frame, for a PointCloud2 file."""
     product = product_of(path, key)
     target = Path(path)
     cloud, image = result.cloud, result.image
@@ -39,7 +45,8 @@ def write_result(path: str | os.PathLike[str], result: ScanResult, key: str = "o
     try:
         target.parent.mkdir(parents=True, exist_ok=True)
         if cloud is not None and product == "cloud":
-            write_cloud(target, cloud, result.meta)
+            options = {"frame_id": frame_id} if of_path(path, key=key).takes_frame_id else {}
+            write_cloud(target, cloud, result.meta, **options)
             return int(cloud.shape[0])
         if image is not None:
             write_image(target, image, threads=threads)

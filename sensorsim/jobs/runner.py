@@ -15,15 +15,16 @@ from __future__ import annotations
 import math
 from collections import Counter
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Protocol
 
 from sensorsim.errors import InvalidInputError
+from sensorsim.jobs.bag import bag_frame_id, is_bag, open_bag
 from sensorsim.jobs.outputs import product_of, write_result
 from sensorsim.jobs.scenes import open_scene
 from sensorsim.sensors.pose import Pose, Trajectory
-from sensorsim.sensors.scan import scan
+from sensorsim.sensors.scan import ScanResult, scan
 from sensorsim.sensors.sensor_models import sensor_model
 
 if TYPE_CHECKING:  # the job model plans its frames with this module: imported for types only
@@ -80,7 +81,7 @@ def plan_frames(job: Job) -> list[Frame]:
             start = trajectory.start_s + index * period
             frames.append(Frame(sensor_index, index, start, trajectory, _fill(sensor, index, start)))
     frames.sort(key=lambda f: (f.start_time_s, f.index, f.sensor_index))
-    repeated = [path for path, n in Counter(f.path for f in frames).items() if n > 1]
+    repeated = [path for path, n in Counter(f.path for f in frames if not is_bag(f.path)).items() if n > 1]
     if repeated:
         hint = "{frame}" if len({f.index for f in frames}) > 1 else "{sensor}"
         raise InvalidInputError("output", f"several frames would write {repeated[0]!r}; put {hint} in the pattern")
@@ -100,29 +101,50 @@ def run_job(
     """Runs every frame of ``job``: opens the scene once, scans, writes. Returns ``(path, points)``
     per file (points: valid pixels for an image). ``progress`` has ``advance(note)``."""
     scene = open_scene(job.scene, threads=job.threads)
+    bag = open_bag(job)  # a .mcap output: every frame goes to one ROS 2 bag instead of its own file
     written = []
-    for frame in job.frames:
-        sensor = job.sensors[frame.sensor_index]
-        result = scan(
-            scene,
-            sensor.config,
-            frame.motion,
-            frame=job.frame,
-            fields=job.fields,
-            ideal=job.ideal,
-            seed=[job.seed, frame.sensor_index, frame.index],
-            threads=job.threads,
-            start_time_s=frame.start_time_s,
-            reflectivity=job.reflectivity,
-            products=(product_of(frame.path, "output"),),
-        )
-        count = write_result(frame.path, result, key="output", threads=job.threads)
-        written.append((Path(frame.path), count))
-        if on_frame is not None:
-            on_frame(frame, count)
-        if progress is not None:
-            progress.advance(f"{sensor.name} -> {frame.path}")
+    try:
+        for frame in job.frames:
+            sensor = job.sensors[frame.sensor_index]
+            result = scan(
+                scene,
+                sensor.config,
+                frame.motion,
+                frame=job.frame,
+                fields=job.fields,
+                ideal=job.ideal,
+                seed=[job.seed, frame.sensor_index, frame.index],
+                threads=job.threads,
+                start_time_s=frame.start_time_s,
+                reflectivity=job.reflectivity,
+                products=(bag.sensors[frame.sensor_index].product if bag else product_of(frame.path, "output"),),
+            )
+            if bag is not None:
+                count = bag.add(frame.sensor_index, frame.start_time_s, result)
+            else:
+                frame_id = bag_frame_id(sensor.name, sensor.config.frame_id)  # for a PointCloud2 file
+                count = write_result(
+                    frame.path, _laid_out(job, result), key="output", threads=job.threads, frame_id=frame_id
+                )
+            written.append((Path(frame.path), count))
+            if on_frame is not None:
+                on_frame(frame, count)
+            if progress is not None:
+                progress.advance(f"{sensor.name} -> {frame.path}")
+    except BaseException:
+        if bag is not None:
+            bag.abort()
+        raise
+    if bag is not None:
+        bag.close()
     return written
+
+
+def _laid_out(job: Job, result: ScanResult) -> ScanResult:
+    """``result`` with its cloud in the job's driver layout (as it is for sensorsim's own)."""
+    if job.layout is None or result.cloud is None:
+        return result
+    return replace(result, cloud=job.layout.records(result.cloud, rows=result.beams.shape[0]))
 
 
 def summary(written: list[tuple[Path, int]], seconds: float) -> str:

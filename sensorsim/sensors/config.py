@@ -78,6 +78,20 @@ _Tuple = Annotated[
 ]
 
 
+#: A ROS frame name (``frame_id``): words of letters, digits and _, joined by / (no leading /, which tf2 refuses).
+FRAME_ID_PATTERN = r"^[A-Za-z_][A-Za-z0-9_]*(/[A-Za-z_][A-Za-z0-9_]*)*$"
+
+#: ``frame_id`` of every sensor config: the ROS frame its points and images are in (None: its name).
+FrameId = Annotated[
+    str | None,
+    Field(
+        default=None,
+        pattern=FRAME_ID_PATTERN,
+        description="ROS frame of its messages (PointCloud2, Image, /tf); default: the sensor's name made a ROS name",
+    ),
+]
+
+
 def _check_ray_count(count: int, key: str, what: str) -> None:
     if count > MAX_RAYS_PER_SCAN:
         raise _Problem(key, f"{what} = {count} rays per scan, more than MAX_RAYS_PER_SCAN ({MAX_RAYS_PER_SCAN})")
@@ -265,6 +279,7 @@ class SpinningLidarConfig(_RangeFields):
     type: Literal["spinning_lidar"]
     name: str = Field(default="custom", min_length=1)
     source: str | None = None
+    frame_id: FrameId = None
     channels: _Tuple[ChannelConfig] = Field(min_length=1, max_length=MAX_RINGS)
     columns_per_rotation: int | None = Field(default=None, ge=1)
     azimuth_resolution_deg: float | None = Field(default=None, gt=0.0, le=360.0)
@@ -379,6 +394,7 @@ class PatternLidarConfig(_RangeFields):
     type: Literal["pattern_lidar"]
     name: str = Field(default="custom", min_length=1)
     source: str | None = None
+    frame_id: FrameId = None
     pattern: Annotated[RosettePattern | RasterPattern, Field(discriminator="kind")]
     scan_duration_s: float = Field(ge=0.0, description="time one scan (one frame) takes")
 
@@ -436,6 +452,7 @@ class DepthCameraConfig(_Model):
     type: Literal["depth_camera"]
     name: str = Field(default="custom", min_length=1)
     source: str | None = None
+    frame_id: FrameId = None
     width_px: int = Field(ge=1, le=MAX_RINGS)
     height_px: int = Field(ge=1, le=MAX_RINGS)
     fx_px: float | None = Field(default=None, gt=0.0)

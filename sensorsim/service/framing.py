@@ -11,7 +11,10 @@ kind      payload
 ``H``     first frame, once. JSON: ``version`` (1), ``dtype`` (NumPy descr: a list of
           ``[name, type]`` pairs, packed little-endian, e.g. ``["x", "<f4"]``), ``itemsize``,
           ``fields``, ``sensor``, ``frame`` ("sensor" or "world"), ``sweeps``, ``rays_per_sweep``,
-          ``shape`` ([rows, columns] of one sweep), ``organized`` (misses kept as NaN points)
+          ``shape`` ([rows, columns] of one sweep), ``organized`` (misses kept as NaN points), and
+          with a driver layout ``layout`` (its name, :mod:`sensorsim.io.layouts`; the record's
+          padding is in ``dtype`` as unnamed ``|Vn`` entries: ``numpy.lib.format.descr_to_dtype``
+          reads it)
 ``S``     start of a sweep. JSON: ``sweep`` (0-based), ``scan_start_s``, ``position`` [x, y, z],
           ``orientation`` [qx, qy, qz, qw] (the sensor pose at the sweep's start)
 ``D``     points of one block of the current sweep: ``length / itemsize`` records of

@@ -23,6 +23,12 @@ Output formats:
   cast.
 - ``las``: one sweep, misses dropped; the LAS header needs the bounds, so it comes at the end
   of the cast.
+- ``pointcloud2``: one serialized ``sensor_msgs/msg/PointCloud2`` (CDR), streamed as ``pcd``,
+  stamped at the sweep's start, ``frame_id`` the sensor config's (or ``world``).
+
+``layout`` (default ``sensorsim``) may name a ROS driver's point record
+(:mod:`sensorsim.io.layouts`); the records of the frames stream and the PointCloud2 are then that
+driver's, padding included, and the files hold its fields packed.
 """
 
 from __future__ import annotations
@@ -38,6 +44,8 @@ import numpy as np
 from sensorsim.errors import InvalidInputError, LimitExceededError, RequestTimeoutError
 from sensorsim.io.cloud import CloudMeta, cloud_dtype
 from sensorsim.io.formats import CLOUD_FORMATS, IMAGE_FORMATS, FileFormat
+from sensorsim.io.layouts import PointLayout, fields_for, point_layout
+from sensorsim.io.ros2 import frame_name
 from sensorsim.sensors.config import SensorConfig
 from sensorsim.sensors.firing import RayCaster
 from sensorsim.sensors.measure import IMAGE_CHANNELS, optional_fields
@@ -84,6 +92,7 @@ class ScanPlan:
     seed: int | None
     rays_per_sweep: int
     limits: Limits
+    layout: PointLayout | None = None
     started: float = field(default_factory=time.monotonic)
 
     @property
@@ -94,6 +103,17 @@ class ScanPlan:
     def file_format(self) -> FileFormat | None:
         """The cloud file format, None for the frames stream."""
         return CLOUD_FORMATS.get(self.format)
+
+    @property
+    def frame_id(self) -> str:
+        """The ROS frame of the points: the world's, or the sensor config's (default: its name)."""
+        if self.frame == "world":
+            return "world"
+        return self.config.frame_id if self.config.frame_id is not None else frame_name(self.sensor_name)
+
+    def laid_out(self, records: np.ndarray) -> np.ndarray:
+        """A block's records in the plan's layout."""
+        return records if self.layout is None else self.layout.records(records, rows=self.model.shape[0])
 
     @property
     def total_rays(self) -> int:
@@ -168,6 +188,7 @@ def plan_scan(
     ideal: bool,
     seed: int | None,
     limits: Limits,
+    layout: str | None = None,
 ) -> ScanPlan:
     """Check a scan request completely and get its scene (built now if it is not cached).
 
@@ -176,7 +197,10 @@ def plan_scan(
     if format not in SCAN_FORMATS:
         raise InvalidInputError("format", f"unknown format {format!r}; known: {', '.join(SCAN_FORMATS)}")
     model = sensor_model(sensors.resolve(sensor))
-    dtype = cloud_dtype_for(fields, frame)
+    point_record = point_layout(layout, "layout")
+    if point_record is not None:  # a driver's record has its own fields: the ones it is made from
+        fields = fields_for(point_record, optional_fields(fields), "fields")
+    dtype = cloud_dtype_for(fields, frame) if point_record is None else point_record.dtype
     rays = model.ray_count
 
     def check_count(count: int) -> None:
@@ -197,6 +221,8 @@ def plan_scan(
     file_format = CLOUD_FORMATS.get(format)
     if file_format is not None and organized and not file_format.organized:
         raise InvalidInputError("organized", f"{format.upper()} cannot hold the NaN points of an organized cloud")
+    if file_format is not None and point_record is not None and not file_format.driver_layouts:
+        raise InvalidInputError("layout", f"{format.upper()} holds sensorsim's fields only, not {point_record.name!r}")
     sweeps = _motion(poses, model, _pose_field(poses), check_count)
     scene = store.scene(record.id)
     return ScanPlan(
@@ -213,6 +239,7 @@ def plan_scan(
         seed=seed,
         rays_per_sweep=rays,
         limits=limits,
+        layout=point_record,
     )
 
 
@@ -328,6 +355,8 @@ def _frames(plan: ScanPlan, clock: _Clock, on_rays: Callable[[int], None]) -> It
         "organized": plan.organized,
         "ideal": plan.ideal,
     }
+    if plan.layout is not None:  # only then: a sensorsim stream's header stays as it was
+        header["layout"] = plan.layout.name
     yield framing.json_frame(framing.HEADER, header)
     points = rays = 0
     try:
@@ -347,6 +376,7 @@ def _frames(plan: ScanPlan, clock: _Clock, on_rays: Callable[[int], None]) -> It
                     )
                     announced = True
                 points += int(records.shape[0])
+                records = plan.laid_out(records)
                 yield framing.frame(framing.DATA, records.data.cast("B") if records.size else b"")
             rays += plan.rays_per_sweep
             if clock.stop.is_set():
@@ -379,7 +409,7 @@ def _file(plan: ScanPlan, file_format: FileFormat, clock: _Clock, on_rays: Calla
         collected = list(_sweep_blocks(pipeline, clock, on_rays))
         if clock.stop.is_set() or not collected:
             return
-        yield from file_format.chunks(iter(collected), plan.dtype, sum(len(b) for b in collected), meta)
+        yield from _encoded(plan, file_format, iter(collected), sum(len(b) for b in collected), meta)
         return
     if plan.organized:
         # One record per ray: the header is known from the plan and leaves before any ray is cast.
@@ -393,7 +423,17 @@ def _file(plan: ScanPlan, file_format: FileFormat, clock: _Clock, on_rays: Calla
             return
         count = sum(cast.count for cast in casts)
         blocks = _records_of(pipeline, casts)
-    yield from file_format.chunks(blocks, plan.dtype, count, meta)
+    yield from _encoded(plan, file_format, blocks, count, meta)
+
+
+def _encoded(
+    plan: ScanPlan, file_format: FileFormat, blocks: Iterator[np.ndarray], count: int, meta: CloudMeta
+) -> Iterator[bytes]:
+    """The file's bytes from the sweep's blocks, each put in the plan's layout."""
+    assert file_format.chunks is not None, "every cloud format streams"
+    laid_out = (plan.laid_out(block) for block in blocks)
+    options = {"frame_id": plan.frame_id} if file_format.takes_frame_id else {}
+    yield from file_format.chunks(laid_out, plan.dtype, count, meta, **options)
 
 
 def _records_of(pipeline: ScanPipeline, casts: list[CastBlock]) -> Iterator[np.ndarray]:

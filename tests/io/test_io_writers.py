@@ -547,13 +547,14 @@ def test_extra_fields_are_carried_after_the_known_ones(tmp_path):
 
 
 def test_one_registry_names_every_format_its_product_media_type_and_writers():
-    assert list(FORMATS) == ["pcd", "ply", "las", "npy", "npz", "exr"]
+    assert list(FORMATS) == ["pcd", "ply", "las", "npy", "npz", "pointcloud2", "exr"]
     assert set(CLOUD_FORMATS) | set(IMAGE_FORMATS) == set(FORMATS) and set(IMAGE_FORMATS) == {"exr"}
     for file_format in FORMATS.values():
         assert file_format.extension == "." + file_format.name and "/" in file_format.media_type
         assert callable(file_format.writer_function())
         assert (file_format.chunks is not None) == (file_format.product == "cloud")
     assert not FORMATS["las"].organized and FORMATS["las"].needs_every_point
+    assert not FORMATS["las"].driver_layouts and FORMATS["pointcloud2"].takes_frame_id
     assert formats.named(".PCD") is FORMATS["pcd"] and formats.of_path("out/a.Npz") is FORMATS["npz"]
     assert FORMATS["exr"].bytes_function() is not None
 

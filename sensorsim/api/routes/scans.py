@@ -145,6 +145,7 @@ async def scan(
         fields=body.fields,
         frame=body.frame,
         organized=body.organized,
+        layout=body.layout,
         ideal=body.ideal,
         seed=body.seed,
         limits=_limits(settings),
