@@ -50,6 +50,25 @@ BAG_EXTENSION = ".mcap"
 #: the fixed frame of every bag
 WORLD_FRAME = "world"
 
+#: rosbag2's record of a latched publisher's QoS (keep last 1, reliable, transient local; no
+#: deadline, lifespan or lease: ROS's "infinite" durations), so that ``ros2 bag play`` republishes
+#: /tf_static to subscribers that join late, as tf2's static broadcaster does
+_LATCHED_QOS = yaml.safe_dump(
+    [
+        {
+            "history": 1,
+            "depth": 1,
+            "reliability": 1,
+            "durability": 1,
+            **{key: {"sec": 2147483647, "nsec": 4294967295} for key in ("deadline", "lifespan")},
+            "liveliness": 1,
+            "liveliness_lease_duration": {"sec": 2147483647, "nsec": 4294967295},
+            "avoid_ros_namespace_conventions": False,
+        }
+    ],
+    sort_keys=False,
+)
+
 #: the camera body -> optical rotation (x, y, z, w): optical z = body x, x = -body y, y = -body z
 OPTICAL_ROTATION = (-0.5, 0.5, -0.5, 0.5)
 
@@ -88,8 +107,14 @@ class BagSensor:
 class _Channel:
     topic: str
     schema: str
+    latched: bool = False
     id: int = -1
     count: int = 0
+
+    @property
+    def qos(self) -> str:
+        """rosbag2's ``offered_qos_profiles`` ("": the default profile)."""
+        return _LATCHED_QOS if self.latched else ""
 
 
 @dataclass
@@ -140,13 +165,16 @@ class BagWriter:
             if s.product == "image"
         ]
         if optical:
-            self._channel("/tf_static", "tf2_msgs/msg/TFMessage")
+            self._channel("/tf_static", "tf2_msgs/msg/TFMessage", latched=True)
             self._message("/tf_static", 0, ros2.tf_message_cdr(optical))
 
-    def _channel(self, topic: str, schema: str) -> None:
-        channel = _Channel(topic, schema)
-        channel.id = self._writer.register_channel(
-            topic=topic, message_encoding="cdr", schema_id=self._schemas[schema], metadata={}
+    def _channel(self, topic: str, schema: str, latched: bool = False) -> None:
+        channel = _Channel(topic, schema, latched)
+        channel.id = self._writer.register_channel(  # the QoS in the channel too, as rosbag2's MCAP storage has it
+            topic=topic,
+            message_encoding="cdr",
+            schema_id=self._schemas[schema],
+            metadata={"offered_qos_profiles": channel.qos},
         )
         self._channels[topic] = channel
 
@@ -214,7 +242,7 @@ class BagWriter:
                             "name": c.topic,
                             "type": c.schema,
                             "serialization_format": "cdr",
-                            "offered_qos_profiles": "",
+                            "offered_qos_profiles": c.qos,
                         },
                         "message_count": c.count,
                     }

@@ -149,4 +149,5 @@ def _laid_out(job: Job, result: ScanResult) -> ScanResult:
 
 def summary(written: list[tuple[Path, int]], seconds: float) -> str:
     points = sum(count for _, count in written)
-    return f"wrote {len(written)} file{'s' if len(written) != 1 else ''} ({points:,} points) in {seconds:.2f} s"
+    files = len({path for path, _ in written})  # a bag is one file of many frames
+    return f"wrote {files} file{'s' if files != 1 else ''} ({points:,} points) in {seconds:.2f} s"

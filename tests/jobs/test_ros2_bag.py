@@ -57,6 +57,9 @@ def _rosbags_messages(path: Path) -> dict[str, list[tuple[int, object]]]:
     messages = defaultdict(list)
     with rosbag2.Reader(path.parent) as reader:
         assert {c.topic: c.msgtype for c in reader.connections} == TOPICS
+        (static,) = [c for c in reader.connections if c.topic == "/tf_static"]
+        (qos,) = static.ext.offered_qos_profiles  # latched, as tf2's static broadcaster publishes
+        assert qos.durability.name == "TRANSIENT_LOCAL" and qos.depth == 1
         for connection, time_ns, raw in reader.messages():
             messages[connection.topic].append((time_ns, store.deserialize_cdr(raw, connection.msgtype)))
         assert reader.message_count == sum(len(m) for m in messages.values())
@@ -205,3 +208,43 @@ def test_a_failed_bag_job_leaves_no_file(tmp_path, monkeypatch):
     with pytest.raises(RuntimeError):
         run_job(job)
     assert list(tmp_path.iterdir()) == []
+
+
+def test_a_poses_bag_in_the_world_frame_with_16uc1_depth_and_the_livox_layout(tmp_path):
+    camera = {"type": "depth_camera", "name": "cam", "frame_id": "front/depth", "width_px": 32, "height_px": 24,
+              "hfov_deg": 70.0, "depth_min_m": 0.2, "depth_max_m": 60.0}  # fmt: skip
+    data = {
+        "scene": "builtin:street",
+        "sensors": ["livox_mid40", {"sensor": camera}],
+        "poses": [[0.0, -2.2, 1.97], [1.0, -2.2, 1.97]],
+        "output": str(tmp_path / "poses.mcap"),
+        "frame": "world",
+        "layout": "livox",
+        "depth_encoding": "16UC1",
+    }
+    job = load_job(data, base_dir=tmp_path)
+    run_job(job)
+    store = typesys.get_typestore(typesys.Stores.ROS2_HUMBLE)
+    messages = defaultdict(list)
+    with rosbag2.Reader(tmp_path) as reader:
+        for connection, time_ns, raw in reader.messages():
+            messages[connection.topic].append((time_ns, store.deserialize_cdr(raw, connection.msgtype)))
+    assert sorted(messages) == ["/cam/depth/camera_info", "/cam/depth/image", "/livox_mid40/points", "/tf",
+                                "/tf_static"]  # fmt: skip
+    assert {time_ns for items in messages.values() for time_ns, _ in items} == {0}  # poses: every frame at 0
+    for k, (_, cloud) in enumerate(messages["/livox_mid40/points"]):
+        assert cloud.header.frame_id == "world" and cloud.point_step == 20
+        points = np.frombuffer(bytes(cloud.data), dtype=LAYOUTS["livox"].dtype)
+        result = scan(open_scene(job.scene), job.sensors[0].config, job.poses[k], frame="world", seed=[0, 0, k])
+        expected = LAYOUTS["livox"].records(result.cloud, rows=1)
+        for field in expected.dtype.names:
+            np.testing.assert_array_equal(points[field], expected[field])
+    for k, (_, image) in enumerate(messages["/cam/depth/image"]):
+        assert image.encoding == "16UC1" and image.header.frame_id == "front/depth_optical"
+        depth = np.frombuffer(bytes(image.data), dtype="<u2").reshape(24, 32)
+        values = scan(open_scene(job.scene), job.sensors[1].config, job.poses[k], seed=[0, 1, k]).image.values
+        expected = np.where(np.isfinite(values), np.rint(np.nan_to_num(values) * 1e3), 0).astype(np.uint16)
+        np.testing.assert_array_equal(depth, expected)
+        assert (depth > 0).any()
+    children = [t.child_frame_id for _, m in messages["/tf"] for t in m.transforms]
+    assert sorted(children) == ["front/depth", "front/depth", "livox_mid40", "livox_mid40"]
