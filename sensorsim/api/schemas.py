@@ -195,6 +195,11 @@ class ScanRequest(_SensorRequest):
         description="weather on a LiDAR: fog_visibility_m, rain_mm_h, snow_mm_h (turns its detection model on; "
         "the points gain weather_return, 1 for a return of the medium)",
     )
+    layout: str = Field(
+        "sensorsim",
+        description="point record: sensorsim's, or a ROS driver's (velodyne, ouster_original, ouster_native, livox; "
+        "their fields only: give no fields), for frames, pointcloud2 and the pcd, ply, npy, npz files",
+    )
 
 
 class DepthRequest(_SensorRequest):

@@ -25,6 +25,11 @@ and where each frame goes::
                                      #   (built-in name or {reflectivity, retroreflective, retro_gain, ...})
     threads: null                    # cast threads (default: all cores)
     weather: {fog_visibility_m: 50}  # optional: fog, rain_mm_h, snow_mm_h on every LiDAR
+    layout: sensorsim                # or a driver's point record: velodyne, ouster_original, ouster_native, livox
+    depth_encoding: 32FC1            # a bag's depth images: 32FC1 (metres) or 16UC1 (millimetres)
+
+An ``output`` ending in ``.mcap`` makes the job one ROS 2 bag of every sensor
+(:mod:`sensorsim.jobs.bag`) instead of a file per frame.
 
 The format of each file follows its extension (``sensorsim.jobs.outputs``). Mesh and sensor
 paths are relative to the job file; output paths are relative to the current directory (where
@@ -48,6 +53,8 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from sensorsim.errors import InvalidInputError
 from sensorsim.io.formats import of_path
+from sensorsim.io.layouts import DEFAULT_LAYOUT, PointLayout, fields_for, point_layout
+from sensorsim.jobs.bag import check_bag_outputs, is_bag
 from sensorsim.jobs.outputs import product_of
 from sensorsim.jobs.runner import Frame, plan_frames
 from sensorsim.jobs.scenes import check_scene_spec, scene_path
@@ -95,6 +102,8 @@ class JobFile(_Model):
     materials: dict[int | str, str | dict[str, Any]] | None = None
     threads: int | None = Field(default=None, ge=1)
     weather: dict[str, Any] | None = Field(default=None, description="fog_visibility_m, rain_mm_h, snow_mm_h")
+    layout: str = Field(default=DEFAULT_LAYOUT, description="point layout: sensorsim, or a driver's")
+    depth_encoding: Literal["32FC1", "16UC1"] = Field(default="32FC1", description="a bag's depth images")
 
 
 # ---------------------------------------------------------------- the resolved job
@@ -131,6 +140,9 @@ class Job:
     explain: bool = False
     frames: tuple[Frame, ...] = field(default=())
     weather: Weather | None = None
+    layout: PointLayout | None = None  # a driver's point record (None: sensorsim's own)
+    depth_encoding: str = "32FC1"
+    bag: Path | None = None  # the ROS 2 bag every frame goes to (None: a file per frame)
 
 
 def load_job(source: Any, *, base_dir: str | Path | None = None) -> Job:
@@ -159,6 +171,7 @@ def load_job(source: Any, *, base_dir: str | Path | None = None) -> Job:
     except ValidationError as error:
         raise invalid_input(error, data, path.name if path else None, root="job") from None
     job = _resolve(model, base, path)
+    job = replace(job, bag=check_bag_outputs(job))
     return replace(job, frames=tuple(plan_frames(job)))
 
 
@@ -201,7 +214,8 @@ def _normalise(data: dict) -> dict:
 def _resolve(model: JobFile, base: Path, path: Path | None) -> Job:
     scene = scene_path(model.scene, base)
     check_scene_spec(scene, "scene")
-    fields = optional_fields(model.fields, key="fields")
+    layout = point_layout(model.layout, "layout")
+    fields = fields_for(layout, optional_fields(model.fields, key="fields"), "fields")
     if isinstance(model.reflectivity, Mapping):  # names are resolved against the scene when it is open
         reflectivity_table(
             {(k if not isinstance(k, str) or k == "default" else 0): v for k, v in model.reflectivity.items()}
@@ -232,14 +246,17 @@ def _resolve(model: JobFile, base: Path, path: Path | None) -> Job:
             raise InvalidInputError(f"{key}.output", "no output pattern: give output: for the job or for this sensor")
         output_key = f"{key}.output" if entry.output else "output"
         _check_pattern(output, output_key)
-        sample = output.format(sensor=name, frame=0, time=0.0)
-        product = product_of(sample, output_key)
-        if model.explain and (product != "cloud" or not of_path(sample, key=output_key).organized):
-            raise InvalidInputError(
-                "explain",
-                f"explains every beam, NaN points included: {output_key} {output!r} is not a point cloud "
-                "that holds them",
-            )
+        if not is_bag(output):
+            sample = output.format(sensor=name, frame=0, time=0.0)
+            product = product_of(sample, output_key)
+            if model.explain and (product != "cloud" or not of_path(sample, key=output_key).organized):
+                raise InvalidInputError(
+                    "explain",
+                    f"explains every beam, NaN points included: {output_key} {output!r} is not a point cloud "
+                    "that holds them",
+                )
+            if layout is not None and sample.lower().endswith(".las"):
+                raise InvalidInputError(output_key, f"LAS holds sensorsim's fields only, not layout {layout.name!r}")
         sensors.append(JobSensor(name=name, config=config, output=output, key=key))
     weather = as_weather(model.weather, "weather")
     for sensor in sensors:
@@ -289,6 +306,8 @@ def _resolve(model: JobFile, base: Path, path: Path | None) -> Job:
         materials=model.materials,
         explain=model.explain,
         weather=weather,
+        layout=layout,
+        depth_encoding=model.depth_encoding,
     )
 
 

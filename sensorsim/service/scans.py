@@ -23,6 +23,12 @@ Output formats:
   cast.
 - ``las``: one sweep, misses dropped; the LAS header needs the bounds, so it comes at the end
   of the cast.
+- ``pointcloud2``: one serialized ``sensor_msgs/msg/PointCloud2`` (CDR), streamed as ``pcd``,
+  stamped at the sweep's start, ``frame_id`` the sensor config's (or ``world``).
+
+``layout`` (default ``sensorsim``) may name a ROS driver's point record
+(:mod:`sensorsim.io.layouts`); the records of the frames stream and the PointCloud2 are then that
+driver's, padding included, and the files hold its fields packed.
 """
 
 from __future__ import annotations
@@ -39,6 +45,8 @@ import numpy as np
 from sensorsim.errors import InvalidInputError, LimitExceededError, RequestTimeoutError
 from sensorsim.io.cloud import CloudMeta, cloud_dtype
 from sensorsim.io.formats import CLOUD_FORMATS, IMAGE_FORMATS, FileFormat
+from sensorsim.io.layouts import PointLayout, fields_for, point_layout
+from sensorsim.io.ros2 import frame_name
 from sensorsim.sensors.config import SensorConfig
 from sensorsim.sensors.explain import REASON_NAMES, explained_dtype, explained_fields, reason_counts
 from sensorsim.sensors.firing import RayCaster
@@ -95,6 +103,7 @@ class ScanPlan:
     seed: int | None
     rays_per_sweep: int
     limits: Limits
+    layout: PointLayout | None = None
     started: float = field(default_factory=time.monotonic)
     reflectivity: Any = None
     materials: dict[str, Any] | None = None
@@ -109,6 +118,17 @@ class ScanPlan:
     def file_format(self) -> FileFormat | None:
         """The cloud file format, None for the frames stream."""
         return CLOUD_FORMATS.get(self.format)
+
+    @property
+    def frame_id(self) -> str:
+        """The ROS frame of the points: the world's, or the sensor config's (default: its name)."""
+        if self.frame == "world":
+            return "world"
+        return self.config.frame_id if self.config.frame_id is not None else frame_name(self.sensor_name)
+
+    def laid_out(self, records: np.ndarray) -> np.ndarray:
+        """A block's records in the plan's layout."""
+        return records if self.layout is None else self.layout.records(records, rows=self.model.shape[0])
 
     @property
     def total_rays(self) -> int:
@@ -187,6 +207,7 @@ def plan_scan(
     materials: dict[str, Any] | None = None,
     explain: bool = False,
     weather: object = None,
+    layout: str | None = None,
 ) -> ScanPlan:
     """Check a scan request completely and get its scene (built now if it is not cached).
 
@@ -205,12 +226,15 @@ def plan_scan(
     checked_weather = as_weather(weather)
     if weather_physics(model, checked_weather, ideal) is not None:  # the cloud flags the weather's points
         fields = [*(fields or []), REASON_WEATHER_RETURN]
+    point_record = point_layout(layout, "layout")
+    if point_record is not None:  # a driver's record has its own fields: the ones it is made from
+        fields = fields_for(point_record, optional_fields(fields), "fields")
     if explain:
         organized = True
         fields = list(explained_fields(optional_fields(fields)))
         dtype = explained_dtype(cloud_dtype_for(fields, frame))
     else:
-        dtype = cloud_dtype_for(fields, frame)
+        dtype = cloud_dtype_for(fields, frame) if point_record is None else point_record.dtype
     rays = model.ray_count
     cast_per_sweep = rays * subrays_per_beam(model, ideal)
 
@@ -232,6 +256,8 @@ def plan_scan(
     file_format = CLOUD_FORMATS.get(format)
     if file_format is not None and organized and not file_format.organized:
         raise InvalidInputError("organized", f"{format.upper()} cannot hold the NaN points of an organized cloud")
+    if file_format is not None and point_record is not None and not file_format.driver_layouts:
+        raise InvalidInputError("layout", f"{format.upper()} holds sensorsim's fields only, not {point_record.name!r}")
     sweeps = _motion(poses, model, _pose_field(poses), check_count)
     scene = store.scene(record.id)
     plan = ScanPlan(
@@ -252,6 +278,7 @@ def plan_scan(
         materials=materials,
         explain=explain,
         weather=checked_weather,
+        layout=point_record,
     )
     _pipeline(plan, sweeps[0])  # names in reflectivity and materials checked against the scene now: a 4xx
     return plan
@@ -375,6 +402,8 @@ def _frames(plan: ScanPlan, clock: _Clock, on_rays: Callable[[int], None]) -> It
     }
     if plan.explain:  # only then, so that the header of every other scan keeps its bytes
         header["explain"] = True
+    if plan.layout is not None:  # only then: a sensorsim stream's header stays as it was
+        header["layout"] = plan.layout.name
     yield framing.json_frame(framing.HEADER, header)
     points = rays = 0
     per_beam = records_per_beam(plan.model, plan.ideal)
@@ -399,6 +428,7 @@ def _frames(plan: ScanPlan, clock: _Clock, on_rays: Callable[[int], None]) -> It
                 if plan.explain:
                     for name, beams in reason_counts(records["reason"], per_beam).items():
                         reasons[name] += beams
+                records = plan.laid_out(records)
                 yield framing.frame(framing.DATA, records.data.cast("B") if records.size else b"")
             rays += plan.rays_per_sweep
             if clock.stop.is_set():
@@ -436,7 +466,7 @@ def _file(plan: ScanPlan, file_format: FileFormat, clock: _Clock, on_rays: Calla
         collected = list(_sweep_blocks(pipeline, clock, on_rays))
         if clock.stop.is_set() or not collected:
             return
-        yield from file_format.chunks(iter(collected), plan.dtype, sum(len(b) for b in collected), meta)
+        yield from _encoded(plan, file_format, iter(collected), sum(len(b) for b in collected), meta)
         return
     if plan.organized:
         # One record per ray: the header is known from the plan and leaves before any ray is cast.
@@ -450,7 +480,17 @@ def _file(plan: ScanPlan, file_format: FileFormat, clock: _Clock, on_rays: Calla
             return
         count = sum(cast.count for cast in casts)
         blocks = _records_of(pipeline, casts)
-    yield from file_format.chunks(blocks, plan.dtype, count, meta)
+    yield from _encoded(plan, file_format, blocks, count, meta)
+
+
+def _encoded(
+    plan: ScanPlan, file_format: FileFormat, blocks: Iterator[np.ndarray], count: int, meta: CloudMeta
+) -> Iterator[bytes]:
+    """The file's bytes from the sweep's blocks, each put in the plan's layout."""
+    assert file_format.chunks is not None, "every cloud format streams"
+    laid_out = (plan.laid_out(block) for block in blocks)
+    options = {"frame_id": plan.frame_id} if file_format.takes_frame_id else {}
+    yield from file_format.chunks(laid_out, plan.dtype, count, meta, **options)
 
 
 def _records_of(pipeline: ScanPipeline, casts: list[CastBlock]) -> Iterator[np.ndarray]:
