@@ -15,6 +15,7 @@ COMMANDS = {
     "sensors": ("sensorsim.commands.sensors", "list the sensor presets"),
     "scan": ("sensorsim.commands.scan", "scan a mesh with one sensor from one pose, to a file"),
     "run": ("sensorsim.commands.run", "run a YAML job: a scene, sensors, poses or a trajectory, output files"),
+    "view": ("sensorsim.commands.view", "show a point cloud or depth image file in the web viewer (a local server)"),
 }
 BENCHES = {
     "numerics": ("sensorsim.bench.numerics", "accuracy against run time of every ray/triangle kernel, to DIR"),

@@ -19,7 +19,7 @@ from sensorsim.api.body_limit import BodyLimitMiddleware
 from sensorsim.api.compute import ComputePool
 from sensorsim.api.errors import install_error_handlers
 from sensorsim.api.metrics import Metrics, RequestMiddleware
-from sensorsim.api.routes import health, scans, scenes, sensors
+from sensorsim.api.routes import health, scans, scenes, sensors, viewer
 from sensorsim.api.security import require_api_key
 from sensorsim.api.settings import Settings
 from sensorsim.service.store import SceneStore
@@ -30,6 +30,7 @@ LiDAR and depth-sensor simulation over stored scenes.
 Upload a mesh once (`POST /v1/scenes`), then ask what a sensor sees from a pose
 (`POST /v1/scenes/{id}/scan`, `POST /v1/scenes/{id}/depth`). Every error is JSON
 `{"error", "detail", "field"}`. When the server has an API key, `/v1` needs header `X-API-Key`.
+The web viewer is at `/viewer`.
 """
 
 
@@ -67,6 +68,9 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.include_router(scenes.router, dependencies=protected)
     app.include_router(scans.router, dependencies=protected)
     app.include_router(sensors.router, dependencies=protected)
+    app.include_router(viewer.builtin, dependencies=protected)
+    app.include_router(viewer.page)  # the page and its assets hold no data: open, like /docs
+    viewer.mount_assets(app)
     app.add_middleware(BodyLimitMiddleware, max_bytes=settings.max_request_bytes, exempt=_is_upload)
     app.add_middleware(RequestMiddleware, metrics=app.state.metrics)  # outermost: times and logs everything
     return app

@@ -1,14 +1,18 @@
-"""``/v1/scenes``: upload, list, describe, delete stored scenes."""
+"""``/v1/scenes``: upload, list, describe, delete stored scenes, and a scene's mesh for display."""
 
 from __future__ import annotations
 
-from fastapi import APIRouter, Request, Response
+from typing import Annotated
+
+from fastapi import APIRouter, Query, Request, Response
 from fastapi.responses import JSONResponse
 from starlette.concurrency import run_in_threadpool
 
 from sensorsim.api.deps import ComputeDep, StoreDep
 from sensorsim.api.schemas import ERRORS, SceneList, SceneOut
 from sensorsim.api.uploads import receive_upload, upload_openapi
+from sensorsim.viewer.glb import DEFAULT_MAX_TRIANGLES
+from sensorsim.viewer.scene_mesh import MESH_MEDIA_TYPE, stored_scene_glb
 
 router = APIRouter(prefix="/v1/scenes", tags=["scenes"])
 
@@ -58,3 +62,28 @@ async def get_scene(scene_id: str, store: StoreDep) -> dict:
 async def delete_scene(scene_id: str, store: StoreDep) -> Response:
     await run_in_threadpool(store.delete, scene_id)
     return Response(status_code=204)
+
+
+@router.get(
+    "/{scene_id}/mesh",
+    summary="the scene's mesh for display (binary glTF, decimated beyond max_triangles)",
+    description=(
+        "A GLB (`model/gltf-binary`): one glTF mesh per geometry, float32 positions relative to an "
+        "anchor held in the nodes' `translation`, uint32 indices; the root node turns the scene's z up "
+        "into glTF's y up. Beyond `max_triangles` the mesh is decimated by vertex clustering "
+        "(`asset.extras`: `triangles`, `triangles_shown`, `decimated`, `cell_m`). For display, not for "
+        "scanning: the scans use the stored mesh itself."
+    ),
+    response_class=Response,
+    responses={200: {"content": {MESH_MEDIA_TYPE: {}}, "description": "the mesh"}, **ERRORS},
+)
+async def get_scene_mesh(
+    scene_id: str,
+    store: StoreDep,
+    pool: ComputeDep,
+    max_triangles: Annotated[
+        int, Query(ge=1, le=50_000_000, description="most triangles sent (the mesh is decimated beyond)")
+    ] = DEFAULT_MAX_TRIANGLES,
+) -> Response:
+    data = await pool.run(stored_scene_glb, store, scene_id, max_triangles=max_triangles)
+    return Response(data, media_type=MESH_MEDIA_TYPE, headers={"Cache-Control": "no-cache"})
