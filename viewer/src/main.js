@@ -289,7 +289,7 @@ async function scan() {
     pose,
     format: "frames",
     fields: ["x", "y", "z", "intensity", "ring", "time", "range", "return_number"],
-    ideal: $("ideal").checked,
+    ...randomness(),
   });
   const cloud = await streamCloud(response.body);
   status(`scan done in ${((performance.now() - started) / 1000).toFixed(2)} s`, "done");
@@ -297,9 +297,17 @@ async function scan() {
   return cloud;
 }
 
+/** The request's `ideal` and `seed` (a seed as typed: the server checks it). */
+function randomness() {
+  const seed = $("seed").value.trim();
+  return { ideal: $("ideal").checked, ...(seed === "" ? {} : { seed: /^-?\d+$/.test(seed) ? Number(seed) : seed }) };
+}
+
 function updateLink(sensor, pose) {
   if (typeof sensor !== "string") return;
   const link = new URLSearchParams({ scene: $("scene").value, sensor, pose: [...pose.position, ...pose.orientation].join(",") });
+  if ($("ideal").checked) link.set("ideal", "1");
+  if ($("seed").value.trim() !== "") link.set("seed", $("seed").value.trim());
   history.replaceState(null, "", `${location.pathname}?${link}`);
   $("link").href = `${location.pathname}?${link}`;
 }
@@ -310,7 +318,7 @@ async function depth() {
   clearError();
   const id = await ensureScene();
   status("rendering the depth image…");
-  const response = await api.postJson(`/v1/scenes/${id}/depth`, { sensor: sensorOfForm(), pose: readPose(), ideal: $("ideal").checked });
+  const response = await api.postJson(`/v1/scenes/${id}/depth`, { sensor: sensorOfForm(), pose: readPose(), ...randomness() });
   showImage(decodeExr(await response.arrayBuffer()));
   status("depth image done", "done");
 }
@@ -471,6 +479,8 @@ async function startService() {
   const sensor = params.get("sensor");
   const pose = params.get("pose");
   if (pose) writePose(parsePoseParam(pose));
+  if (params.has("seed")) $("seed").value = params.get("seed");
+  if (params.get("ideal") === "1") $("ideal").checked = true;
   if (sensor) $("sensor").value = sensor;
   if (scene) {
     if (![...$("scene").options].some((o) => o.value === scene)) $("scene").add(new Option(scene, scene));
