@@ -85,6 +85,7 @@ function clearError() {
 function askKey(message) {
   return new Promise((resolve) => {
     const dialog = $("key-dialog");
+    dialog.dataset.asked = String(Number(dialog.dataset.asked ?? 0) + 1);
     $("key-message").textContent = message;
     $("key-input").value = "";
     dialog.hidden = false;
