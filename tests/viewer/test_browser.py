@@ -251,3 +251,67 @@ def test_sensorsim_view_shows_a_local_cloud_over_its_scene(server, browser, tmp_
     finally:
         process.terminate()
         process.wait(timeout=10)
+
+
+def _scan_link_of(page, px: str, py: str) -> str:
+    """The selector of the page's link once a scan from (px, py, 1.9) has finished."""
+    pose = urllib.parse.quote(f"{px},{py},1.9,0,0,0,1", safe="")
+    return f'#link[href*="pose={pose}"]'
+
+
+def test_dragging_the_marker_moves_the_pose_and_scans_again(server, browser):
+    page = browser.new_page()
+    page.goto(deep_link(server.url, seed="0", camera=",".join(str(v) for v in CAMERA)))
+    wait_done(page)
+    canvas = page.locator("#view").bounding_box()
+    [(u, v)] = project(np.array([POSE[:3]]), int(canvas["width"]), int(canvas["height"])).tolist()
+    page.mouse.move(canvas["x"] + u + 0.5, canvas["y"] + v + 0.5)
+    page.mouse.down()
+    page.mouse.move(canvas["x"] + u + 40, canvas["y"] + v + 25, steps=5)
+    page.mouse.up()
+    px, py = page.input_value("#px"), page.input_value("#py")
+    assert (float(px), float(py)) != (0.0, -3.0) and page.input_value("#pz") == "1.9"
+    page.wait_for_selector(_scan_link_of(page, px, py), state="attached")
+    wait_done(page)
+    client = Client(server.url)
+    scene_id = client._json("POST", "/v1/scenes/builtin/street")["id"]
+    expected = client.scan(scene_id, SENSOR, position=[float(px), float(py), 1.9], seed=0)
+    assert int(page.get_attribute("#point-count", "data-count")) == len(expected)
+    page.close()
+
+
+def test_an_upload_and_an_edited_preset_scan_as_the_api_does(server, browser, tmp_path):
+    from api_support import room_obj
+
+    path = tmp_path / "room.obj"
+    path.write_bytes(room_obj(12.0))
+    client = Client(server.url)
+    page = browser.new_page()
+    page.goto(f"{server.url}/viewer")
+    page.wait_for_selector('#status[data-state="ready"]', state="attached")
+    page.set_input_files("#upload", str(path))
+    wait_done(page)  # "stored room.obj"
+    scene_id = client.upload(path)["id"]  # the same bytes: the same id, already stored
+    assert client.scene(scene_id)["name"] == "room.obj"
+    assert page.input_value("#scene") == scene_id
+    config = client._json("GET", f"/v1/sensors/{SENSOR}")["config"]
+    config["range_max_m"] = 14.0  # the room's corners are farther: fewer points than the preset gives
+    page.select_option("#sensor", SENSOR)
+    page.click("#edit-preset")
+    assert page.input_value("#sensor") == "(inline)"
+    edited = json.loads(page.input_value("#config"))
+    assert edited == client._json("GET", f"/v1/sensors/{SENSOR}")["config"]
+    edited["range_max_m"] = 14.0
+    page.click("details summary")
+    page.fill("#config", json.dumps(edited))
+    for field, value in zip(("px", "py", "pz"), ("1", "2", "0.5")):
+        page.fill(f"#{field}", value)
+    page.fill("#seed", "0")
+    page.click("#scan")
+    page.wait_for_selector('#point-count[data-done="1"]', state="attached")
+    wait_done(page)
+    expected = client.scan(scene_id, config, position=[1, 2, 0.5], seed=0)
+    preset = client.scan(scene_id, SENSOR, position=[1, 2, 0.5], seed=0)
+    assert 0 < len(expected) < len(preset)
+    assert int(page.get_attribute("#point-count", "data-count")) == len(expected)
+    page.close()
