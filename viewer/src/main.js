@@ -320,8 +320,31 @@ async function depth() {
   const id = await ensureScene();
   status("rendering the depth image…");
   const response = await api.postJson(`/v1/scenes/${id}/depth`, { sensor: sensorOfForm(), pose: readPose(), ...randomness() });
-  showImage(decodeExr(await response.arrayBuffer()));
+  const image = decodeExr(await response.arrayBuffer());
+  showImage(image);
+  drawFrustum(image);
   status("depth image done", "done");
+}
+
+/** A depth camera's viewing pyramid (from the EXR's intrinsics and pose) out to its farthest return. */
+function drawFrustum(image) {
+  clearCloud();
+  const { fx, fy, cx, cy, position, orientation_xyzw: q } = image.header;
+  if (![fx, fy, cx, cy].every(Number.isFinite) || !position || !q) return; // a LiDAR's range image has none
+  let far = 0;
+  for (const v of image.channels.Z) if (v > far) far = v;
+  far = far || 5;
+  // REP 103 camera body: x forward, y left, z up; pixel (u, v) looks along (1, -(u - cx) / fx, -(v - cy) / fy)
+  const corners = [[0, 0], [image.width, 0], [image.width, image.height], [0, image.height]].map(([u, v]) =>
+    new THREE.Vector3(far, (-(u - cx) / fx) * far, (-(v - cy) / fy) * far));
+  const rotation = new THREE.Quaternion(q[0], q[1], q[2], q[3]);
+  const apex = new THREE.Vector3(...position.map((p, k) => p - state.origin[k]));
+  const ends = corners.map((c) => c.applyQuaternion(rotation).add(apex));
+  const segments = [];
+  ends.forEach((end, k) => segments.push(apex, end, end, ends[(k + 1) % 4]));
+  const lines = new THREE.LineSegments(new THREE.BufferGeometry().setFromPoints(segments), new THREE.LineBasicMaterial({ color: 0xffb347, depthTest: false }));
+  lines.name = "frustum";
+  cloudGroup.add(lines);
 }
 
 function showImage(image) {
@@ -437,6 +460,7 @@ function bindForms() {
   };
   for (const id of POSE_INPUTS) $(id).onchange = placeMarker;
   $("show-mesh").onchange = () => { meshGroup.visible = $("show-mesh").checked; };
+  $("depth-close").onclick = () => { $("depth-panel").hidden = true; };
   $("show-rays").onchange = () => {
     const rays = cloudGroup.getObjectByName("rays");
     if (rays) rays.visible = $("show-rays").checked;
