@@ -13,7 +13,7 @@ from fastapi.staticfiles import StaticFiles
 
 from sensorsim.api.deps import ComputeDep, StoreDep
 from sensorsim.api.errors import install_error_handlers
-from sensorsim.api.schemas import ERRORS, SceneOut
+from sensorsim.api.schemas import SceneOut, errors
 from sensorsim.errors import NotFoundError
 from sensorsim.service import framing
 from sensorsim.service.builtin_scenes import BUILTIN_NAMES, store_builtin
@@ -58,7 +58,7 @@ def mount_assets(app: FastAPI) -> None:
         "so that the scan, depth and mesh routes take them by id. The bytes are the same each time, "
         "so the id is too: 201 when it was stored now, 200 when it was already there."
     ),
-    responses={200: {"model": SceneOut, "description": "already stored"}, **ERRORS},
+    responses={200: {"model": SceneOut, "description": "already stored"}, **errors(404, 413, 503, 507)},
 )
 async def store_builtin_scene(name: str, store: StoreDep, pool: ComputeDep) -> JSONResponse:
     record, created = await pool.run(store_builtin, store, name)
