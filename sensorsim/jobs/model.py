@@ -19,7 +19,10 @@ and where each frame goes::
     frame: sensor                    # or world: the coordinate frame of the points
     fields: [range]                  # optional point fields / image channels
     ideal: false                     # true: no noise, dropout or quantisation (ground truth)
-    reflectivity: 0.5                # a number, or {geometry name or id: value, default: value}
+    explain: false                   # true: every beam's records with their reason (sensorsim.sensors.explain)
+    reflectivity: 0.5                # an albedo in [0, 1], or {geometry name or id: albedo, default: albedo}
+    materials: {road: asphalt, sign: retroreflective_sheeting}   # geometry name or id -> material
+                                     #   (built-in name or {reflectivity, retroreflective, retro_gain, ...})
     threads: null                    # cast threads (default: all cores)
 
 The format of each file follows its extension (``sensorsim.jobs.outputs``). Mesh and sensor
@@ -43,10 +46,12 @@ from typing import Any, Literal
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from sensorsim.errors import InvalidInputError
+from sensorsim.io.formats import of_path
 from sensorsim.jobs.outputs import product_of
 from sensorsim.jobs.runner import Frame, plan_frames
 from sensorsim.jobs.scenes import check_scene_spec, scene_path
 from sensorsim.sensors.config import SensorConfig, invalid_input, load_sensor, read_yaml
+from sensorsim.sensors.materials import check_albedos, check_materials
 from sensorsim.sensors.measure import optional_fields, reflectivity_table
 from sensorsim.sensors.pose import Pose, TimedPose, Trajectory, trajectory_of
 
@@ -81,7 +86,9 @@ class JobFile(_Model):
     frame: Literal["sensor", "world"] = "sensor"
     fields: list[str] = Field(default_factory=list)
     ideal: bool = False
+    explain: bool = False
     reflectivity: float | dict[int | str, float] | None = None
+    materials: dict[int | str, str | dict[str, Any]] | None = None
     threads: int | None = Field(default=None, ge=1)
 
 
@@ -115,6 +122,8 @@ class Job:
     reflectivity: Any
     threads: int | None
     source: Path | None = None
+    materials: Any = None
+    explain: bool = False
     frames: tuple[Frame, ...] = field(default=())
 
 
@@ -193,6 +202,8 @@ def _resolve(model: JobFile, base: Path, path: Path | None) -> Job:
         )
     else:
         reflectivity_table(model.reflectivity)
+    check_albedos(model.reflectivity)  # albedos in [0, 1]: a retroreflector is a material
+    check_materials(model.materials)
 
     sensors = []
     for index, entry in enumerate(model.sensors):
@@ -215,7 +226,14 @@ def _resolve(model: JobFile, base: Path, path: Path | None) -> Job:
             raise InvalidInputError(f"{key}.output", "no output pattern: give output: for the job or for this sensor")
         output_key = f"{key}.output" if entry.output else "output"
         _check_pattern(output, output_key)
-        product_of(output.format(sensor=name, frame=0, time=0.0), output_key)
+        sample = output.format(sensor=name, frame=0, time=0.0)
+        product = product_of(sample, output_key)
+        if model.explain and (product != "cloud" or not of_path(sample, key=output_key).organized):
+            raise InvalidInputError(
+                "explain",
+                f"explains every beam, NaN points included: {output_key} {output!r} is not a point cloud "
+                "that holds them",
+            )
         sensors.append(JobSensor(name=name, config=config, output=output, key=key))
 
     if (model.poses is None) == (model.trajectory is None):
@@ -259,6 +277,8 @@ def _resolve(model: JobFile, base: Path, path: Path | None) -> Job:
         reflectivity=model.reflectivity,
         threads=model.threads,
         source=path,
+        materials=model.materials,
+        explain=model.explain,
     )
 
 
