@@ -11,6 +11,10 @@ reference code's (the physics note's checks, with their sources in the table's n
   share of beams detected on a head-on wall measured against the model's P_d;
 - ``sigma``: the range sigma against SNR, model and measured, against the OS1 datasheet's table;
 - ``materials``: built-in reflectances against the ASTER values; a retroreflective sign's bloom;
+- ``weather``: fog, rain and snow: extinction against the published laws, a wall's share and the
+  false returns' share and range against visibility and rain rate (``physics_weather``);
+- ``depth``: the depth cameras' principles: D4xx RMS, MinZ and edge band, Nguyen's and Redwood's
+  sigma, the ToF sigma, each against its formula (``physics_depth``);
 - ``speed``: Mbeams/s and Mrays/s with physics off and on (1, 7, 19 sub-rays, dual), the echo
   stage's share (best of ``--repeat``; the machine is shared: read ratios).
 
@@ -31,6 +35,7 @@ from typing import Any
 
 import numpy as np
 
+from sensorsim.bench import physics_depth, physics_weather
 from sensorsim.commands.arguments import name_list, positive_int
 from sensorsim.errors import InvalidInputError
 from sensorsim.geometry.scene import Scene
@@ -397,6 +402,37 @@ def speed_section(context: Context) -> list[Table]:
     ]
 
 
+def _cell(value: Any) -> str:
+    return f"{value:.4g}" if isinstance(value, float) else str(value)
+
+
+def _rows_table(title: str, data: list[dict], note: str) -> Table:
+    """A table of ``data``'s rows (dicts with the same keys), numbers to four figures."""
+    columns = tuple(data[0]) if data else ()
+    return Table(title, columns, [tuple(_cell(row[c]) for c in columns) for row in data], note)
+
+
+def weather_section(context: Context) -> list[Table]:
+    """Fog, rain and snow on a LiDAR (sensorsim.bench.physics_weather): wall and false-return shares."""
+    data = physics_weather.rows()
+    context.figures["weather"] = data
+    note = (
+        "alpha against Koschmieder + Kim et al. 2001 (fog), Ulbrich & Atlas 1985 (rain), Gunn-Marshall (snow); "
+        "wall share against the detection model's P_d; Hahner et al. 2021's crossover and soft-return range"
+    )
+    return [_rows_table("weather on a LiDAR (raster 100 x 100; wall rho 0.5, head-on)", data, note)]
+
+
+def depth_section(context: Context) -> list[Table]:
+    """Depth cameras by principle (sensorsim.bench.physics_depth): sigma, MinZ and the edge band."""
+    data = physics_depth.rows()
+    context.figures["depth"] = data
+    for row in data:
+        row["ratio"] = row["measured"] / row["expected"] if row["expected"] else math.nan
+    note = "sigma and RMS in metres, the band in pixels; Redwood's expected is Open3D's (NaN without [bench])"
+    return [_rows_table("depth cameras by principle (head-on planes)", data, note)]
+
+
 #: the report's sections, in order: (name, function); other modules may append theirs
 SECTIONS: list[tuple[str, Section]] = [
     ("footprint", footprint_section),
@@ -404,6 +440,8 @@ SECTIONS: list[tuple[str, Section]] = [
     ("detection", detection_section),
     ("sigma", sigma_section),
     ("materials", materials_section),
+    ("weather", weather_section),
+    ("depth", depth_section),
     ("speed", speed_section),
 ]
 

@@ -45,12 +45,24 @@ def test_quick_report_prints_and_writes_the_figures(tmp_path, capsys):
 
 
 def test_more_sections_can_be_added_and_unknown_ones_are_refused(monkeypatch, capsys):
-    def weather(context: physics.Context) -> list[physics.Table]:
-        return [physics.Table("Weather", ("alpha",), [("0.06",)], "a section another module adds")]
+    def extra(context: physics.Context) -> list[physics.Table]:
+        return [physics.Table("Extra", ("alpha",), [("0.06",)], "a section another module adds")]
 
-    monkeypatch.setattr(physics, "SECTIONS", [*physics.SECTIONS, ("weather", weather)])
-    assert main(["bench", "physics", "--sections", "weather"]) == 0
-    assert "Weather" in capsys.readouterr().out
+    monkeypatch.setattr(physics, "SECTIONS", [*physics.SECTIONS, ("extra", extra)])
+    assert main(["bench", "physics", "--sections", "extra"]) == 0
+    assert "Extra" in capsys.readouterr().out
     assert main(["bench", "physics", "--sections", "footprint,fog"]) == 2
     err = capsys.readouterr().err
     assert "--sections[1]" in err and "fog" in err
+
+
+def test_the_weather_and_depth_sections_print_their_checks(tmp_path, capsys):
+    report = tmp_path / "physics.json"
+    assert main(["bench", "physics", "--sections", "weather,depth", "--json", str(report)]) == 0
+    out = capsys.readouterr().out
+    assert "weather on a LiDAR" in out and "depth cameras by principle" in out
+    figures = json.loads(report.read_text())["figures"]
+    fog = [r for r in figures["weather"] if r["condition"].startswith("fog") and r["range_m"] == 40.0]
+    assert fog and min(r["wall_share"] for r in fog) < 0.01 < max(r["wall_share"] for r in fog)
+    stereo = [r for r in figures["depth"] if r["model"] == "D435 stereo RMS"]
+    assert stereo and all(abs(r["ratio"] - 1.0) < 0.05 for r in stereo)
