@@ -16,15 +16,16 @@ COPY sensorsim ./sensorsim
 COPY configs ./configs
 # never ship a native module or bytecode built on the host that sent the context
 RUN find sensorsim -name '*.so' -delete && find sensorsim -name __pycache__ -prune -exec rm -rf {} +
-# The wheel of sensorsim and of every dependency pyproject.toml names (the server included).
+# The wheel of sensorsim and of every dependency pyproject.toml names (the server included), with
+# the [cluster] extra: the image also runs Dask schedulers and workers (docker/compose.cluster.yaml).
 RUN python3 -m venv /opt/build \
     && /opt/build/bin/pip install --no-cache-dir --upgrade pip \
-    && /opt/build/bin/pip wheel --no-cache-dir --wheel-dir /wheels .
+    && /opt/build/bin/pip wheel --no-cache-dir --wheel-dir /wheels '.[cluster]'
 
 FROM ${BASE_IMAGE}
 COPY --from=build /wheels /wheels
 RUN python3 -m venv /opt/sensorsim \
-    && /opt/sensorsim/bin/pip install --no-cache-dir --no-index --find-links /wheels sensorsim \
+    && /opt/sensorsim/bin/pip install --no-cache-dir --no-index --find-links /wheels 'sensorsim[cluster]' \
     && rm -rf /wheels \
     && useradd --system --uid 10001 --user-group --home-dir /nonexistent --no-create-home --shell /usr/sbin/nologin sensorsim \
     && mkdir -p /data && chown sensorsim:sensorsim /data

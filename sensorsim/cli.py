@@ -20,6 +20,10 @@ BENCHES = {
     "numerics": ("sensorsim.bench.numerics", "accuracy against run time of every ray/triangle kernel, to DIR"),
     "scan": ("sensorsim.bench.scan", "points/s end to end (config to file) for an OS1-128, stage by stage"),
     "service": ("sensorsim.bench.service", "the HTTP service against a real server: first byte, memory, load, crash"),
+    "cluster": (
+        "sensorsim.bench.cluster",
+        "frames/s of one job in-process and on Dask LocalClusters of 1 and 2 workers",
+    ),
 }
 
 

@@ -21,6 +21,7 @@ and where each frame goes::
     ideal: false                     # true: no noise, dropout or quantisation (ground truth)
     reflectivity: 0.5                # a number, or {geometry name or id: value, default: value}
     threads: null                    # cast threads (default: all cores)
+    cluster: null                    # local, local:N or tcp://HOST:PORT: run on Dask (sensorsim.jobs.cluster)
 
 The format of each file follows its extension (``sensorsim.jobs.outputs``). Mesh and sensor
 paths are relative to the job file; output paths are relative to the current directory (where
@@ -43,6 +44,7 @@ from typing import Any, Literal
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from sensorsim.errors import InvalidInputError
+from sensorsim.jobs.cluster import parse_cluster
 from sensorsim.jobs.outputs import product_of
 from sensorsim.jobs.runner import Frame, plan_frames
 from sensorsim.jobs.scenes import check_scene_spec, scene_path
@@ -83,6 +85,7 @@ class JobFile(_Model):
     ideal: bool = False
     reflectivity: float | dict[int | str, float] | None = None
     threads: int | None = Field(default=None, ge=1)
+    cluster: str | None = Field(default=None, description="local, local:N, tcp://HOST:PORT or none")
 
 
 # ---------------------------------------------------------------- the resolved job
@@ -115,6 +118,7 @@ class Job:
     reflectivity: Any
     threads: int | None
     source: Path | None = None
+    cluster: str | None = None  # as given: local[:N], tcp://HOST:PORT or none (see jobs.cluster)
     frames: tuple[Frame, ...] = field(default=())
 
 
@@ -184,6 +188,8 @@ def _normalise(data: dict) -> dict:
 
 
 def _resolve(model: JobFile, base: Path, path: Path | None) -> Job:
+    if model.cluster is not None:
+        parse_cluster(model.cluster, "cluster")
     scene = scene_path(model.scene, base)
     check_scene_spec(scene, "scene")
     fields = optional_fields(model.fields, key="fields")
@@ -259,6 +265,7 @@ def _resolve(model: JobFile, base: Path, path: Path | None) -> Job:
         reflectivity=model.reflectivity,
         threads=model.threads,
         source=path,
+        cluster=model.cluster,
     )
 
 

@@ -1,5 +1,7 @@
 """Running a job: frames planned up front (every file name known before the first cast), then
-scanned in time order, one file per sensor and frame.
+scanned (in time order in-process, or on a Dask cluster: ``sensorsim.jobs.cluster``), one file
+per sensor and frame, each written atomically and recorded in its folder's manifest, so that a
+rerun skips the frames already done (``sensorsim.jobs.manifest``).
 
 Frames. With ``poses``, frame ``k`` of every sensor is one scan from pose ``k`` (scan start 0).
 With a ``trajectory`` from ``t0`` to ``t1``, frame ``k`` of a sensor starts at
@@ -12,18 +14,23 @@ does not depend on how many other frames or sensors the job has.
 
 from __future__ import annotations
 
+import hashlib
 import math
+import time
 from collections import Counter
-from collections.abc import Callable
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Protocol
 
 from sensorsim.errors import InvalidInputError
-from sensorsim.jobs.outputs import product_of, write_result
-from sensorsim.jobs.scenes import open_scene
+from sensorsim.geometry.scene import Scene
+from sensorsim.jobs import storage
+from sensorsim.jobs.manifest import Manifests, frame_key
+from sensorsim.jobs.outputs import Written, product_of, write_frame_file
+from sensorsim.jobs.scenes import BUILTIN_PREFIX, BUILTIN_SCENES, check_scene_spec, open_scene
 from sensorsim.sensors.pose import Pose, Trajectory
-from sensorsim.sensors.scan import scan
+from sensorsim.sensors.scan import ScanResult, scan
 from sensorsim.sensors.sensor_models import sensor_model
 
 if TYPE_CHECKING:  # the job model plans its frames with this module: imported for types only
@@ -43,6 +50,8 @@ class Frame:
 
 class Progress(Protocol):
     def advance(self, note: str) -> None: ...
+
+    def skip(self, count: int, note: str) -> None: ...
 
 
 def plan_frames(job: Job) -> list[Frame]:
@@ -91,40 +100,149 @@ def _fill(sensor: JobSensor, index: int, start: float) -> str:
     return sensor.output.format(sensor=sensor.name, frame=index, time=start)
 
 
+@dataclass(frozen=True)
+class SceneSource:
+    """What a process needs to open a job's scene, and the digest of its content (the key under
+    which a cluster's workers keep it): a builtin's spec, or a mesh file's name and bytes."""
+
+    spec: str
+    digest: str
+    name: str | None = None
+    data: bytes | None = None
+
+
+def scene_source(spec: str, *, with_data: bool = False) -> SceneSource:
+    """The :class:`SceneSource` of ``spec`` (``builtin:NAME`` or a mesh path); ``with_data``: carry
+    the file's bytes, for processes that may not see the file."""
+    check_scene_spec(spec, "scene")
+    if spec.startswith(BUILTIN_PREFIX):
+        name = spec[len(BUILTIN_PREFIX) :]
+        digest = hashlib.sha256(f"{spec}:{BUILTIN_SCENES[name]}:seed0".encode()).hexdigest()
+        return SceneSource(spec, digest)
+    try:
+        data = Path(spec).read_bytes()
+    except OSError as error:
+        raise InvalidInputError("scene", f"cannot read {spec!r}: {error.strerror or error}") from None
+    return SceneSource(spec, hashlib.sha256(data).hexdigest(), Path(spec).name, data if with_data else None)
+
+
+def scan_frame(scene: Scene, job: Job, frame: Frame) -> ScanResult:
+    """The scan of one frame of ``job``: the same on every process, its noise from
+    ``default_rng([seed, sensor index, frame index])``."""
+    sensor = job.sensors[frame.sensor_index]
+    return scan(
+        scene,
+        sensor.config,
+        frame.motion,
+        frame=job.frame,
+        fields=job.fields,
+        ideal=job.ideal,
+        seed=[job.seed, frame.sensor_index, frame.index],
+        threads=job.threads,
+        start_time_s=frame.start_time_s,
+        reflectivity=job.reflectivity,
+        products=(product_of(frame.path, "output"),),
+    )
+
+
+#: The one per-frame write: a frame's scan to its output (a file sink is the default; a sink that
+#: gathers the frames of a whole job into one file replaces it, in frame order, in-process).
+FrameSink = Callable[[Frame, ScanResult], Written]
+
+
+def write_file(job: Job) -> FrameSink:
+    """The sink that writes each frame to its own file, atomically (``outputs.write_frame_file``)."""
+    return lambda frame, result: write_frame_file(frame.path, result, "output", job.threads)
+
+
+def in_process(job: Job, frames: Sequence[Frame], sink: FrameSink) -> Iterator[tuple[Frame, Written]]:
+    """Scans ``frames`` one after the other in this process, the scene opened once."""
+    scene = open_scene(job.scene, threads=job.threads)
+    for frame in frames:
+        yield frame, sink(frame, scan_frame(scene, job, frame))
+
+
+class Executor(Protocol):
+    """Runs frames somewhere and yields each as its file is complete, in any order."""
+
+    def __call__(self, job: Job, frames: Sequence[Frame], source: SceneSource) -> Iterator[tuple[Frame, Written]]: ...
+
+
+#: Seconds between manifest saves while a job runs (and once at its end).
+MANIFEST_EVERY_S = 2.0
+
+
+@dataclass(frozen=True)
+class JobRun:
+    """What a run did: every file of the job in plan order, and those this run wrote (the others
+    were found complete, see the manifests)."""
+
+    files: list[Written]
+    written: list[Written]
+
+    @property
+    def skipped(self) -> int:
+        return len(self.files) - len(self.written)
+
+
 def run_job(
     job: Job,
     *,
     progress: Progress | None = None,
-    on_frame: Callable[[Frame, int], None] | None = None,
-) -> list[tuple[Path, int]]:
-    """Runs every frame of ``job``: opens the scene once, scans, writes. Returns ``(path, points)``
-    per file (points: valid pixels for an image). ``progress`` has ``advance(note)``."""
-    scene = open_scene(job.scene, threads=job.threads)
-    written = []
-    for frame in job.frames:
-        sensor = job.sensors[frame.sensor_index]
-        result = scan(
-            scene,
-            sensor.config,
-            frame.motion,
-            frame=job.frame,
-            fields=job.fields,
-            ideal=job.ideal,
-            seed=[job.seed, frame.sensor_index, frame.index],
-            threads=job.threads,
-            start_time_s=frame.start_time_s,
-            reflectivity=job.reflectivity,
-            products=(product_of(frame.path, "output"),),
-        )
-        count = write_result(frame.path, result, key="output", threads=job.threads)
-        written.append((Path(frame.path), count))
-        if on_frame is not None:
-            on_frame(frame, count)
-        if progress is not None:
-            progress.advance(f"{sensor.name} -> {frame.path}")
-    return written
+    on_frame: Callable[[Frame, Written], None] | None = None,
+    executor: Executor | None = None,
+    sink: FrameSink | None = None,
+    force: bool = False,
+) -> JobRun:
+    """Runs the frames of ``job`` that are not done yet; returns a :class:`JobRun`.
+
+    A frame is done when the manifest of its folder records its file for the same frame key and
+    the file's bytes match (``sensorsim.jobs.manifest``); ``force`` scans every frame again.
+    ``executor``: where frames run (default: this process, ``in_process``; a Dask cluster: see
+    ``sensorsim.jobs.cluster``). ``progress`` has ``advance(note)`` and ``skip(count, note)``;
+    ``on_frame(frame, written)`` is called as each file is complete. The manifests are saved
+    every few seconds and at the end, also when the run fails, so a rerun continues where this
+    one stopped.
+    """
+    source = scene_source(job.scene)
+    manifests = Manifests(frame.path for frame in job.frames)
+    keys = {frame: frame_key(job, frame, source.digest) for frame in job.frames}
+    done: dict[Frame, Written] = {}
+    if not force:
+        for frame in job.frames:
+            found = manifests.done(frame.path, keys[frame])
+            if found is not None:
+                done[frame] = found
+    pending = [frame for frame in job.frames if frame not in done]
+    if progress is not None:
+        progress.skip(len(done), f"{len(done)} found complete (manifest)")
+    saved = time.monotonic()
+    try:
+        if pending:
+            if executor is None:
+                runs = in_process(job, pending, sink or write_file(job))
+            else:
+                runs = executor(job, pending, source)
+            for frame, written in runs:
+                done[frame] = written
+                manifests.record(written, keys[frame])
+                if on_frame is not None:
+                    on_frame(frame, written)
+                if progress is not None:
+                    progress.advance(f"{job.sensors[frame.sensor_index].name} -> {frame.path}")
+                if time.monotonic() - saved > MANIFEST_EVERY_S:
+                    manifests.save()
+                    saved = time.monotonic()
+    finally:
+        manifests.save()
+        storage.remove_partials(frame.path for frame in job.frames)
+    return JobRun([done[frame] for frame in job.frames], [done[frame] for frame in pending])
 
 
-def summary(written: list[tuple[Path, int]], seconds: float) -> str:
-    points = sum(count for _, count in written)
-    return f"wrote {len(written)} file{'s' if len(written) != 1 else ''} ({points:,} points) in {seconds:.2f} s"
+def summary(run: JobRun, seconds: float) -> str:
+    points = sum(written.points for written in run.written)
+    count = len(run.written)
+    text = f"wrote {count} file{'s' if count != 1 else ''} ({points:,} points) in {seconds:.2f} s"
+    if run.skipped:
+        text += f"; {run.skipped} found complete and kept (manifest; --force scans them again)"
+    return text
