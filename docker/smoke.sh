@@ -4,8 +4,9 @@
 # folder, host networking with the server on 127.0.0.1 and a free port. Builds the image, starts a
 # container with the API key on, waits for /healthz, uploads a small mesh, runs one scan, checks
 # the answers; then runs docker/compose.yaml with podman-compose (the key on, a scene kept on the
-# named volume across down and up), and removes everything it made (containers, images, volumes,
-# storage, overlay mounts).
+# named volume across down and up), then docker/compose.cluster.yaml (a Dask scheduler, two workers
+# and a job run against them, then run again to find every file complete), and removes everything
+# it made (containers, images, volumes, storage, overlay mounts).
 #
 #   sudo bash docker/smoke.sh            (run as root from anywhere in the checkout)
 #
@@ -35,7 +36,9 @@ cleanup() {
   if command -v podman >/dev/null 2>&1 && [ -f "$W/storage.conf" ]; then
     export CONTAINERS_STORAGE_CONF=$W/storage.conf CONTAINERS_CONF=$W/containers.conf
     podman rm -f -t 5 "$NAME" >/dev/null 2>&1
-    podman ps -aq --filter "label=io.podman.compose.project=sensorsim-smoke-$$" | xargs -r podman rm -f -t 5 >/dev/null 2>&1
+    for project in "sensorsim-smoke-$$" "sensorsim-smoke-cluster-$$"; do
+      podman ps -aq --filter "label=io.podman.compose.project=$project" | xargs -r podman rm -f -t 5 >/dev/null 2>&1
+    done
     podman rmi -f "$IMAGE" "$BASE" localhost/sensorsim:latest >/dev/null 2>&1
   fi
   # overlay (and any other) mounts under the temporary folder, deepest first
@@ -184,5 +187,43 @@ ids = [scene["id"] for scene in json.load(sys.stdin)["scenes"]]
 sys.exit(0 if sys.argv[1] in ids else f"smoke: scene {sys.argv[1]} is gone after compose down and up: {ids}")' "$KEPT"
 echo "smoke: compose up with the key on; scene $KEPT kept on the named volume across down and up"
 compose down -v
+
+step "compose cluster"
+# docker/compose.cluster.yaml as it ships, with the same host changes: host networking (the
+# scheduler on a free loopback port, the workers and the job pointed at it), the image built
+# above, the example jobs from this checkout. The street demo job runs on the scheduler and its
+# two workers; run again, it keeps every file: each one's sha256 matches its manifest.
+CLUSTER_PROJECT="sensorsim-smoke-cluster-$$"
+SPORT=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+"$W/compose-venv/bin/python" - docker/compose.cluster.yaml "$W/compose.cluster.yaml" "$SPORT" "$PWD/configs/jobs" <<'PY'
+import sys, yaml
+with open(sys.argv[1]) as f:
+    spec = yaml.safe_load(f)
+scheduler = f"tcp://127.0.0.1:{sys.argv[3]}"
+for name, service in spec["services"].items():
+    service.pop("ports", None)
+    service.pop("build", None)
+    service["network_mode"] = "host"
+    service["image"] = "localhost/sensorsim:latest"
+    command = [scheduler if part == "tcp://scheduler:8786" else part for part in service["command"]]
+    if name == "scheduler":
+        command = ["scheduler", "--host", "127.0.0.1", "--port", sys.argv[3], "--dashboard-address", "127.0.0.1:0"]
+    elif name.startswith("worker"):
+        command += ["--host", "127.0.0.1"]
+    service["command"] = command
+    service["volumes"] = [sys.argv[4] + ":/jobs:ro" if v.endswith(":/jobs:ro") else v for v in service["volumes"]]
+with open(sys.argv[2], "w") as f:
+    yaml.safe_dump(spec, f)
+PY
+ccompose() { "$W/compose-venv/bin/podman-compose" -p "$CLUSTER_PROJECT" -f "$W/compose.cluster.yaml" "$@"; }
+ccompose up -d scheduler worker-1 worker-2 >>"$W/compose-cluster.log" 2>&1 || { tail -20 "$W/compose-cluster.log"; exit 1; }
+if ! ccompose run --rm job >"$W/job-1.log" 2>&1 || ! grep -q "wrote 10 files" "$W/job-1.log"; then
+  echo "smoke: the cluster job did not write its 10 files"; tail -20 "$W/job-1.log"; tail -20 "$W/compose-cluster.log"; exit 1
+fi
+if ! ccompose run --rm job >"$W/job-2.log" 2>&1 || ! grep -q "wrote 0 files .*; 10 found complete" "$W/job-2.log"; then
+  echo "smoke: the rerun on the cluster did not find its 10 files complete"; tail -20 "$W/job-2.log"; exit 1
+fi
+grep -h "^cluster \|^wrote " "$W/job-1.log" "$W/job-2.log" | sed 's/^/smoke: /'
+ccompose down -v >>"$W/compose-cluster.log" 2>&1
 
 step "done"

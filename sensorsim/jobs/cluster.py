@@ -37,6 +37,7 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from sensorsim.allocator import tune_allocator
 from sensorsim.errors import FieldError, InvalidInputError, SensorsimError
 from sensorsim.geometry.scene import Scene
 from sensorsim.jobs import storage
@@ -229,6 +230,22 @@ def _task_key(frame: Frame) -> str:
 
 _scenes: OrderedDict[str, Scene] = OrderedDict()  # scene digest -> the open scene, in this process
 _scenes_lock = threading.Lock()
+#: the variable Dask's nanny sets for its workers (distributed.nanny.pre-spawn-environ)
+DASK_TRIM_VARIABLE = "MALLOC_TRIM_THRESHOLD_"
+
+
+def tune_worker_allocator() -> bool:
+    """sensorsim's allocator settings (``sensorsim.allocator``) in a worker process, as ``sensorsim
+    run`` has them in-process. Dask's nanny starts workers with ``MALLOC_TRIM_THRESHOLD_`` at 64 KiB,
+    to hand freed memory back at once; for a process that scans frame after frame that is the slow
+    setting (every frame's arrays fault in again: a third or more of a frame's time, measured with
+    ``sensorsim bench cluster``), so Dask's value is replaced; a value the user set is left alone."""
+    import dask.config  # the optional [cluster] extra: this runs on its workers
+
+    dask_value = dask.config.get(f"distributed.nanny.pre-spawn-environ.{DASK_TRIM_VARIABLE}", None)
+    if dask_value is not None and os.environ.get(DASK_TRIM_VARIABLE) == str(dask_value):
+        del os.environ[DASK_TRIM_VARIABLE]
+    return tune_allocator()
 
 
 def worker_scene(source: SceneSource, threads: int | None) -> Scene:
@@ -238,6 +255,8 @@ def worker_scene(source: SceneSource, threads: int | None) -> Scene:
         if scene is not None:
             _scenes.move_to_end(source.digest)
             return scene
+        if not _scenes:  # this process's first scene: its first frame
+            tune_worker_allocator()
         if source.data is None:
             scene = open_scene(source.spec, threads=threads)
         else:
