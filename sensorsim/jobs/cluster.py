@@ -42,7 +42,7 @@ from sensorsim.errors import FieldError, InvalidInputError, SensorsimError
 from sensorsim.geometry.scene import Scene
 from sensorsim.jobs import storage
 from sensorsim.jobs.outputs import EXTENSIONS, Written, write_frame_file
-from sensorsim.jobs.runner import Frame, SceneSource, scan_frame, scene_source
+from sensorsim.jobs.runner import Frame, FrameRuns, SceneSource, scan_frame, scene_source
 from sensorsim.jobs.scenes import open_scene
 
 if TYPE_CHECKING:  # distributed is the optional [cluster] extra: imported where a cluster is used
@@ -189,7 +189,7 @@ class DaskExecutor:
         self.client = client
         self.threads = threads
 
-    def __call__(self, job: Job, frames: Sequence[Frame], source: SceneSource) -> Iterator[tuple[Frame, Written]]:
+    def __call__(self, job: Job, frames: Sequence[Frame], source: SceneSource) -> FrameRuns:
         from distributed import as_completed  # the optional [cluster] extra (connect imported it)
         from distributed.scheduler import KilledWorker
 

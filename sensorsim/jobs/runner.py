@@ -18,7 +18,8 @@ import hashlib
 import math
 import time
 from collections import Counter
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Generator, Sequence
+from contextlib import closing
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Protocol
@@ -155,7 +156,11 @@ def write_file(job: Job) -> FrameSink:
     return lambda frame, result: write_frame_file(frame.path, result, "output", job.threads)
 
 
-def in_process(job: Job, frames: Sequence[Frame], sink: FrameSink) -> Iterator[tuple[Frame, Written]]:
+#: frames as their files are complete (a generator, closed when the run stops early)
+FrameRuns = Generator[tuple[Frame, Written], None, None]
+
+
+def in_process(job: Job, frames: Sequence[Frame], sink: FrameSink) -> FrameRuns:
     """Scans ``frames`` one after the other in this process, the scene opened once."""
     scene = open_scene(job.scene, threads=job.threads)
     for frame in frames:
@@ -165,7 +170,7 @@ def in_process(job: Job, frames: Sequence[Frame], sink: FrameSink) -> Iterator[t
 class Executor(Protocol):
     """Runs frames somewhere and yields each as its file is complete, in any order."""
 
-    def __call__(self, job: Job, frames: Sequence[Frame], source: SceneSource) -> Iterator[tuple[Frame, Written]]: ...
+    def __call__(self, job: Job, frames: Sequence[Frame], source: SceneSource) -> FrameRuns: ...
 
 
 #: Seconds between manifest saves while a job runs (and once at its end).
@@ -223,16 +228,17 @@ def run_job(
                 runs = in_process(job, pending, sink or write_file(job))
             else:
                 runs = executor(job, pending, source)
-            for frame, written in runs:
-                done[frame] = written
-                manifests.record(written, keys[frame])
-                if on_frame is not None:
-                    on_frame(frame, written)
-                if progress is not None:
-                    progress.advance(f"{job.sensors[frame.sensor_index].name} -> {frame.path}")
-                if time.monotonic() - saved > MANIFEST_EVERY_S:
-                    manifests.save()
-                    saved = time.monotonic()
+            with closing(runs):  # an early stop cancels the frames still running, before the cleanup
+                for frame, written in runs:
+                    done[frame] = written
+                    manifests.record(written, keys[frame])
+                    if on_frame is not None:
+                        on_frame(frame, written)
+                    if progress is not None:
+                        progress.advance(f"{job.sensors[frame.sensor_index].name} -> {frame.path}")
+                    if time.monotonic() - saved > MANIFEST_EVERY_S:
+                        manifests.save()
+                        saved = time.monotonic()
     finally:
         manifests.save()
         storage.remove_partials(frame.path for frame in job.frames)

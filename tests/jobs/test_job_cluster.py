@@ -151,6 +151,13 @@ def test_outputs_to_a_file_url_from_the_cluster(client, reference, tmp_path):
     }
 
 
+def test_a_frame_that_cannot_be_written_is_one_error_naming_the_output(client, tmp_path):
+    (tmp_path / "blocker").write_text("a file where the job wants a folder")
+    with pytest.raises(InvalidInputError, match="cannot write") as raised:
+        _run_in(tmp_path, {"output": "blocker/out", "frames": 1}, executor=DaskExecutor(client, threads=1))
+    assert raised.value.field == "output"
+
+
 def test_memory_urls_run_in_process_and_not_on_a_cluster(reference, tmp_path):
     fsspec = pytest.importorskip("fsspec")
     job = make_job(tmp_path, output="memory://sensorsim-test/out")

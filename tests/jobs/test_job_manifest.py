@@ -10,6 +10,7 @@ import os
 
 import pytest
 from job_support import digests, make_job
+from job_support import job_spec as make_job_spec
 
 from sensorsim.errors import InvalidInputError
 from sensorsim.jobs import run_job, storage
@@ -141,3 +142,17 @@ def test_the_progress_counts_skipped_frames_but_does_not_time_them():
     assert lines[0].startswith("[ 80%] 8/10 frames (0.00/s,"), lines[0]
     assert lines[-1].startswith("[100%] 10/10 frames ("), lines[-1]
     assert "/s," in lines[-1] and "(0.00/s," not in lines[-1]
+
+
+def test_the_cli_keeps_finished_files_and_force_scans_them_again(folder, capsys):
+    from sensorsim.cli import main
+
+    job = folder / "job.yaml"
+    job.write_text(json.dumps(make_job_spec()))
+    assert main(["run", str(job), "--quiet"]) == 0
+    assert "wrote 8 files" in capsys.readouterr().out
+    assert main(["run", str(job), "--quiet"]) == 0
+    assert "wrote 0 files (0 points)" in capsys.readouterr().out
+    assert main(["run", str(job), "--quiet", "--force"]) == 0
+    out = capsys.readouterr().out
+    assert "wrote 8 files" in out and "found complete" not in out
