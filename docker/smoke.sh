@@ -217,8 +217,16 @@ with open(sys.argv[2], "w") as f:
 PY
 ccompose() { "$W/compose-venv/bin/podman-compose" -p "$CLUSTER_PROJECT" -f "$W/compose.cluster.yaml" "$@"; }
 ccompose up -d scheduler worker-1 worker-2 >>"$W/compose-cluster.log" 2>&1 || { tail -20 "$W/compose-cluster.log"; exit 1; }
-if ! ccompose run --rm job >"$W/job-1.log" 2>&1 || ! grep -q "wrote 10 files" "$W/job-1.log"; then
-  echo "smoke: the cluster job did not write its 10 files"; tail -20 "$W/job-1.log"; tail -20 "$W/compose-cluster.log"; exit 1
+# both workers joined before the job starts (else the first of them could do every frame)
+podman run --rm --network=host --entrypoint python3 localhost/sensorsim:latest -c '
+import sys
+from distributed import Client
+with Client(sys.argv[1], timeout=60) as client:
+    client.wait_for_workers(2, timeout=120)' "tcp://127.0.0.1:$SPORT" >>"$W/compose-cluster.log" 2>&1 \
+  || { echo "smoke: the two workers did not join the scheduler"; tail -20 "$W/compose-cluster.log"; exit 1; }
+if ! ccompose run --rm job >"$W/job-1.log" 2>&1 || ! grep -q "wrote 10 files" "$W/job-1.log" \
+  || ! grep -q "^cluster tcp://127.0.0.1:$SPORT: 2 workers" "$W/job-1.log"; then
+  echo "smoke: the cluster job did not write its 10 files on 2 workers"; tail -20 "$W/job-1.log"; tail -20 "$W/compose-cluster.log"; exit 1
 fi
 if ! ccompose run --rm job >"$W/job-2.log" 2>&1 || ! grep -q "wrote 0 files .*; 10 found complete" "$W/job-2.log"; then
   echo "smoke: the rerun on the cluster did not find its 10 files complete"; tail -20 "$W/job-2.log"; exit 1
