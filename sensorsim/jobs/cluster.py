@@ -7,11 +7,10 @@ scheduler of a running cluster (``dask scheduler``, ``dask worker tcp://HOST:POR
 Dask and distributed are the ``[cluster]`` extra; without them the error says so.
 
 Each frame is one Dask task; the client collects the files as they are complete, keeps the
-progress bar and the manifests (``sensorsim.jobs.runner``). The job (without its file names
-resolved again) and the scene are scattered once to every worker, the scene as its content (a
-builtin's spec, a mesh file's bytes) under its digest, so a worker opens a scene once, on first
-use, and keeps it for the following frames and jobs (:func:`worker_scene`); the job object too
-stays on the worker, so the sensor models' caches of fired rays, keyed by the config object,
+progress bar and the manifests (``sensorsim.jobs.runner``). The job and the scene are
+scattered once to every worker, the scene as its content (a builtin's spec, a mesh file's
+bytes) under its digest, so a worker opens a scene once, on first use, and keeps it for the
+following frames and jobs (:func:`worker_scene`); the job object too stays on the worker, so the sensor models' caches of fired rays, keyed by the config object,
 hit from the second frame on, as in-process. Every frame's noise draws from
 ``default_rng([seed, sensor, frame])``, so the files are the bytes of the in-process run whatever
 the number of workers or the order. Workers write the files themselves (atomically, see
