@@ -8,13 +8,15 @@ Dask and distributed are the ``[cluster]`` extra; without them the error says so
 
 Each frame is one Dask task; the client collects the files as they are complete, keeps the
 progress bar and the manifests (``sensorsim.jobs.runner``). The job and the scene are
-scattered once to every worker, the scene as its content (a builtin's spec, a mesh file's
-bytes) under its digest, so a worker opens a scene once, on first use, and keeps it for the
-following frames and jobs (:func:`worker_scene`); the job object too stays on the worker, so the sensor models' caches of fired rays, keyed by the config object,
-hit from the second frame on, as in-process. Every frame's noise draws from
-``default_rng([seed, sensor, frame])``, so the files are the bytes of the in-process run whatever
-the number of workers or the order. Workers write the files themselves (atomically, see
-``sensorsim.jobs.storage``): a local path must be one the workers share with the client (a
+scattered once to every worker at the start of a run, under fresh keys (a scatter under the
+content key of data that the previous run was releasing was seen to hang), the scene as its
+content (a builtin's spec, a mesh file's bytes) with its digest. A worker opens a scene once,
+on first use, and keeps it under that digest for the following frames and jobs
+(:func:`worker_scene`); the job object too stays on the worker, so the sensor models' caches of
+fired rays, keyed by the config object, hit from the second frame on, as in-process. Every
+frame's noise draws from ``default_rng([seed, sensor, frame])``, so the files are the bytes of
+the in-process run whatever the number of workers or the order. Workers write the files
+themselves (atomically, see ``sensorsim.jobs.storage``): a local path must be one the workers share with the client (a
 relative path is taken against the client's current folder), a URL one they can all reach;
 ``memory://`` is refused (each worker process has its own). A worker that dies mid-frame is
 replaced by Dask, which runs the frame again elsewhere; its temporary file is removed at the
@@ -195,7 +197,7 @@ class DaskExecutor:
         check_cluster_outputs(job, "output")
         on_workers = replace(job, threads=job.threads if job.threads is not None else self.threads)
         [job_data, scene_data] = self.client.scatter(
-            [on_workers, scene_source(source.spec, with_data=True)], broadcast=True
+            [on_workers, scene_source(source.spec, with_data=True)], broadcast=True, hash=False
         )
         position = {frame: index for index, frame in enumerate(job.frames)}
         base_dir = os.getcwd()  # what relative output paths are relative to, as in-process
