@@ -25,6 +25,10 @@ BENCHES = {
     "scan": ("sensorsim.bench.scan", "points/s end to end (config to file) for an OS1-128, stage by stage"),
     "physics": ("sensorsim.bench.physics", "LiDAR physics: its figures beside the datasheets', Mrays/s with sub-rays"),
     "service": ("sensorsim.bench.service", "the HTTP service against a real server: first byte, memory, load, crash"),
+    "cluster": (
+        "sensorsim.bench.cluster",
+        "frames/s of one job in-process and on Dask LocalClusters of 1 and 2 workers",
+    ),
 }
 
 

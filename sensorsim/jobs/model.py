@@ -30,6 +30,7 @@ and where each frame goes::
 
 An ``output`` ending in ``.mcap`` makes the job one ROS 2 bag of every sensor
 (:mod:`sensorsim.jobs.bag`) instead of a file per frame.
+    cluster: null                    # local, local:N or tcp://HOST:PORT: run on Dask (sensorsim.jobs.cluster)
 
 The format of each file follows its extension (``sensorsim.jobs.outputs``). Mesh and sensor
 paths are relative to the job file; output paths are relative to the current directory (where
@@ -55,6 +56,7 @@ from sensorsim.errors import InvalidInputError
 from sensorsim.io.formats import of_path
 from sensorsim.io.layouts import DEFAULT_LAYOUT, PointLayout, fields_for, point_layout
 from sensorsim.jobs.bag import check_bag_outputs, is_bag
+from sensorsim.jobs.cluster import parse_cluster
 from sensorsim.jobs.outputs import product_of
 from sensorsim.jobs.runner import Frame, plan_frames
 from sensorsim.jobs.scenes import check_scene_spec, scene_path
@@ -104,6 +106,7 @@ class JobFile(_Model):
     weather: dict[str, Any] | None = Field(default=None, description="fog_visibility_m, rain_mm_h, snow_mm_h")
     layout: str = Field(default=DEFAULT_LAYOUT, description="point layout: sensorsim, or a driver's")
     depth_encoding: Literal["32FC1", "16UC1"] = Field(default="32FC1", description="a bag's depth images")
+    cluster: str | None = Field(default=None, description="local, local:N, tcp://HOST:PORT or none")
 
 
 # ---------------------------------------------------------------- the resolved job
@@ -138,6 +141,7 @@ class Job:
     source: Path | None = None
     materials: Any = None
     explain: bool = False
+    cluster: str | None = None  # as given: local[:N], tcp://HOST:PORT or none (see jobs.cluster)
     frames: tuple[Frame, ...] = field(default=())
     weather: Weather | None = None
     layout: PointLayout | None = None  # a driver's point record (None: sensorsim's own)
@@ -212,6 +216,8 @@ def _normalise(data: dict) -> dict:
 
 
 def _resolve(model: JobFile, base: Path, path: Path | None) -> Job:
+    if model.cluster is not None:
+        parse_cluster(model.cluster, "cluster")
     scene = scene_path(model.scene, base)
     check_scene_spec(scene, "scene")
     layout = point_layout(model.layout, "layout")
@@ -308,6 +314,7 @@ def _resolve(model: JobFile, base: Path, path: Path | None) -> Job:
         weather=weather,
         layout=layout,
         depth_encoding=model.depth_encoding,
+        cluster=model.cluster,
     )
 
 
