@@ -23,6 +23,7 @@ endif()
 nanobind_add_module(_core NB_STATIC NOSTRIP ${_domain}
   src/bindings/core_module.cpp
   src/core/scene.cpp
+  src/core/instances.cpp
   src/core/trace_sse2.cpp
   src/core/trace_avx2.cpp
   src/core/trace_avx512.cpp

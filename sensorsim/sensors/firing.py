@@ -13,10 +13,12 @@ from __future__ import annotations
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 from typing import Protocol
+from typing import cast as cast_as
 
 import numpy as np
 
 from sensorsim.geometry import ray_rows
+from sensorsim.geometry.actors import ActorHits
 from sensorsim.geometry.hits import RayHits
 from sensorsim.sensors.beams import BeamSet
 from sensorsim.sensors.fired_rays import fired_rays, spinning_order
@@ -35,6 +37,24 @@ class RayCaster(Protocol):
         *,
         outputs: Sequence[str] | None = None,
         threads: int | None = None,
+    ) -> RayHits: ...
+
+
+class TimedRayCaster(Protocol):
+    """A scene whose geometry moves: ``ActorScene.cast_rays``, which takes each ray's time."""
+
+    moves: bool
+
+    def cast_rays(
+        self,
+        origins: np.ndarray,
+        directions: np.ndarray,
+        t_min: float = 0.0,
+        t_max: float = ...,
+        *,
+        outputs: Sequence[str] | None = None,
+        threads: int | None = None,
+        times: np.ndarray | None = None,
     ) -> RayHits: ...
 
 
@@ -129,20 +149,37 @@ def cast_runs(
     t_max: float,
     outputs: Sequence[str] | None,
     threads: int | None,
+    times: np.ndarray | None = None,
 ) -> RayHits:
     """``scene.cast_rays(origins, directions, 0, t_max)`` for (R, 3) rays that come in runs of
     ``run`` neighbours (a column's beams in firing order, a row of pixels): passed as a grid of
     such runs, which the native scene traces in tiles of neighbours. The results are flat (R,),
-    and the same as for the rays passed flat."""
+    and the same as for the rays passed flat. ``times`` (R,): each ray's time, for a scene whose
+    actors move (:mod:`sensorsim.sensors.actor_points`); the hits then carry ``actor_ids``."""
     count = int(origins.shape[0])
+
+    def cast(o: np.ndarray, d: np.ndarray, t: np.ndarray | None) -> RayHits:
+        if t is None:
+            return scene.cast_rays(o, d, 0.0, t_max, outputs=outputs, threads=threads)
+        timed = cast_as(TimedRayCaster, scene)
+        return timed.cast_rays(o, d, 0.0, t_max, outputs=outputs, threads=threads, times=t)
+
     if run > 1 and count % run == 0 and count // run > 1:
-        hits = scene.cast_rays(
-            origins.reshape(-1, run, 3), directions.reshape(-1, run, 3), 0.0, t_max, outputs=outputs, threads=threads
-        )
+        grid_times = None if times is None else times.reshape(-1, run)
+        hits = cast(origins.reshape(-1, run, 3), directions.reshape(-1, run, 3), grid_times)
 
         def flat(a: np.ndarray | None) -> np.ndarray | None:
             return None if a is None else a.reshape((count,) + a.shape[2:])
 
+        if isinstance(hits, ActorHits):
+            return ActorHits(
+                hits.t_hit.reshape(count),
+                flat(hits.primitive_ids),
+                flat(hits.geometry_ids),
+                flat(hits.primitive_uvs),
+                flat(hits.primitive_normals),
+                actor_ids=flat(hits.actor_ids),
+            )
         return RayHits(
             hits.t_hit.reshape(count),
             flat(hits.primitive_ids),
@@ -150,4 +187,4 @@ def cast_runs(
             flat(hits.primitive_uvs),
             flat(hits.primitive_normals),
         )
-    return scene.cast_rays(origins, directions, 0.0, t_max, outputs=outputs, threads=threads)
+    return cast(origins, directions, times)

@@ -36,6 +36,7 @@ from sensorsim.errors import InvalidInputError
 from sensorsim.geometry.hits import RayHits
 from sensorsim.io.cloud import FRAMES, CloudMeta
 from sensorsim.io.image import DepthImage, RangeImage
+from sensorsim.sensors.actor_points import add_actor_fields, moves, split_fields
 from sensorsim.sensors.beams import BeamSet
 from sensorsim.sensors.echoes import echo_returns, subray_outputs
 from sensorsim.sensors.firing import (
@@ -215,6 +216,7 @@ class ScanPipeline:
         reflectivity: Reflectivity = None,
         organized: bool = False,
     ):
+        fields, self.actor_fields = split_fields(fields)
         self.model, self.reflectivity = _prepare(sensor, pose_or_trajectory, reflectivity, scene, frame, fields)
         self.scene = scene
         self.motion = pose_or_trajectory
@@ -230,6 +232,11 @@ class ScanPipeline:
         self.physics: LidarPhysics | None = None
         if not self.ideal and isinstance(measurement, RangeReturns):
             self.physics = measurement.physics
+        if self.actor_fields and self.physics is not None:
+            raise InvalidInputError(
+                "fields",
+                f"{', '.join(self.actor_fields)} with the sensor's physics on (echoes) are not made yet: set ideal",
+            )
 
     @cached_property
     def beams(self) -> BeamSet:
@@ -246,9 +253,24 @@ class ScanPipeline:
         run = self.model.firing_run
         return about if run > about else max(1, about // run) * run
 
+    def _times(self, index: np.ndarray | None) -> np.ndarray | None:
+        """The firing times (trajectory clock) of BeamSet rays ``index`` (None: all, in BeamSet
+        order) when the scene moves (:mod:`sensorsim.sensors.actor_points`), else None."""
+        if not moves(self.scene):
+            return None
+        time_s = self.beams.time_s if index is None else self.beams.time_s[index]
+        return self.start_time_s + np.asarray(time_s, dtype=np.float64)
+
     def _cast(self, block: FiringBlock, outputs: list[str]) -> RayHits:
         return cast_runs(
-            self.scene, block.origins, block.directions, block.run, float(self.beams.range_max_m), outputs, self.threads
+            self.scene,
+            block.origins,
+            block.directions,
+            block.run,
+            float(self.beams.range_max_m),
+            outputs,
+            self.threads,
+            self._times(block.index),
         )
 
     def cast_blocks(self, rays_per_block: int, proceed: Callable[[], bool] | None = None) -> Iterator[CastBlock]:
@@ -287,8 +309,16 @@ class ScanPipeline:
             directions = subray_directions(block.directions, up, physics.offsets)
             origins = np.repeat(block.origins, count, axis=0)
         outputs = subray_outputs(optional_fields(self.fields), self.reflectivity)
+        times = self._times(block.index)
         hits = cast_runs(
-            self.scene, origins, directions, block.run * count, float(self.beams.range_max_m), outputs, self.threads
+            self.scene,
+            origins,
+            directions,
+            block.run * count,
+            float(self.beams.range_max_m),
+            outputs,
+            self.threads,
+            None if times is None else np.repeat(times, count),
         )
         return hits, directions
 
@@ -310,7 +340,7 @@ class ScanPipeline:
         """The cloud records of a cast block (its points in firing order)."""
         block = cast.block
         rays = cast.rays if cast.rays is not None else (block.origins, block.directions)
-        return measure_records(
+        cloud = measure_records(
             self.beams,
             cast.hits,
             cast.returns,
@@ -321,6 +351,11 @@ class ScanPipeline:
             rays=rays,
             threads=self.threads,
         )
+        if not self.actor_fields:
+            return cloud
+        valid = cast.returns.valid
+        rows = np.arange(valid.shape[0]) if self.organized else np.flatnonzero(valid)
+        return add_actor_fields(cloud, self.actor_fields, self.scene, cast.hits, rays, self._times(block.index), rows)
 
     def record_blocks(self, rays_per_block: int, proceed: Callable[[], bool] | None = None) -> Iterator[ScanBlock]:
         """The cloud, block by block, each block cast and measured when it is asked for."""
@@ -342,7 +377,14 @@ class ScanPipeline:
             block = next(firing_blocks(beams, beams.ray_count, self.threads))
             return self._image(self._cast(block, outputs), block.index)
         hits = cast_runs(
-            self.scene, beams.origins, beams.directions, beams.shape[1], float(beams.range_max_m), outputs, self.threads
+            self.scene,
+            beams.origins,
+            beams.directions,
+            beams.shape[1],
+            float(beams.range_max_m),
+            outputs,
+            self.threads,
+            self._times(None),
         )
         return self._image(hits, None)
 

@@ -9,9 +9,11 @@
 #include <algorithm>
 #include <cstring>
 #include <optional>
+#include <stdexcept>
 #include <vector>
 
 #include "../core/bounded_cosine.h"
+#include "../core/instances.h"
 #include "../core/measure.h"
 #include "../core/ray_rows.h"
 #include "../core/scene.h"
@@ -57,6 +59,40 @@ static void occluded(const Scene& s, Rays o, Rays d, double t_min, double t_max,
     uint8_t* p = reinterpret_cast<uint8_t*>(out.data());
     nb::gil_scoped_release release;
     s.occluded(o.data(), d.data(), o.shape(0), t_min, t_max, p, threads);
+}
+
+using Poses7 = nb::ndarray<const double, nb::shape<-1, 7>, nb::c_contig, nb::device::cpu>;
+
+// A pose row as sensorsim.sensors.pose writes one: x, y, z, qx, qy, qz, qw.
+static sensorsim::RigidPose rigid_pose(const double* row) {
+    return {{row[3], row[4], row[5], row[6]}, {row[0], row[1], row[2]}};
+}
+
+static void cast_instances(const sensorsim::Instances& self, const Scene* static_scene, Rays64 o, Rays64 d,
+                           nb::ndarray<const double, nb::shape<-1>, nb::c_contig, nb::device::cpu> times,
+                           double t_min, double t_max,
+                           nb::ndarray<const int32_t, nb::shape<-1>, nb::c_contig, nb::device::cpu> mesh,
+                           Poses7 start, Poses7 end, double t0, double t1, OutT t, OutId prim, OutId geom, OutUv uv,
+                           OutN normal, OutId instance, int threads, size_t columns) {
+    const size_t n = o.shape(0), m = mesh.shape(0);
+    if (d.shape(0) != n || times.shape(0) != n) throw std::invalid_argument("origins, directions and times differ in length");
+    if (start.shape(0) != m || end.shape(0) != m) throw std::invalid_argument("mesh, start and end differ in length");
+    if (!t || t->shape(0) != n) throw std::invalid_argument("t must be given, one per ray");
+    if ((prim && prim->shape(0) != n) || (geom && geom->shape(0) != n) || (uv && uv->shape(0) != n) ||
+        (normal && normal->shape(0) != n) || (instance && instance->shape(0) != n))
+        throw std::invalid_argument("an output differs in length from the rays");
+    std::vector<sensorsim::InstanceMotion> motions(m);
+    for (size_t j = 0; j < m; ++j) {
+        if (mesh.data()[j] < 0 || static_cast<size_t>(mesh.data()[j]) >= self.meshes())
+            throw std::invalid_argument("an instance names a mesh that is not there");
+        motions[j] = {static_cast<uint32_t>(mesh.data()[j]), rigid_pose(start.data() + 7 * j),
+                      rigid_pose(end.data() + 7 * j)};
+    }
+    HitOutputs out{ptr(t), ptr(prim), ptr(geom), ptr(uv), ptr(normal)};
+    sensorsim::InstanceOutputs inst{ptr(instance)};
+    nb::gil_scoped_release release;
+    self.cast(static_scene, o.data(), d.data(), times.data(), n, columns, t_min, t_max, motions.data(), m, t0, t1, out,
+              inst, threads);
 }
 
 template <typename A>
@@ -250,4 +286,17 @@ NB_MODULE(_core, m) {
             d["simd"] = sensorsim::isa_name(s.isa());
             return d;
         });
+    nb::class_<sensorsim::Instances>(m, "Instances")
+        .def(nb::init<std::vector<const Scene*>>(), nb::arg("meshes"), nb::keep_alive<1, 2>())
+        .def("cast", &cast_instances, nb::arg("static_scene").none(), nb::arg("origins"), nb::arg("directions"),
+             nb::arg("times"), nb::arg("t_min"), nb::arg("t_max"), nb::arg("mesh"), nb::arg("start"), nb::arg("end"),
+             nb::arg("t0"), nb::arg("t1"), nb::arg("t").none(), nb::arg("prim").none(), nb::arg("geom").none(),
+             nb::arg("uv").none(), nb::arg("normal").none(), nb::arg("instance").none(), nb::arg("threads"),
+             nb::arg("columns") = 0)
+        .def("mesh_bounds", [](const sensorsim::Instances& self, size_t i) {
+            if (i >= self.meshes()) throw std::out_of_range("no such mesh");
+            double lo[3], hi[3];
+            self.mesh_bounds(i, lo, hi);
+            return nb::make_tuple(nb::make_tuple(lo[0], lo[1], lo[2]), nb::make_tuple(hi[0], hi[1], hi[2]));
+        }, nb::arg("mesh"));
 }

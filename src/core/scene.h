@@ -85,6 +85,8 @@ public:
     Isa isa() const { return isa_; }
 
 private:
+    friend class Instances;  // a two-level scene traces its meshes' trees (instances.h)
+
     /// The traversal of one instruction set (trace.h; instantiated in its trace_<isa>.cpp).
     template <typename Simd, typename T>
     void cast_isa(const T* origins, const T* directions, size_t n, size_t columns, double t_min, double t_max,

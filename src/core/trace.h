@@ -23,6 +23,7 @@
 
 #include "float_error.h"
 #include "face_table.h"
+#include "instances.h"
 #include "kernel.h"
 #include "parallel_for.h"
 #include "ray.h"
@@ -86,6 +87,8 @@ void Scene::occluded_isa(const T* origins, const T* directions, size_t n, double
 
 }  // namespace sensorsim
 
+#include "trace_instances.h"  // a two-level scene's instance pass (instances.h)
+
 SENSORSIM_TRACE_END
 
 /// The entry points a trace_<isa>.cpp instantiates for its tag (inside namespace sensorsim).
@@ -97,5 +100,9 @@ SENSORSIM_TRACE_END
     template void Scene::occluded_isa<Tag, float>(const float*, const float*, size_t, double, double, uint8_t*, \
                                                   int) const;                                                 \
     template void Scene::occluded_isa<Tag, double>(const double*, const double*, size_t, double, double,      \
-                                                   uint8_t*, int) const;
+                                                   uint8_t*, int) const;                                      \
+    template void Instances::cast_isa<Tag>(const std::vector<PreparedMotion>&, const std::vector<TopNode>&,   \
+                                           const std::vector<uint32_t>&, const double*, const double*,        \
+                                           const double*, size_t, double, double, double, double,             \
+                                           const HitOutputs&, const InstanceOutputs&, int) const;
 

@@ -1,0 +1,374 @@
+"""Scenes that move: static geometry plus actors (a mesh on a trajectory), cast at each ray's time.
+
+An :class:`ActorScene` holds the static triangles in one native Scene, as a scene without actors
+has them, and every distinct actor mesh once, as a native Scene of its own (a bottom-level tree
+with its own anchor); each moving actor is an instance of its mesh in the core's top level
+(``src/core/instances.h``), so a mesh driven by a hundred actors is stored once. A still actor (a
+pose, no trajectory) is static geometry: its triangles are placed in the world when the scene is
+built, and it costs nothing per cast.
+
+Time. :meth:`ActorScene.cast_rays` takes each ray's time (``times``, on the actors' trajectory
+clock). The rays are grouped by the segments between the trajectories' pose times (the union of
+every moving actor's ``times_s``); within one group every actor moves along one straight,
+constant-rate segment of its trajectory, so the core, given each actor's pose at the group's
+first and last ray time, interpolates every ray's own pose exactly as the trajectory does
+(position linearly, orientation by slerp). There is no block-time approximation: the position
+error of a point on an actor is the float rounding of the cast (micrometres), however fast the
+actor moves. A time outside an actor's trajectory is an error naming that actor.
+
+Ids. Geometry ids number the static geometries first (0 .. G-1, as given), then one per actor
+(G + its index in ``actors``); ``actor_ids`` in the hits is the actor's index, -1 for static
+geometry and misses. A hit on an actor has the primitive id of its mesh's faces.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any, Protocol
+
+import numpy as np
+
+from sensorsim.errors import InvalidInputError
+from sensorsim.geometry import validation
+from sensorsim.geometry.hits import OUTPUTS, RayHits
+from sensorsim.geometry.scene import Scene, native, thread_count
+
+
+class Motion(Protocol):
+    """A trajectory as the core reads one (``sensorsim.sensors.pose.Trajectory`` is one)."""
+
+    @property
+    def times_s(self) -> np.ndarray: ...
+
+    def sample(self, times_s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Positions (N, 3) and unit quaternions (N, 4), x, y, z, w, at times (N,)."""
+        ...
+
+
+@dataclass(frozen=True)
+class Actor:
+    """One actor: which mesh of the scene's ``meshes`` it is, and how it moves.
+
+    motion : a trajectory, or None for a still actor at ``position`` / ``orientation`` (x, y, z, w).
+    name : what reflectivity tables and errors call it. key : where it was given (``actors[2]``).
+    """
+
+    mesh: int
+    motion: Motion | None = None
+    position: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    orientation: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 1.0)
+    name: str = ""
+    key: str = ""
+
+
+@dataclass(frozen=True)
+class ActorHits(RayHits):
+    """:class:`RayHits` plus ``actor_ids`` (S int32): the actor hit, -1 for static geometry or none."""
+
+    actor_ids: np.ndarray | None = None
+
+
+def _rotate(q: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """Vectors (N, 3) turned by unit quaternions (x, y, z, w), (4,) or (N, 4)."""
+    u, w = q[..., :3], q[..., 3:4]
+    uv = np.cross(u, v)
+    return v + 2.0 * (w * uv + np.cross(u, uv))
+
+
+class ActorScene:
+    """Static meshes plus actors on meshes of their own (see the module docstring).
+
+    static : ``(vertices, faces)`` pairs, one geometry each. meshes : ``(vertices, faces)`` pairs,
+    the actors' distinct meshes. actors : :class:`Actor`, each naming one of ``meshes``.
+    static_names : names of the static geometries (reflectivity by name). threads, kernel, simd :
+    as :class:`~sensorsim.geometry.scene.Scene`.
+    """
+
+    #: the scan pipeline passes each ray's time to a scene that says it moves
+    moves = True
+
+    def __init__(
+        self,
+        static: Sequence[tuple[Any, Any]],
+        meshes: Sequence[tuple[Any, Any]],
+        actors: Sequence[Actor],
+        *,
+        static_names: Sequence[str] | None = None,
+        threads: int | None = None,
+        kernel: str = "auto",
+        simd: str = "auto",
+    ):
+        arrays = [validation.mesh_arrays(v, f) for v, f in static]
+        mesh_arrays = []
+        for index, (v, f) in enumerate(meshes):
+            try:
+                mesh_arrays.append(validation.mesh_arrays(v, f))
+            except InvalidInputError as error:
+                raise InvalidInputError(f"meshes[{index}].{error.field}", error.message) from None
+        self.actors = tuple(actors)
+        for index, actor in enumerate(self.actors):
+            key = actor.key or f"actors[{index}]"
+            if not isinstance(actor, Actor):
+                raise InvalidInputError(key, f"must be an Actor, got {type(actor).__name__}")
+            if isinstance(actor.mesh, bool) or not 0 <= actor.mesh < len(mesh_arrays):
+                raise InvalidInputError(f"{key}.mesh", f"names mesh {actor.mesh!r}; the scene has {len(mesh_arrays)}")
+        static_count = len(arrays)
+        # Still actors become static geometry (module docstring); their geometry ids are remapped
+        # to the actor ids' range after each cast.
+        geometry_of_static = list(range(static_count))
+        self._moving: list[int] = []
+        for index, actor in enumerate(self.actors):
+            if actor.motion is None:
+                vertices, faces = mesh_arrays[actor.mesh]
+                q = np.array(actor.orientation, dtype=np.float64)
+                placed = _rotate(q / np.linalg.norm(q), vertices) + np.array(actor.position, dtype=np.float64)
+                arrays.append((placed, faces))
+                geometry_of_static.append(static_count + index)
+            else:
+                self._moving.append(index)
+        nthreads = thread_count(threads)
+        self.static = Scene.from_meshes(arrays, threads=nthreads, kernel=kernel, simd=simd) if arrays else None
+        used = sorted({self.actors[i].mesh for i in self._moving})
+        self._mesh_slot = {mesh: slot for slot, mesh in enumerate(used)}
+        self.meshes = [Scene.from_meshes([mesh_arrays[m]], threads=nthreads, kernel=kernel, simd=simd) for m in used]
+        self._instances = native.Instances([m._native for m in self.meshes]) if self.meshes else None
+        self._geometry_of_static = np.array(geometry_of_static + [-1], dtype=np.int32)  # [-1]: a miss stays -1
+        self.static_count = static_count
+        self.geometry_count = static_count + len(self.actors)
+        names = list(static_names) if static_names is not None else [f"static{i}" for i in range(static_count)]
+        self.geometry_names: list[str] | None = names + [a.name or f"actor{i}" for i, a in enumerate(self.actors)]
+        knots = [np.asarray(self.actors[i].motion.times_s, dtype=np.float64) for i in self._moving]  # type: ignore[union-attr]
+        self._knots = np.unique(np.concatenate(knots)) if knots else np.zeros(0)
+        #: the time a cast without ``times`` sees the actors at
+        self.time_s = float(self._knots[0]) if self._knots.size else 0.0
+
+    @property
+    def stats(self) -> dict:
+        """The static scene's and the meshes' bytes, counts of actors and distinct meshes."""
+        mesh_bytes = sum(m.stats["bytes"] for m in self.meshes)
+        static_bytes = self.static.stats["bytes"] if self.static is not None else 0
+        return {
+            "actors": len(self.actors),
+            "moving_actors": len(self._moving),
+            "meshes": len(self.meshes),
+            "bytes_static": static_bytes,
+            "bytes_meshes": mesh_bytes,
+            # per cast and moving actor: its two poses and its share of the top level (instances.h)
+            "bytes_per_instance": 2 * 7 * 8 + 4 + 168 + 2 * 56,
+            "triangles_kept": (self.static.stats["triangles_kept"] if self.static is not None else 0)
+            + sum(m.stats["triangles_kept"] for m in self.meshes),
+        }
+
+    def cast_rays(
+        self,
+        origins: Any,
+        directions: Any,
+        t_min: float = 0.0,
+        t_max: float = np.inf,
+        *,
+        outputs: Sequence[str] | None = None,
+        threads: int | None = None,
+        times: Any = None,
+    ) -> ActorHits:
+        """Closest hit of every ray, each actor where it is at the ray's time.
+
+        times : S float (or one number) seconds on the actors' clock; default :attr:`time_s`.
+        Everything else as :meth:`Scene.cast_rays`; ``actor_ids`` is always given.
+        """
+        o, d, shape = validation.ray_arrays(origins, directions)
+        low, high = validation.ray_interval(t_min, t_max)
+        wanted = validation.outputs(outputs, OUTPUTS)
+        nthreads = thread_count(threads)
+        n = o.shape[0]
+        o = np.ascontiguousarray(o, dtype=np.float64)
+        d = np.ascontiguousarray(d, dtype=np.float64)
+        ray_times = self._times(times, shape, n)
+        t_hit = np.empty(n, dtype=np.float32)
+        prim = np.empty(n, dtype=np.int32) if "primitive_ids" in wanted else None
+        geom = np.empty(n, dtype=np.int32)  # always: static ids are remapped (still actors), prim offsets
+        uvs = np.empty((n, 2), dtype=np.float32) if "primitive_uvs" in wanted else None
+        normals = np.empty((n, 3), dtype=np.float32) if "primitive_normals" in wanted else None
+        instance = np.empty(n, dtype=np.int32)
+        columns = shape[-1] if len(shape) >= 2 else 0
+        static_native = self.static._native if self.static is not None else None
+        if self._instances is None:
+            if static_native is not None:
+                static_native.cast(o, d, low, high, t_hit, prim, geom, uvs, normals, nthreads, columns)
+            else:
+                t_hit.fill(np.inf)
+                geom.fill(-1)
+                if prim is not None:
+                    prim.fill(-1)
+                for array in (uvs, normals):
+                    if array is not None:
+                        array.fill(0.0)
+            instance.fill(-1)
+        else:
+            groups = np.searchsorted(self._knots, ray_times, side="right") if n else np.zeros(0, np.intp)
+            if n and groups.min() == groups.max():
+                self._cast_group(static_native, o, d, ray_times, low, high, columns, nthreads,
+                                 (t_hit, prim, geom, uvs, normals, instance))  # fmt: skip
+            else:
+                for group in np.unique(groups):
+                    rows = np.flatnonzero(groups == group)
+                    parts = tuple(None if a is None else np.empty((rows.size,) + a.shape[1:], a.dtype)
+                                  for a in (t_hit, prim, geom, uvs, normals, instance))  # fmt: skip
+                    self._cast_group(static_native, o[rows], d[rows], ray_times[rows], low, high, 0, nthreads, parts)
+                    for whole, part in zip((t_hit, prim, geom, uvs, normals, instance), parts):
+                        if whole is not None and part is not None:
+                            whole[rows] = part
+        on_actor = instance >= 0
+        actor_of_instance = np.array(self._moving, dtype=np.int32)
+        actor_ids = np.full(n, -1, dtype=np.int32)
+        actor_ids[on_actor] = actor_of_instance[instance[on_actor]]
+        on_static = (~on_actor) & (geom >= 0)
+        if prim is not None and self.static is not None and self.static.geometry_count > 1:
+            prim[on_static] -= self.static._face_offsets[geom[on_static]]
+        geometry = self._geometry_of_static[geom]  # -1 (a miss) indexes the trailing -1
+        still = on_static & (geometry >= self.static_count)
+        actor_ids[still] = geometry[still] - self.static_count
+        geometry[on_actor] = self.static_count + actor_ids[on_actor]
+
+        def shaped(array: np.ndarray | None) -> np.ndarray | None:
+            return None if array is None else array.reshape(shape + array.shape[1:])
+
+        return ActorHits(
+            t_hit.reshape(shape),
+            shaped(prim),
+            shaped(geometry) if "geometry_ids" in wanted else None,
+            shaped(uvs),
+            shaped(normals),
+            actor_ids=actor_ids.reshape(shape),
+        )
+
+    def _times(self, times: Any, shape: tuple[int, ...], n: int) -> np.ndarray:
+        if times is None:
+            return np.full(n, self.time_s, dtype=np.float64)
+        try:
+            array = np.asarray(times, dtype=np.float64)
+        except (TypeError, ValueError):
+            raise InvalidInputError("times", "must be numbers (seconds)") from None
+        if array.ndim == 0:
+            array = np.full(n, float(array))
+        elif array.shape != shape:
+            raise InvalidInputError("times", f"must have the rays' shape {shape}, got {array.shape}")
+        array = np.ascontiguousarray(array.reshape(-1))
+        if not np.all(np.isfinite(array)):
+            raise InvalidInputError("times", "must be finite")
+        return array
+
+    def _poses(self, times: np.ndarray) -> np.ndarray:
+        """(moving actors, len(times), 7) rows x, y, z, qx, qy, qz, qw of every moving actor."""
+        rows = np.empty((len(self._moving), times.shape[0], 7), dtype=np.float64)
+        for slot, index in enumerate(self._moving):
+            actor = self.actors[index]
+            assert actor.motion is not None  # the moving ones
+            try:
+                positions, orientations = actor.motion.sample(times)
+            except InvalidInputError as error:
+                key = actor.key or f"actors[{index}]"
+                raise InvalidInputError(f"{key}.trajectory", error.message) from None
+            rows[slot, :, :3] = positions
+            rows[slot, :, 3:] = orientations
+        return rows
+
+    def _cast_group(
+        self,
+        static_native: Any,
+        o: np.ndarray,
+        d: np.ndarray,
+        times: np.ndarray,
+        low: float,
+        high: float,
+        columns: int,
+        threads: int,
+        out: tuple[np.ndarray | None, ...],
+    ) -> None:
+        """One group of rays within one segment of every trajectory: the actors' poses at the
+        group's first and last time, the core interpolating each ray's between them."""
+        assert self._instances is not None
+        t0, t1 = (float(times.min()), float(times.max())) if times.size else (self.time_s, self.time_s)
+        ends = self._poses(np.array([t0, t1]))
+        mesh = np.array([self._mesh_slot[self.actors[i].mesh] for i in self._moving], dtype=np.int32)
+        t_hit, prim, geom, uvs, normals, instance = out
+        self._instances.cast(
+            static_native,
+            o,
+            d,
+            times,
+            low,
+            high,
+            mesh,
+            np.ascontiguousarray(ends[:, 0]),
+            np.ascontiguousarray(ends[:, 1]),
+            t0,
+            t1,
+            t_hit,
+            prim,
+            geom,
+            uvs,
+            normals,
+            instance,
+            threads,
+            columns,
+        )
+
+    def test_occlusions(
+        self,
+        origins: Any,
+        directions: Any,
+        t_min: float = 0.0,
+        t_max: float = np.inf,
+        *,
+        threads: int | None = None,
+        times: Any = None,
+    ) -> np.ndarray:
+        """S bool: whether anything, actors where they are at ``times``, is hit within [t_min, t_max]."""
+        return self.cast_rays(origins, directions, t_min, t_max, outputs=(), threads=threads, times=times).hit
+
+    def velocities(self, points: Any, actor_ids: Any, times: Any) -> np.ndarray:
+        """(N, 3) float64 world velocity (m/s) of the surface points (N, 3) of actors ``actor_ids``
+        (N; -1: static, velocity 0) at ``times`` (N): the actor's linear velocity plus its angular
+        velocity crossed with the point's offset from the actor's origin, on the trajectory
+        segment that holds the time (the right-hand one at a pose time)."""
+        p = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+        ids = np.asarray(actor_ids).reshape(-1)
+        t = np.asarray(times, dtype=np.float64).reshape(-1)
+        velocity = np.zeros_like(p)
+        for index in np.unique(ids[ids >= 0]):
+            actor = self.actors[int(index)]
+            if actor.motion is None:
+                continue
+            rows = np.flatnonzero(ids == index)
+            knots = np.asarray(actor.motion.times_s, dtype=np.float64)
+            seg = np.clip(np.searchsorted(knots, t[rows], side="right") - 1, 0, knots.size - 2)
+            t0, t1 = knots[seg], knots[seg + 1]
+            (p0, q0), (p1, q1) = actor.motion.sample(t0), actor.motion.sample(t1)
+            position, _ = actor.motion.sample(t[rows])
+            linear = (p1 - p0) / (t1 - t0)[:, None]
+            # the rotation from q0 to q1 (world frame, shorter arc) as an angular velocity
+            q0_conj = q0 * np.array([-1.0, -1.0, -1.0, 1.0])
+            rel = _multiply(q1, q0_conj)
+            rel = np.where(rel[:, 3:4] < 0.0, -rel, rel)
+            sin_half = np.linalg.norm(rel[:, :3], axis=1)
+            angle = 2.0 * np.arctan2(sin_half, rel[:, 3])
+            axis = np.divide(rel[:, :3], sin_half[:, None], out=np.zeros_like(rel[:, :3]), where=sin_half[:, None] > 0)
+            omega = axis * (angle / (t1 - t0))[:, None]
+            velocity[rows] = linear + np.cross(omega, p[rows] - position)
+        return velocity
+
+
+def _multiply(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Hamilton products a * b of quaternions (N, 4), x, y, z, w."""
+    ax, ay, az, aw = np.moveaxis(a, -1, 0)
+    bx, by, bz, bw = np.moveaxis(b, -1, 0)
+    return np.stack(
+        [
+            aw * bx + ax * bw + ay * bz - az * by,
+            aw * by - ax * bz + ay * bw + az * bx,
+            aw * bz + ax * by - ay * bx + az * bw,
+            aw * bw - ax * bx - ay * by - az * bz,
+        ],
+        axis=-1,
+    )
