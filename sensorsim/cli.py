@@ -18,6 +18,7 @@ COMMANDS = {
 }
 BENCHES = {
     "numerics": ("sensorsim.bench.numerics", "accuracy against run time of every ray/triangle kernel, to DIR"),
+    "actors": ("sensorsim.bench.actors", "100 moving instanced cars on the street against the same triangles static"),
     "scan": ("sensorsim.bench.scan", "points/s end to end (config to file) for an OS1-128, stage by stage"),
     "service": ("sensorsim.bench.service", "the HTTP service against a real server: first byte, memory, load, crash"),
 }

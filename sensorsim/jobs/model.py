@@ -21,6 +21,12 @@ and where each frame goes::
     ideal: false                     # true: no noise, dropout or quantisation (ground truth)
     reflectivity: 0.5                # a number, or {geometry name or id: value, default: value}
     threads: null                    # cast threads (default: all cores)
+    actors:                          # optional: meshes that move through the scene
+      - mesh: car.obj                #   a mesh file (relative to the job file), or scene: builtin:NAME / a file
+        name: car                    #   optional: what geometry names and reflectivity call it
+        trajectory:                  #   timed poses (position linear, orientation slerp), or one
+          - {time_s: 0.0, position: [0, 5, 0]}   # pose without time_s: an actor standing still
+          - {time_s: 1.0, position: [20, 5, 0]}
 
 The format of each file follows its extension (``sensorsim.jobs.outputs``). Mesh and sensor
 paths are relative to the job file; output paths are relative to the current directory (where
@@ -46,9 +52,10 @@ from sensorsim.errors import InvalidInputError
 from sensorsim.jobs.outputs import product_of
 from sensorsim.jobs.runner import Frame, plan_frames
 from sensorsim.jobs.scenes import check_scene_spec, scene_path
+from sensorsim.sensors.actor_points import split_fields
 from sensorsim.sensors.config import SensorConfig, invalid_input, load_sensor, read_yaml
 from sensorsim.sensors.measure import optional_fields, reflectivity_table
-from sensorsim.sensors.pose import Pose, TimedPose, Trajectory, trajectory_of
+from sensorsim.sensors.pose import Pose, TimedPose, Trajectory, motion_of, trajectory_of
 
 PLACEHOLDERS = ("sensor", "frame", "time")
 
@@ -69,6 +76,15 @@ class SensorEntry(_Model):
     name: str | None = Field(default=None, min_length=1, description="what {sensor} stands for")
 
 
+class ActorEntry(_Model):
+    """An actor: a mesh file or a scene (builtin:NAME or a file), and how it moves."""
+
+    mesh: str | None = Field(default=None, min_length=1, description="a mesh file")
+    scene: str | None = Field(default=None, min_length=1, description="builtin:NAME or a scene file")
+    name: str | None = Field(default=None, min_length=1, description="its geometry name")
+    trajectory: list[TimedPose] = Field(min_length=1, description="timed poses, or one pose without time_s")
+
+
 class JobFile(_Model):
     """The job file's schema (after :func:`_normalise`: sensors and poses as mappings)."""
 
@@ -83,6 +99,7 @@ class JobFile(_Model):
     ideal: bool = False
     reflectivity: float | dict[int | str, float] | None = None
     threads: int | None = Field(default=None, ge=1)
+    actors: list[ActorEntry] = Field(default_factory=list)
 
 
 # ---------------------------------------------------------------- the resolved job
@@ -96,6 +113,16 @@ class JobSensor:
     config: SensorConfig
     output: str
     key: str  # where it is in the file, "sensors[i]"
+
+
+@dataclass(frozen=True)
+class JobActor:
+    """One actor of a job: where its mesh comes from (a path or builtin:NAME), its motion."""
+
+    name: str
+    source: str
+    motion: Pose | Trajectory
+    key: str  # where it is in the file, "actors[i]"
 
 
 @dataclass(frozen=True)
@@ -116,6 +143,7 @@ class Job:
     threads: int | None
     source: Path | None = None
     frames: tuple[Frame, ...] = field(default=())
+    actors: tuple[JobActor, ...] = ()
 
 
 def load_job(source: Any, *, base_dir: str | Path | None = None) -> Job:
@@ -186,7 +214,8 @@ def _normalise(data: dict) -> dict:
 def _resolve(model: JobFile, base: Path, path: Path | None) -> Job:
     scene = scene_path(model.scene, base)
     check_scene_spec(scene, "scene")
-    fields = optional_fields(model.fields, key="fields")
+    measured, actor_fields = split_fields(model.fields)  # actor_id, velocity: sensors.actor_points
+    fields = optional_fields(measured, key="fields") + actor_fields
     if isinstance(model.reflectivity, Mapping):  # names are resolved against the scene when it is open
         reflectivity_table(
             {(k if not isinstance(k, str) or k == "default" else 0): v for k, v in model.reflectivity.items()}
@@ -246,6 +275,7 @@ def _resolve(model: JobFile, base: Path, path: Path | None) -> Job:
         period = model.trajectory.frame_period_s
         max_frames = model.trajectory.max_frames
     return Job(
+        actors=_actors(model.actors, base),
         scene=scene,
         sensors=tuple(sensors),
         poses=poses,
@@ -260,6 +290,34 @@ def _resolve(model: JobFile, base: Path, path: Path | None) -> Job:
         threads=model.threads,
         source=path,
     )
+
+
+def _actors(entries: list[ActorEntry], base: Path) -> tuple[JobActor, ...]:
+    actors = []
+    for index, entry in enumerate(entries):
+        key = f"actors[{index}]"
+        if (entry.mesh is None) == (entry.scene is None):
+            raise InvalidInputError(
+                key, "give either mesh: (a mesh file) or scene: (builtin:NAME or a file), one of them"
+            )
+        source_key = f"{key}.mesh" if entry.mesh is not None else f"{key}.scene"
+        source = scene_path(entry.mesh or entry.scene or "", base)
+        if entry.mesh is not None and source.startswith("builtin:"):
+            raise InvalidInputError(
+                source_key, f"is a mesh file; a built-in scene goes under scene:, got {entry.mesh!r}"
+            )
+        check_scene_spec(source, source_key)
+        try:
+            motion = motion_of(entry.trajectory, field=f"{key}.trajectory")
+        except InvalidInputError as error:
+            if error.field and error.field.startswith(key):
+                raise  # names the pose already
+            numbered = re.fullmatch(r"trajectory\.times_s\[(\d+)\]", error.field or "")
+            where = f"{key}.trajectory[{numbered.group(1)}].time_s" if numbered else f"{key}.trajectory"
+            raise InvalidInputError(where, error.message) from None
+        name = entry.name or Path(source.removeprefix("builtin:")).stem
+        actors.append(JobActor(name=name, source=source, motion=motion, key=key))
+    return tuple(actors)
 
 
 def _check_pattern(pattern: str, key: str) -> None:

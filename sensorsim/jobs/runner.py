@@ -99,7 +99,7 @@ def run_job(
 ) -> list[tuple[Path, int]]:
     """Runs every frame of ``job``: opens the scene once, scans, writes. Returns ``(path, points)``
     per file (points: valid pixels for an image). ``progress`` has ``advance(note)``."""
-    scene = open_scene(job.scene, threads=job.threads)
+    scene = open_scene(job.scene, threads=job.threads, actors=job.actors)
     written = []
     for frame in job.frames:
         sensor = job.sensors[frame.sensor_index]

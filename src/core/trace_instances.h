@@ -40,6 +40,7 @@ SENSORSIM_INLINE bool enters_box(const TopNode& node, const double o[3], const d
 struct PoseAt {
     double r[3][3];
     double p[3];
+    bool identity;  // no turn: normals are the mesh's own floats, as a static scene reports them
 };
 
 SENSORSIM_INLINE void pose_at(const PreparedMotion& m, double s, PoseAt& pose) {
@@ -50,6 +51,7 @@ SENSORSIM_INLINE void pose_at(const PreparedMotion& m, double s, PoseAt& pose) {
         motion_rotation(m, s, q);
     }
     const double x = q[0], y = q[1], z = q[2], w = q[3];
+    pose.identity = x == 0.0 && y == 0.0 && z == 0.0;
     pose.r[0][0] = 1 - 2 * (y * y + z * z), pose.r[0][1] = 2 * (x * y - z * w), pose.r[0][2] = 2 * (x * z + y * w);
     pose.r[1][0] = 2 * (x * y + z * w), pose.r[1][1] = 1 - 2 * (x * x + z * z), pose.r[1][2] = 2 * (y * z - x * w);
     pose.r[2][0] = 2 * (x * z - y * w), pose.r[2][1] = 2 * (y * z + x * w), pose.r[2][2] = 1 - 2 * (x * x + y * y);
@@ -144,7 +146,12 @@ void Instances::cast_isa(const std::vector<PreparedMotion>& prepared, const std:
                 out.uv[2 * i] = best_hit.lam + 0.0f;
                 out.uv[2 * i + 1] = best_hit.mu + 0.0f;
             }
-            if (out.normal) {
+            if (out.normal && best_pose.identity) {
+                const Vec3f nl = record_normal(r);
+                out.normal[3 * i] = nl.x;
+                out.normal[3 * i + 1] = nl.y;
+                out.normal[3 * i + 2] = nl.z;
+            } else if (out.normal) {
                 const Vec3f nl = record_normal(r);
                 const double local[3] = {nl.x, nl.y, nl.z};
                 for (int a = 0; a < 3; ++a) {
