@@ -7,6 +7,7 @@ from typing import Any, Literal
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
 from sensorsim.sensors.pose import TimedPose
+from sensorsim.service.actors import ActorRequest
 
 
 class ErrorOut(BaseModel):
@@ -124,6 +125,11 @@ class ScanRequest(_SensorRequest):
     )
     frame: Literal["sensor", "world"] = Field("sensor", description="frame of x, y, z")
     organized: bool = Field(False, description="one point per ray, NaN where nothing was measured (not for las)")
+    actors: list[ActorRequest] = Field(
+        default_factory=list,
+        description="stored scenes moving through the scene on trajectories; each beam sees each where it is "
+        "when the beam fires (fields actor_id, velocity)",
+    )
 
 
 class DepthRequest(_SensorRequest):

@@ -12,7 +12,8 @@ clock). The rays are grouped by the segments between the trajectories' pose time
 every moving actor's ``times_s``); within one group every actor moves along one straight,
 constant-rate segment of its trajectory, so the core, given each actor's pose at the group's
 first and last ray time, interpolates every ray's own pose exactly as the trajectory does
-(position linearly, orientation by slerp). There is no block-time approximation: the position
+(position linearly, orientation by slerp). Groups are also cut at ``MAX_SPAN_S``, which keeps the
+top level's swept bounds tight and changes no result. There is no block-time approximation: the position
 error of a point on an actor is the float rounding of the cast (micrometres), however fast the
 actor moves. A time outside an actor's trajectory is an error naming that actor.
 
@@ -33,6 +34,11 @@ from sensorsim.errors import InvalidInputError
 from sensorsim.geometry import validation
 from sensorsim.geometry.hits import OUTPUTS, RayHits
 from sensorsim.geometry.scene import Scene, native, thread_count
+
+#: The longest time span one core call moves the actors over: the top level's bounds are swept
+#: over it, so a shorter span gives tighter bounds (a car at 15 m/s grows its box by 7.5 cm) for a
+#: call more (a 10 Hz sweep: 20). It changes no result: each ray's pose is its own time's.
+MAX_SPAN_S = 0.005
 
 
 class Motion(Protocol):
@@ -90,8 +96,8 @@ class ActorScene:
 
     def __init__(
         self,
-        static: Sequence[tuple[Any, Any]],
-        meshes: Sequence[tuple[Any, Any]],
+        static: Sequence[tuple[Any, Any]] | Scene,
+        meshes: Sequence[tuple[Any, Any] | Scene],
         actors: Sequence[Actor],
         *,
         static_names: Sequence[str] | None = None,
@@ -99,11 +105,15 @@ class ActorScene:
         kernel: str = "auto",
         simd: str = "auto",
     ):
-        arrays = [validation.mesh_arrays(v, f) for v, f in static]
-        mesh_arrays = []
-        for index, (v, f) in enumerate(meshes):
+        built_static = static if isinstance(static, Scene) else None
+        arrays = [] if built_static is not None else [validation.mesh_arrays(v, f) for v, f in static]  # type: ignore[union-attr]
+        mesh_arrays: list[tuple[np.ndarray, np.ndarray] | Scene] = []
+        for index, mesh in enumerate(meshes):
+            if isinstance(mesh, Scene):
+                mesh_arrays.append(mesh)
+                continue
             try:
-                mesh_arrays.append(validation.mesh_arrays(v, f))
+                mesh_arrays.append(validation.mesh_arrays(*mesh))
             except InvalidInputError as error:
                 raise InvalidInputError(f"meshes[{index}].{error.field}", error.message) from None
         self.actors = tuple(actors)
@@ -113,32 +123,39 @@ class ActorScene:
                 raise InvalidInputError(key, f"must be an Actor, got {type(actor).__name__}")
             if isinstance(actor.mesh, bool) or not 0 <= actor.mesh < len(mesh_arrays):
                 raise InvalidInputError(f"{key}.mesh", f"names mesh {actor.mesh!r}; the scene has {len(mesh_arrays)}")
-        static_count = len(arrays)
+        static_count = built_static.geometry_count if built_static is not None else len(arrays)
         # Still actors become static geometry (module docstring); their geometry ids are remapped
-        # to the actor ids' range after each cast.
+        # to the actor ids' range after each cast. A static scene given built (a service's cache)
+        # cannot take them in: they are then instances that do not move.
         geometry_of_static = list(range(static_count))
         self._moving: list[int] = []
+        self._motions: list[Motion] = []
         for index, actor in enumerate(self.actors):
-            if actor.motion is None:
-                vertices, faces = mesh_arrays[actor.mesh]
+            mesh = mesh_arrays[actor.mesh]
+            if actor.motion is None and built_static is None and not isinstance(mesh, Scene):
+                vertices, faces = mesh
                 q = np.array(actor.orientation, dtype=np.float64)
                 placed = _rotate(q / np.linalg.norm(q), vertices) + np.array(actor.position, dtype=np.float64)
                 arrays.append((placed, faces))
                 geometry_of_static.append(static_count + index)
             else:
                 self._moving.append(index)
+                self._motions.append(actor.motion or _Still(actor.position, actor.orientation))
         nthreads = thread_count(threads)
-        self.static = Scene.from_meshes(arrays, threads=nthreads, kernel=kernel, simd=simd) if arrays else None
+        if built_static is not None:
+            self.static: Scene | None = built_static
+        else:
+            self.static = Scene.from_meshes(arrays, threads=nthreads, kernel=kernel, simd=simd) if arrays else None
         used = sorted({self.actors[i].mesh for i in self._moving})
         self._mesh_slot = {mesh: slot for slot, mesh in enumerate(used)}
-        self.meshes = [Scene.from_meshes([mesh_arrays[m]], threads=nthreads, kernel=kernel, simd=simd) for m in used]
+        self.meshes = [_built(mesh_arrays[m], nthreads, kernel, simd) for m in used]
         self._instances = native.Instances([m._native for m in self.meshes]) if self.meshes else None
         self._geometry_of_static = np.array(geometry_of_static + [-1], dtype=np.int32)  # [-1]: a miss stays -1
         self.static_count = static_count
         self.geometry_count = static_count + len(self.actors)
         names = list(static_names) if static_names is not None else [f"static{i}" for i in range(static_count)]
         self.geometry_names: list[str] | None = names + [a.name or f"actor{i}" for i, a in enumerate(self.actors)]
-        knots = [np.asarray(self.actors[i].motion.times_s, dtype=np.float64) for i in self._moving]  # type: ignore[union-attr]
+        knots = [np.asarray(motion.times_s, dtype=np.float64) for motion in self._motions]
         self._knots = np.unique(np.concatenate(knots)) if knots else np.zeros(0)
         #: the time a cast without ``times`` sees the actors at
         self.time_s = float(self._knots[0]) if self._knots.size else 0.0
@@ -191,33 +208,20 @@ class ActorScene:
         normals = np.empty((n, 3), dtype=np.float32) if "primitive_normals" in wanted else None
         instance = np.empty(n, dtype=np.int32)
         columns = shape[-1] if len(shape) >= 2 else 0
-        static_native = self.static._native if self.static is not None else None
-        if self._instances is None:
-            if static_native is not None:
-                static_native.cast(o, d, low, high, t_hit, prim, geom, uvs, normals, nthreads, columns)
-            else:
-                t_hit.fill(np.inf)
-                geom.fill(-1)
-                if prim is not None:
-                    prim.fill(-1)
-                for array in (uvs, normals):
-                    if array is not None:
-                        array.fill(0.0)
-            instance.fill(-1)
+        # The static geometry first, on its own fast path, exactly as a scene without actors.
+        if self.static is not None:
+            self.static._native.cast(o, d, low, high, t_hit, prim, geom, uvs, normals, nthreads, columns)
         else:
-            groups = np.searchsorted(self._knots, ray_times, side="right") if n else np.zeros(0, np.intp)
-            if n and groups.min() == groups.max():
-                self._cast_group(static_native, o, d, ray_times, low, high, columns, nthreads,
-                                 (t_hit, prim, geom, uvs, normals, instance))  # fmt: skip
-            else:
-                for group in np.unique(groups):
-                    rows = np.flatnonzero(groups == group)
-                    parts = tuple(None if a is None else np.empty((rows.size,) + a.shape[1:], a.dtype)
-                                  for a in (t_hit, prim, geom, uvs, normals, instance))  # fmt: skip
-                    self._cast_group(static_native, o[rows], d[rows], ray_times[rows], low, high, 0, nthreads, parts)
-                    for whole, part in zip((t_hit, prim, geom, uvs, normals, instance), parts):
-                        if whole is not None and part is not None:
-                            whole[rows] = part
+            t_hit.fill(np.inf)
+            geom.fill(-1)
+            if prim is not None:
+                prim.fill(-1)
+            for array in (uvs, normals):
+                if array is not None:
+                    array.fill(0.0)
+        instance.fill(-1)
+        if self._instances is not None and n:
+            self._cast_instances(o, d, ray_times, low, high, nthreads, (t_hit, prim, geom, uvs, normals, instance))
         on_actor = instance >= 0
         actor_of_instance = np.array(self._moving, dtype=np.int32)
         actor_ids = np.full(n, -1, dtype=np.int32)
@@ -263,9 +267,8 @@ class ActorScene:
         rows = np.empty((len(self._moving), times.shape[0], 7), dtype=np.float64)
         for slot, index in enumerate(self._moving):
             actor = self.actors[index]
-            assert actor.motion is not None  # the moving ones
             try:
-                positions, orientations = actor.motion.sample(times)
+                positions, orientations = self._motions[slot].sample(times)
             except InvalidInputError as error:
                 key = actor.key or f"actors[{index}]"
                 raise InvalidInputError(f"{key}.trajectory", error.message) from None
@@ -273,46 +276,56 @@ class ActorScene:
             rows[slot, :, 3:] = orientations
         return rows
 
-    def _cast_group(
+    def _cast_instances(
         self,
-        static_native: Any,
         o: np.ndarray,
         d: np.ndarray,
         times: np.ndarray,
         low: float,
         high: float,
-        columns: int,
         threads: int,
         out: tuple[np.ndarray | None, ...],
     ) -> None:
-        """One group of rays within one segment of every trajectory: the actors' poses at the
-        group's first and last time, the core interpolating each ray's between them."""
+        """The instance pass over the static hits in ``out``, one core call per group of rays:
+        within one segment of every trajectory (so the core's interpolation is the trajectory's)
+        and at most MAX_SPAN_S long (so the actors' swept bounds stay tight)."""
         assert self._instances is not None
-        t0, t1 = (float(times.min()), float(times.max())) if times.size else (self.time_s, self.time_s)
-        ends = self._poses(np.array([t0, t1]))
+        segment = np.searchsorted(self._knots, times, side="right")
+        start = float(times.min())
+        window = np.floor((times - start) / MAX_SPAN_S).astype(np.int64)
+        key = segment.astype(np.int64) * (int(window.max()) + 1) + window
+        if key.min() == key.max():
+            groups: list[np.ndarray | None] = [None]
+            spans = [(start, float(times.max()))]
+        else:
+            order = np.argsort(key, kind="stable")
+            cuts = np.flatnonzero(np.diff(key[order])) + 1
+            groups = list(np.split(order.astype(np.int64), cuts))
+            spans = [(float(times[g].min()), float(times[g].max())) for g in groups]
+        ends = self._poses(np.array([t for span in spans for t in span]))  # one sampling per actor
         mesh = np.array([self._mesh_slot[self.actors[i].mesh] for i in self._moving], dtype=np.int32)
         t_hit, prim, geom, uvs, normals, instance = out
-        self._instances.cast(
-            static_native,
-            o,
-            d,
-            times,
-            low,
-            high,
-            mesh,
-            np.ascontiguousarray(ends[:, 0]),
-            np.ascontiguousarray(ends[:, 1]),
-            t0,
-            t1,
-            t_hit,
-            prim,
-            geom,
-            uvs,
-            normals,
-            instance,
-            threads,
-            columns,
-        )
+        for index, (rows, (t0, t1)) in enumerate(zip(groups, spans)):
+            self._instances.cast(
+                o,
+                d,
+                times,
+                rows,
+                low,
+                high,
+                mesh,
+                np.ascontiguousarray(ends[:, 2 * index]),
+                np.ascontiguousarray(ends[:, 2 * index + 1]),
+                t0,
+                t1,
+                t_hit,
+                prim,
+                geom,
+                uvs,
+                normals,
+                instance,
+                threads,
+            )
 
     def test_occlusions(
         self,
@@ -357,6 +370,25 @@ class ActorScene:
             omega = axis * (angle / (t1 - t0))[:, None]
             velocity[rows] = linear + np.cross(omega, p[rows] - position)
         return velocity
+
+
+class _Still:
+    """The motion of an instance that stands still (a still actor over a static scene given built)."""
+
+    times_s = np.zeros(0)
+
+    def __init__(self, position: Sequence[float], orientation: Sequence[float]):
+        q = np.array(orientation, dtype=np.float64)
+        self._position = np.array(position, dtype=np.float64)
+        self._orientation = q / np.linalg.norm(q)
+
+    def sample(self, times_s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        count = np.asarray(times_s).reshape(-1).shape[0]
+        return np.tile(self._position, (count, 1)), np.tile(self._orientation, (count, 1))
+
+
+def _built(mesh: tuple[np.ndarray, np.ndarray] | Scene, threads: int, kernel: str, simd: str) -> Scene:
+    return mesh if isinstance(mesh, Scene) else Scene.from_meshes([mesh], threads=threads, kernel=kernel, simd=simd)
 
 
 def _multiply(a: np.ndarray, b: np.ndarray) -> np.ndarray:

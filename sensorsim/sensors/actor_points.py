@@ -44,6 +44,16 @@ def split_fields(fields: Any) -> tuple[Any, tuple[str, ...]]:
     return rest, actor
 
 
+def with_actor_fields(dtype: np.dtype, wanted: tuple[str, ...]) -> np.dtype:
+    """The record dtype ``dtype`` becomes with the actor fields ``wanted`` (as :func:`add_actor_fields` makes it)."""
+    names = [name for field in ACTOR_FIELDS if field in wanted for name, _ in ACTOR_FIELDS[field]]
+    types = [np.dtype(kind) for field in ACTOR_FIELDS if field in wanted for _, kind in ACTOR_FIELDS[field]]
+    if not names:
+        return dtype
+    empty = np.zeros(0, dtype=dtype)
+    return recfunctions.append_fields(empty, names, [np.zeros(0, t) for t in types], usemask=False).dtype
+
+
 def moves(scene: Any) -> bool:
     """True for a scene whose geometry moves (it takes ray times)."""
     return bool(getattr(scene, "moves", False))

@@ -38,6 +38,7 @@ import numpy as np
 from sensorsim.errors import InvalidInputError, LimitExceededError, RequestTimeoutError
 from sensorsim.io.cloud import CloudMeta, cloud_dtype
 from sensorsim.io.formats import CLOUD_FORMATS, IMAGE_FORMATS, FileFormat
+from sensorsim.sensors.actor_points import split_fields, with_actor_fields
 from sensorsim.sensors.config import SensorConfig
 from sensorsim.sensors.firing import RayCaster
 from sensorsim.sensors.measure import IMAGE_CHANNELS, optional_fields
@@ -45,6 +46,7 @@ from sensorsim.sensors.pose import Pose, TimedPose, Trajectory, trajectory_of
 from sensorsim.sensors.scan import CastBlock, ScanPipeline
 from sensorsim.sensors.sensor_models import SensorModel, sensor_model
 from sensorsim.service import framing, sensors
+from sensorsim.service.actors import ActorRequest, actor_scene
 from sensorsim.service.store import SceneStore
 
 #: rays per block (rounded to whole columns)
@@ -151,8 +153,11 @@ def _pose_field(poses: Sequence[TimedPose]) -> str:
 def cloud_dtype_for(fields: Sequence[str] | None, frame: str) -> np.dtype:
     """The record dtype of a scan (what the sensor layer's ``measure`` makes): the required fields
     (x, y, z, intensity, ring, time) and the optional ones asked for; x, y, z float64 in the world
-    frame (float32 loses centimetres there). InvalidInputError ``fields[i]`` for an unknown name."""
-    return cloud_dtype(optional_fields(fields), xyz=np.float64 if frame == "world" else np.float32)
+    frame (float32 loses centimetres there); the actor fields last (sensors.actor_points).
+    InvalidInputError ``fields[i]`` for an unknown name."""
+    measured, actor_fields = split_fields(fields)
+    base = cloud_dtype(optional_fields(measured), xyz=np.float64 if frame == "world" else np.float32)
+    return with_actor_fields(base, actor_fields)
 
 
 def plan_scan(
@@ -168,8 +173,10 @@ def plan_scan(
     ideal: bool,
     seed: int | None,
     limits: Limits,
+    actors: Sequence[ActorRequest] = (),
 ) -> ScanPlan:
-    """Check a scan request completely and get its scene (built now if it is not cached).
+    """Check a scan request completely and get its scene (built now if it is not cached; with
+    ``actors``, the stored scene plus those actors, see :func:`actor_scene`).
 
     Blocking: call it off the event loop."""
     record = store.get(scene_id)
@@ -199,6 +206,8 @@ def plan_scan(
         raise InvalidInputError("organized", f"{format.upper()} cannot hold the NaN points of an organized cloud")
     sweeps = _motion(poses, model, _pose_field(poses), check_count)
     scene = store.scene(record.id)
+    if actors:
+        scene = actor_scene(store, scene, record.name, actors)
     return ScanPlan(
         scene=scene,
         config=model.config,

@@ -68,12 +68,13 @@ static sensorsim::RigidPose rigid_pose(const double* row) {
     return {{row[3], row[4], row[5], row[6]}, {row[0], row[1], row[2]}};
 }
 
-static void cast_instances(const sensorsim::Instances& self, const Scene* static_scene, Rays64 o, Rays64 d,
+static void cast_instances(const sensorsim::Instances& self, Rays64 o, Rays64 d,
                            nb::ndarray<const double, nb::shape<-1>, nb::c_contig, nb::device::cpu> times,
+                           std::optional<nb::ndarray<const int64_t, nb::shape<-1>, nb::c_contig, nb::device::cpu>> rows,
                            double t_min, double t_max,
                            nb::ndarray<const int32_t, nb::shape<-1>, nb::c_contig, nb::device::cpu> mesh,
                            Poses7 start, Poses7 end, double t0, double t1, OutT t, OutId prim, OutId geom, OutUv uv,
-                           OutN normal, OutId instance, int threads, size_t columns) {
+                           OutN normal, OutId instance, int threads) {
     const size_t n = o.shape(0), m = mesh.shape(0);
     if (d.shape(0) != n || times.shape(0) != n) throw std::invalid_argument("origins, directions and times differ in length");
     if (start.shape(0) != m || end.shape(0) != m) throw std::invalid_argument("mesh, start and end differ in length");
@@ -90,9 +91,11 @@ static void cast_instances(const sensorsim::Instances& self, const Scene* static
     }
     HitOutputs out{ptr(t), ptr(prim), ptr(geom), ptr(uv), ptr(normal)};
     sensorsim::InstanceOutputs inst{ptr(instance)};
+    const int64_t* row_data = rows ? rows->data() : nullptr;
+    const size_t k = rows ? rows->shape(0) : n;
     nb::gil_scoped_release release;
-    self.cast(static_scene, o.data(), d.data(), times.data(), n, columns, t_min, t_max, motions.data(), m, t0, t1, out,
-              inst, threads);
+    self.cast(o.data(), d.data(), times.data(), n, row_data, k, t_min, t_max, motions.data(), m, t0, t1, out, inst,
+              threads);
 }
 
 template <typename A>
@@ -288,11 +291,11 @@ NB_MODULE(_core, m) {
         });
     nb::class_<sensorsim::Instances>(m, "Instances")
         .def(nb::init<std::vector<const Scene*>>(), nb::arg("meshes"), nb::keep_alive<1, 2>())
-        .def("cast", &cast_instances, nb::arg("static_scene").none(), nb::arg("origins"), nb::arg("directions"),
-             nb::arg("times"), nb::arg("t_min"), nb::arg("t_max"), nb::arg("mesh"), nb::arg("start"), nb::arg("end"),
-             nb::arg("t0"), nb::arg("t1"), nb::arg("t").none(), nb::arg("prim").none(), nb::arg("geom").none(),
-             nb::arg("uv").none(), nb::arg("normal").none(), nb::arg("instance").none(), nb::arg("threads"),
-             nb::arg("columns") = 0)
+        .def("cast", &cast_instances, nb::arg("origins"), nb::arg("directions"), nb::arg("times"),
+             nb::arg("rows").none(), nb::arg("t_min"), nb::arg("t_max"), nb::arg("mesh"), nb::arg("start"),
+             nb::arg("end"), nb::arg("t0"), nb::arg("t1"), nb::arg("t").none(), nb::arg("prim").none(),
+             nb::arg("geom").none(), nb::arg("uv").none(), nb::arg("normal").none(), nb::arg("instance").none(),
+             nb::arg("threads"))
         .def("mesh_bounds", [](const sensorsim::Instances& self, size_t i) {
             if (i >= self.meshes()) throw std::out_of_range("no such mesh");
             double lo[3], hi[3];

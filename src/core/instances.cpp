@@ -154,10 +154,16 @@ void build_top_level(const std::vector<PreparedMotion>& prepared, std::vector<To
     build_range(prepared, order, 0, static_cast<uint32_t>(order.size()), 0, nodes);
 }
 
-void Instances::cast(const Scene* static_scene, const double* origins, const double* directions, const double* times,
-                     size_t n, size_t columns, double t_min, double t_max, const InstanceMotion* motions, size_t m,
-                     double t0, double t1, const HitOutputs& out, const InstanceOutputs& inst, int threads) const {
+void Instances::cast(const double* origins, const double* directions, const double* times, size_t n,
+                     const int64_t* rows, size_t k, double t_min, double t_max, const InstanceMotion* motions,
+                     size_t m, double t0, double t1, const HitOutputs& out, const InstanceOutputs& inst,
+                     int threads) const {
     if (!out.t) throw std::invalid_argument("a two-level cast needs the distances output");
+    if (rows)
+        for (size_t r = 0; r < k; ++r)
+            if (rows[r] < 0 || static_cast<size_t>(rows[r]) >= n) throw std::invalid_argument("a row is not a ray");
+    if (!rows) k = n;
+    if (k >= (size_t{1} << 32)) throw std::invalid_argument("at most 2**32 - 1 rays a two-level cast");
     if (!(t1 >= t0) || !std::isfinite(t0) || !std::isfinite(t1))
         throw std::invalid_argument("the instances' time span must be finite with t1 >= t0");
     std::vector<PreparedMotion> prepared(m);
@@ -180,14 +186,13 @@ void Instances::cast(const Scene* static_scene, const double* origins, const dou
         p.theta = std::acos(d);
         p.sin_theta = std::sin(p.theta);
         p.near = p.sin_theta < 1e-3;
-        bool same = true;
         for (int a = 0; a < 3; ++a) {
             p.p0[a] = motion.start.p[a];
             p.dp[a] = motion.end.p[a] - motion.start.p[a];
-            same = same && p.dp[a] == 0.0;
         }
-        for (int i = 0; i < 4; ++i) same = same && p.q0[i] == p.q1[i];
-        p.still = same;
+        p.turns = false;
+        for (int i = 0; i < 4; ++i) p.turns = p.turns || p.q0[i] != p.q1[i];
+        rotation_matrix(p.q0, p.r0);
 
         const std::array<double, 6>& b = bounds_[p.mesh];
         for (int a = 0; a < 3; ++a) p.lo[a] = kInf, p.hi[a] = -kInf;
@@ -211,30 +216,23 @@ void Instances::cast(const Scene* static_scene, const double* origins, const dou
     std::vector<uint32_t> order;
     build_top_level(prepared, top, order);
 
-    // The static geometry first, exactly as a scene without instances is cast.
-    if (static_scene) {
-        static_scene->cast(origins, directions, n, columns, t_min, t_max, out, threads);
-    } else {
-        for (size_t i = 0; i < n; ++i) {
-            out.t[i] = std::numeric_limits<float>::infinity();
-            if (out.prim) out.prim[i] = -1;
-            if (out.geom) out.geom[i] = -1;
-            if (out.uv) out.uv[2 * i] = out.uv[2 * i + 1] = 0.0f;
-            if (out.normal) out.normal[3 * i] = out.normal[3 * i + 1] = out.normal[3 * i + 2] = 0.0f;
+    if (inst.instance) {
+        if (rows) {
+            for (size_t r = 0; r < k; ++r) inst.instance[rows[r]] = -1;
+        } else {
+            for (size_t i = 0; i < n; ++i) inst.instance[i] = -1;
         }
     }
-    if (inst.instance)
-        for (size_t i = 0; i < n; ++i) inst.instance[i] = -1;
     if (top.empty()) return;
 #if defined(__x86_64__) || defined(__i386__)
     if (isa_ == Isa::Avx512)
-        return cast_isa<simd::Avx512>(prepared, top, order, origins, directions, times, n, t_min, t_max, t0, t1, out,
+        return cast_isa<simd::Avx512>(prepared, top, order, origins, directions, times, rows, k, t_min, t_max, t0, t1, out,
                                       inst, threads);
     if (isa_ == Isa::Avx2)
-        return cast_isa<simd::Avx2>(prepared, top, order, origins, directions, times, n, t_min, t_max, t0, t1, out,
+        return cast_isa<simd::Avx2>(prepared, top, order, origins, directions, times, rows, k, t_min, t_max, t0, t1, out,
                                     inst, threads);
 #endif
-    cast_isa<simd::Sse2>(prepared, top, order, origins, directions, times, n, t_min, t_max, t0, t1, out, inst,
+    cast_isa<simd::Sse2>(prepared, top, order, origins, directions, times, rows, k, t_min, t_max, t0, t1, out, inst,
                          threads);
 }
 

@@ -1,6 +1,7 @@
 // instances.h — the top level of a two-level scene: rigid instances of bottom-level meshes (each
 // a Scene with its own BVH and its own anchor, stored once however many instances use it), moving
-// over the span of one cast, over the static scene's hits.
+// over the span of one cast. The static geometry is a Scene of its own, cast first on its own fast
+// path (a scene without instances never comes here); the instance pass then refines those hits.
 //
 // Motion. Instance j moves over the cast's time span [t0, t1] from pose start_j to pose end_j:
 // its position linearly, its orientation by slerp along the shorter arc (the ego trajectory's
@@ -56,7 +57,8 @@ struct PreparedMotion {
     double p0[3], dp[3];  // p(s) = p0 + s dp
     double theta, sin_theta;
     bool near;       // sin(theta) < 1e-3: normalised linear interpolation (pose.py's slerp)
-    bool still;      // no motion over the span: the start pose for every ray
+    bool turns;      // the orientation changes over the span (else r0 serves every ray)
+    double r0[3][3];  // the rotation at the span's start
     double lo[3], hi[3];  // swept world bounds
 };
 
@@ -74,21 +76,22 @@ struct InstanceOutputs {
 };
 
 /// The bottom-level meshes of a two-level scene (not owned; the caller keeps them alive). Casting
-/// takes the static scene (or none) and the instances' motion of that cast.
+/// takes the static hits and the instances' motion of that cast.
 class Instances {
 public:
     explicit Instances(std::vector<const Scene*> meshes);
 
-    /// Closest hits of n world rays (double) over the static scene's geometry and every instance:
-    /// the static scene is cast as ever (its own fast path, `columns` as in Scene::cast); then each
-    /// ray walks the top level within its static hit, and an instance hit closer than the best so
-    /// far replaces it (ties: the static hit, then the lower instance index). Outputs as
-    /// Scene::cast, with an instance hit's primitive and geometry ids those of its mesh, its
-    /// normal turned into the world; inst.instance the instance index or -1. times (n): each
-    /// ray's time; the instances move over [t0, t1] (t1 >= t0). Deterministic at any thread count.
-    void cast(const Scene* static_scene, const double* origins, const double* directions, const double* times,
-              size_t n, size_t columns, double t_min, double t_max, const InstanceMotion* motions, size_t m,
-              double t0, double t1, const HitOutputs& out, const InstanceOutputs& inst, int threads) const;
+    /// Refines closest hits with the instances: out holds each ray's hit on the static geometry
+    /// already (a static Scene's cast, or misses); each of the rays `rows` (k indices into the n
+    /// rays; null: all n) walks the top level within its static hit, and an instance hit closer
+    /// than the best so far replaces it (ties: the static hit, then the lower instance index).
+    /// An instance hit's primitive and geometry ids are those of its mesh, its normal is turned
+    /// into the world; inst.instance (n) gets the instance index, -1 elsewhere (only the rows are
+    /// written). times (n): each ray's time; the instances move over [t0, t1] (t1 >= t0).
+    /// Deterministic at any thread count.
+    void cast(const double* origins, const double* directions, const double* times, size_t n, const int64_t* rows,
+              size_t k, double t_min, double t_max, const InstanceMotion* motions, size_t m, double t0, double t1,
+              const HitOutputs& out, const InstanceOutputs& inst, int threads) const;
 
     size_t meshes() const { return meshes_.size(); }
     /// The local bounds of mesh i (its frame, double), empty (lo > hi) for a mesh without triangles.
@@ -98,8 +101,8 @@ private:
     template <typename Simd>
     void cast_isa(const std::vector<PreparedMotion>& prepared, const std::vector<TopNode>& top,
                   const std::vector<uint32_t>& order, const double* origins, const double* directions,
-                  const double* times, size_t n, double t_min, double t_max, double t0, double t1,
-                  const HitOutputs& out, const InstanceOutputs& inst, int threads) const;
+                  const double* times, const int64_t* rows, size_t k, double t_min, double t_max, double t0,
+                  double t1, const HitOutputs& out, const InstanceOutputs& inst, int threads) const;
 
     std::vector<const Scene*> meshes_;
     std::vector<std::array<double, 6>> bounds_;  // per mesh: lo xyz, hi xyz in its frame

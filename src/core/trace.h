@@ -103,6 +103,6 @@ SENSORSIM_TRACE_END
                                                    uint8_t*, int) const;                                      \
     template void Instances::cast_isa<Tag>(const std::vector<PreparedMotion>&, const std::vector<TopNode>&,   \
                                            const std::vector<uint32_t>&, const double*, const double*,        \
-                                           const double*, size_t, double, double, double, double,             \
-                                           const HitOutputs&, const InstanceOutputs&, int) const;
+                                           const double*, const int64_t*, size_t, double, double, double,     \
+                                           double, const HitOutputs&, const InstanceOutputs&, int) const;
 

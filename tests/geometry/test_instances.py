@@ -208,17 +208,20 @@ def test_the_core_refuses_bad_instances_with_an_error_not_a_crash():
     pose = np.array([[0, 0, 0, 0, 0, 0, 1.0]])
     bad = np.array([[0, 0, 0, 0, 0, 0, 0.0]])
     with pytest.raises(ValueError, match="mesh"):
-        native.cast(None, o, d, np.zeros(1), 0.0, np.inf, np.array([3], np.int32), pose, pose, 0.0, 0.0,
+        native.cast(o, d, np.zeros(1), None, 0.0, np.inf, np.array([3], np.int32), pose, pose, 0.0, 0.0,
                     t, None, None, None, None, None, 1)  # fmt: skip
     with pytest.raises(ValueError, match="quaternion"):
-        native.cast(None, o, d, np.zeros(1), 0.0, np.inf, np.array([0], np.int32), bad, pose, 0.0, 0.0,
+        native.cast(o, d, np.zeros(1), None, 0.0, np.inf, np.array([0], np.int32), bad, pose, 0.0, 0.0,
                     t, None, None, None, None, None, 1)  # fmt: skip
     nan_pose = np.array([[np.nan, 0, 0, 0, 0, 0, 1.0]])
     with pytest.raises(ValueError, match="finite"):
-        native.cast(None, o, d, np.zeros(1), 0.0, np.inf, np.array([0], np.int32), nan_pose, pose, 0.0, 0.0,
+        native.cast(o, d, np.zeros(1), None, 0.0, np.inf, np.array([0], np.int32), nan_pose, pose, 0.0, 0.0,
                     t, None, None, None, None, None, 1)  # fmt: skip
+    with pytest.raises(ValueError, match="row"):
+        native.cast(o, d, np.zeros(1), np.array([1], np.int64), 0.0, np.inf, np.array([0], np.int32), pose, pose,
+                    0.0, 0.0, t, None, None, None, None, None, 1)  # fmt: skip
     with pytest.raises(ValueError, match="span"):
-        native.cast(None, o, d, np.zeros(1), 0.0, np.inf, np.array([0], np.int32), pose, pose, 1.0, 0.0,
+        native.cast(o, d, np.zeros(1), None, 0.0, np.inf, np.array([0], np.int32), pose, pose, 1.0, 0.0,
                     t, None, None, None, None, None, 1)  # fmt: skip
 
 

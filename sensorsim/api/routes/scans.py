@@ -148,6 +148,7 @@ async def scan(
         ideal=body.ideal,
         seed=body.seed,
         limits=_limits(settings),
+        actors=body.actors,
     )
     stop = threading.Event()
     chunks = scans.scan_chunks(plan, stop, on_rays=metrics.rays_cast.inc)
