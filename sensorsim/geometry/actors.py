@@ -13,9 +13,9 @@ every moving actor's ``times_s``); within one group every actor moves along one 
 constant-rate segment of its trajectory, so the core, given each actor's pose at the group's
 first and last ray time, interpolates every ray's own pose exactly as the trajectory does
 (position linearly, orientation by slerp). Groups are also cut at ``MAX_SPAN_S``, which keeps the
-top level's swept bounds tight and changes no result. There is no block-time approximation: the position
-error of a point on an actor is the float rounding of the cast (micrometres), however fast the
-actor moves. A time outside an actor's trajectory is an error naming that actor.
+top level's swept bounds tight (and changes results only by rounding). There is no block-time
+approximation: the position error of a point on an actor is the float rounding of the cast
+(micrometres), however fast the actor moves. A time outside an actor's trajectory is an error naming that actor.
 
 Ids. Geometry ids number the static geometries first (0 .. G-1, as given), then one per actor
 (G + its index in ``actors``); ``actor_ids`` in the hits is the actor's index, -1 for static
@@ -26,7 +26,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any, Protocol
+from typing import Any, Protocol, cast
 
 import numpy as np
 
@@ -37,7 +37,8 @@ from sensorsim.geometry.scene import Scene, native, thread_count
 
 #: The longest time span one core call moves the actors over: the top level's bounds are swept
 #: over it, so a shorter span gives tighter bounds (a car at 15 m/s grows its box by 7.5 cm) for a
-#: call more (a 10 Hz sweep: 20). It changes no result: each ray's pose is its own time's.
+#: call more (a 10 Hz sweep: 20). Each ray's pose stays its own time's: the cut changes results
+#: only by the rounding of the interpolation between other end poses.
 MAX_SPAN_S = 0.005
 
 
@@ -50,6 +51,14 @@ class Motion(Protocol):
     def sample(self, times_s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Positions (N, 3) and unit quaternions (N, 4), x, y, z, w, at times (N,)."""
         ...
+
+
+class _Tabled(Protocol):
+    """A motion that holds its poses as tables (a Trajectory): interpolated in batches."""
+
+    times_s: np.ndarray
+    positions: np.ndarray
+    orientations: np.ndarray
 
 
 @dataclass(frozen=True)
@@ -155,6 +164,23 @@ class ActorScene:
         self.geometry_count = static_count + len(self.actors)
         names = list(static_names) if static_names is not None else [f"static{i}" for i in range(static_count)]
         self.geometry_names: list[str] | None = names + [a.name or f"actor{i}" for i, a in enumerate(self.actors)]
+        # moving actors whose trajectories share pose times, interpolated together (_poses)
+        shared: dict[bytes, list[int]] = {}
+        self._single: list[int] = []
+        for slot, motion in enumerate(self._motions):
+            if hasattr(motion, "positions") and hasattr(motion, "orientations") and len(motion.times_s) >= 2:
+                shared.setdefault(np.asarray(motion.times_s, dtype=np.float64).tobytes(), []).append(slot)
+            else:
+                self._single.append(slot)
+        self._batches = [
+            (
+                slots,
+                np.asarray(self._motions[slots[0]].times_s, dtype=np.float64),
+                np.stack([np.asarray(cast(_Tabled, self._motions[i]).positions, dtype=np.float64) for i in slots]),
+                np.stack([np.asarray(cast(_Tabled, self._motions[i]).orientations, dtype=np.float64) for i in slots]),
+            )
+            for slots in shared.values()
+        ]
         knots = [np.asarray(motion.times_s, dtype=np.float64) for motion in self._motions]
         self._knots = np.unique(np.concatenate(knots)) if knots else np.zeros(0)
         #: the time a cast without ``times`` sees the actors at
@@ -171,8 +197,11 @@ class ActorScene:
             "meshes": len(self.meshes),
             "bytes_static": static_bytes,
             "bytes_meshes": mesh_bytes,
-            # per cast and moving actor: its two poses and its share of the top level (instances.h)
-            "bytes_per_instance": 2 * 7 * 8 + 4 + 168 + 2 * 56,
+            # per cast and moving actor, held while it runs: its two pose rows (2 x 7 doubles), the
+            # core's InstanceMotion (120 B) and PreparedMotion (264 B), about two top-level nodes
+            # (56 B each) and its place in the leaf order (4 B); plus 56 B per ray that enters its
+            # bounds (the instance pass's lists and local rays), which depends on the rays
+            "bytes_per_instance": 2 * 7 * 8 + 120 + 264 + 2 * 56 + 4,
             "triangles_kept": (self.static.stats["triangles_kept"] if self.static is not None else 0)
             + sum(m.stats["triangles_kept"] for m in self.meshes),
         }
@@ -263,14 +292,30 @@ class ActorScene:
         return array
 
     def _poses(self, times: np.ndarray) -> np.ndarray:
-        """(moving actors, len(times), 7) rows x, y, z, qx, qy, qz, qw of every moving actor."""
+        """(moving actors, len(times), 7) rows x, y, z, qx, qy, qz, qw of every moving actor.
+
+        Trajectories with the same pose times (``positions`` and ``orientations`` at ``times_s``,
+        as a Trajectory holds them) are interpolated together, in one set of array operations;
+        any other motion through its own ``sample``."""
         rows = np.empty((len(self._moving), times.shape[0], 7), dtype=np.float64)
-        for slot, index in enumerate(self._moving):
-            actor = self.actors[index]
+        for slots, knots, positions, orientations in self._batches:
+            slack = 1e-9 * max(1.0, abs(float(knots[0])), abs(float(knots[-1])))
+            if times.size and (times.min() < knots[0] - slack or times.max() > knots[-1] + slack):
+                index = self._moving[slots[0]]
+                key = self.actors[index].key or f"actors[{index}]"
+                raise InvalidInputError(
+                    f"{key}.trajectory",
+                    f"times {float(times.min())!r}..{float(times.max())!r} s fall outside the trajectory's "
+                    f"{float(knots[0])!r}..{float(knots[-1])!r} s (a trajectory is not extrapolated; give poses "
+                    "that cover the whole scan)",
+                )
+            rows[slots, :, :3], rows[slots, :, 3:] = _interpolate(knots, positions, orientations, times)
+        for slot in self._single:
+            index = self._moving[slot]
             try:
                 positions, orientations = self._motions[slot].sample(times)
             except InvalidInputError as error:
-                key = actor.key or f"actors[{index}]"
+                key = self.actors[index].key or f"actors[{index}]"
                 raise InvalidInputError(f"{key}.trajectory", error.message) from None
             rows[slot, :, :3] = positions
             rows[slot, :, 3:] = orientations
@@ -370,6 +415,31 @@ class ActorScene:
             omega = axis * (angle / (t1 - t0))[:, None]
             velocity[rows] = linear + np.cross(omega, p[rows] - position)
         return velocity
+
+
+def _interpolate(
+    knots: np.ndarray, positions: np.ndarray, orientations: np.ndarray, times: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Positions (A, T, 3) and unit quaternions (A, T, 4) of A trajectories with the same pose
+    times ``knots`` (N,) (positions (A, N, 3), unit orientations (A, N, 4)) at ``times`` (T,)
+    within them: positions linearly, orientations by slerp along the shorter arc, with
+    sensorsim.sensors.pose's formulas (its near-equal fallback to normalised linear interpolation)."""
+    t = np.clip(times, knots[0], knots[-1])
+    index = np.clip(np.searchsorted(knots, t, side="right") - 1, 0, knots.shape[0] - 2)
+    weight = ((t - knots[index]) / (knots[index + 1] - knots[index]))[None, :, None]
+    p0, p1 = positions[:, index], positions[:, index + 1]
+    q0, q1 = orientations[:, index], orientations[:, index + 1]
+    dot = np.sum(q0 * q1, axis=-1, keepdims=True)
+    q1 = np.where(dot < 0.0, -q1, q1)
+    dot = np.minimum(np.abs(dot), 1.0)
+    theta = np.arccos(dot)
+    sin_theta = np.sin(theta)
+    near = sin_theta < 1e-3
+    safe = np.where(near, 1.0, sin_theta)
+    a = np.where(near, 1.0 - weight, np.sin((1.0 - weight) * theta) / safe)
+    b = np.where(near, weight, np.sin(weight * theta) / safe)
+    q = a * q0 + b * q1
+    return p0 + weight * (p1 - p0), q / np.linalg.norm(q, axis=-1, keepdims=True)
 
 
 class _Still:

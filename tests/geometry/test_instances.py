@@ -272,3 +272,26 @@ def test_a_still_actor_is_static_geometry():
     hits = scene.cast_rays([[0.0, 0.0, 1.0], [0.0, 0.0, 1.0]], [[1.0, 0, 0], [0, 0, -1.0]])
     assert hits.t_hit[0] == pytest.approx(3.0 - np.sqrt(0.5), abs=1e-5)
     assert hits.actor_ids.tolist() == [0, -1] and hits.geometry_ids.tolist() == [1, 0]
+
+
+def test_trajectories_sharing_pose_times_are_interpolated_together_as_each_alone():
+    # Several actors on trajectories with the same pose times (batched) and one with its own.
+    # Expected: the poses the core is given equal each trajectory's own Trajectory.sample, to
+    # rounding (quaternions up to sign), including a turn past 180 degrees (the shorter arc).
+    rng = np.random.default_rng(9)
+    cube = trimesh.creation.box((1.0, 1.0, 1.0))
+    times = [0.0, 0.4, 1.0]
+    trajectories = []
+    for _ in range(5):
+        q = rng.normal(size=(3, 4))
+        q[2] = -q[1]  # the same rotation as the middle one, the other sign: no turn, the shorter arc
+        trajectories.append(Trajectory.from_arrays(times, rng.normal(size=(3, 3)), q))
+    trajectories.append(Trajectory.from_arrays([0.0, 2.0], [[0, 0, 0], [1, 1, 1]], [[0, 0, 0, 1.0]] * 2))
+    scene = ActorScene([], [(cube.vertices, cube.faces)], [Actor(0, t) for t in trajectories])
+    at = np.linspace(0.0, 1.0, 23)
+    rows = scene._poses(at)
+    for slot, trajectory in enumerate(trajectories):
+        positions, orientations = trajectory.sample(at)
+        assert np.allclose(rows[slot, :, :3], positions, atol=1e-12)
+        same_sign = np.sign(np.sum(rows[slot, :, 3:] * orientations, axis=1))[:, None]
+        assert np.allclose(rows[slot, :, 3:] * same_sign, orientations, atol=1e-12)
