@@ -295,3 +295,25 @@ def test_trajectories_sharing_pose_times_are_interpolated_together_as_each_alone
         assert np.allclose(rows[slot, :, :3], positions, atol=1e-12)
         same_sign = np.sign(np.sum(rows[slot, :, 3:] * orientations, axis=1))[:, None]
         assert np.allclose(rows[slot, :, 3:] * same_sign, orientations, atol=1e-12)
+
+
+def test_a_bar_turning_170_degrees_within_one_cast_is_found_halfway_outside_both_end_bounds():
+    # A 10 m bar along x turning 170 degrees about z over 4 ms (one core call: within MAX_SPAN_S).
+    # Halfway it lies along y, outside the union of its bounds at the two ends (both along x):
+    # the top level's swept bounds must be padded for the turn (instances.h). Expected: a ray
+    # from above at the halfway time onto the bar's end there hits it, at the distance of the bar
+    # placed by the trajectory at that time.
+    bar = trimesh.creation.box((10.0, 0.2, 0.2))
+    half = np.radians(170.0) / 2
+    trajectory = Trajectory.from_arrays(
+        [0.0, 0.004], [[0, 0, 0], [0, 0, 0]], [[0, 0, 0, 1.0], [0, 0, np.sin(half), np.cos(half)]]
+    )
+    scene = ActorScene([], [(bar.vertices, bar.faces)], [Actor(0, trajectory)])
+    pose = trajectory.at(0.002)
+    end = rotate(pose.orientation, np.array([4.5, 0.0, 0.0]))
+    assert abs(end[1]) > 4.0  # halfway the bar's end is far off the x axis
+    origins = np.array([end + [0, 0, 5.0], [4.5, 0, 5.0]])
+    directions = np.array([[0, 0, -1.0], [0, 0, -1.0]])
+    hits = scene.cast_rays(origins, directions, times=[0.002, 0.0])
+    assert hits.t_hit[0] == pytest.approx(4.9, abs=1e-5) and hits.actor_ids[0] == 0
+    assert hits.t_hit[1] == pytest.approx(4.9, abs=1e-5)  # at the start it lies along x
