@@ -317,3 +317,27 @@ def test_a_bar_turning_170_degrees_within_one_cast_is_found_halfway_outside_both
     hits = scene.cast_rays(origins, directions, times=[0.002, 0.0])
     assert hits.t_hit[0] == pytest.approx(4.9, abs=1e-5) and hits.actor_ids[0] == 0
     assert hits.t_hit[1] == pytest.approx(4.9, abs=1e-5)  # at the start it lies along x
+
+
+def test_rays_given_as_a_grid_give_the_same_bits_as_given_flat():
+    # A grid of rays (a sweep's columns x beams) over moving instances: traced in 4 x 4 tiles of
+    # it (packets), flat ray by ray. Expected: bit-identical results.
+    cube = trimesh.creation.box((1.0, 1.0, 1.0))
+    ground = trimesh.creation.box((40, 40, 0.1))
+    actors = [
+        Actor(0, Trajectory.from_arrays([0.0, 1.0], [[x, 3.0, 0.5], [x + 2.0, 3.0, 0.5]], [[0, 0, 0, 1.0]] * 2))
+        for x in (-4.0, -1.0, 2.0)
+    ]
+    scene = ActorScene([(ground.vertices, ground.faces)], [(cube.vertices, cube.faces)], actors)
+    azimuth, elevation = np.meshgrid(np.linspace(0.3, 2.8, 300), np.radians(np.linspace(-15, 5, 32)), indexing="ij")
+    directions = np.stack(
+        [np.cos(elevation) * np.cos(azimuth), np.cos(elevation) * np.sin(azimuth), np.sin(elevation)], -1
+    )
+    origins = np.broadcast_to([0.0, 0.0, 0.8], directions.shape)
+    times = np.broadcast_to(np.linspace(0.0, 1.0, 300)[:, None], directions.shape[:2])
+    grid = scene.cast_rays(origins, directions, times=times)
+    flat = scene.cast_rays(origins.reshape(-1, 3), directions.reshape(-1, 3), times=times.reshape(-1))
+    assert np.count_nonzero(grid.actor_ids >= 0) > 300
+    for field in (*FIELDS, "actor_ids"):
+        a, b = np.asarray(getattr(grid, field)), np.asarray(getattr(flat, field))
+        assert np.array_equal(a.reshape(b.shape).view(np.uint8), b.view(np.uint8)), field
