@@ -10,6 +10,7 @@ from pydantic.json_schema import JsonDict
 from sensorsim.sensors.config import SensorConfig
 from sensorsim.sensors.pose import TimedPose
 from sensorsim.service.sensors import PRESET_NAME
+from sensorsim.service.actors import ActorRequest
 
 
 class ErrorOut(BaseModel):
@@ -199,6 +200,11 @@ class ScanRequest(_SensorRequest):
         "sensorsim",
         description="point record: sensorsim's, or a ROS driver's (velodyne, ouster_original, ouster_native, livox; "
         "their fields only: give no fields), for frames, pointcloud2 and the pcd, ply, npy, npz files",
+    )
+    actors: list[ActorRequest] = Field(
+        default_factory=list,
+        description="stored scenes moving through the scene on trajectories; each beam sees each where it is "
+        "when the beam fires (fields actor_id, velocity)",
     )
 
 

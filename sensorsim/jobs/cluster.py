@@ -110,7 +110,10 @@ def choose_cluster(
 
 def check_cluster_outputs(job: Job, key: str) -> None:
     """Refuses outputs a cluster's workers cannot write: a process's own ``memory://``, and any
-    output that is not one file per frame (such as one file for the whole job)."""
+    output that is not one file per frame (such as one file for the whole job), and a job with
+    actors (its workers open the static scene only)."""
+    if job.actors:
+        raise InvalidInputError(key, "a job with actors does not run on a cluster yet: run it in-process")
     for frame in job.frames:
         if storage.protocol_of(frame.path) == "memory":
             raise InvalidInputError(

@@ -82,6 +82,7 @@ def frame_key(job: Job, frame: Frame, scene_id: str) -> str:
         "explain": job.explain,
         "weather": canonical(job.weather),
         "layout": None if job.layout is None else job.layout.name,
+        "actors": canonical(job.actors),
     }
     return hashlib.sha256(json.dumps(identity, sort_keys=True).encode()).hexdigest()
 

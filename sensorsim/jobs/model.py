@@ -31,6 +31,12 @@ and where each frame goes::
 An ``output`` ending in ``.mcap`` makes the job one ROS 2 bag of every sensor
 (:mod:`sensorsim.jobs.bag`) instead of a file per frame.
     cluster: null                    # local, local:N or tcp://HOST:PORT: run on Dask (sensorsim.jobs.cluster)
+    actors:                          # optional: meshes that move through the scene
+      - mesh: car.obj                #   a mesh file (relative to the job file), or scene: builtin:NAME / a file
+        name: car                    #   optional: what geometry names and reflectivity call it
+        trajectory:                  #   timed poses (position linear, orientation slerp), or one
+          - {time_s: 0.0, position: [0, 5, 0]}   # pose without time_s: an actor standing still
+          - {time_s: 1.0, position: [20, 5, 0]}
 
 The format of each file follows its extension (``sensorsim.jobs.outputs``). Mesh and sensor
 paths are relative to the job file; output paths are relative to the current directory (where
@@ -60,10 +66,11 @@ from sensorsim.jobs.cluster import parse_cluster
 from sensorsim.jobs.outputs import product_of
 from sensorsim.jobs.runner import Frame, plan_frames
 from sensorsim.jobs.scenes import check_scene_spec, scene_path
+from sensorsim.sensors.actor_points import split_fields
 from sensorsim.sensors.config import SensorConfig, invalid_input, is_sensor_path, load_sensor, read_yaml
 from sensorsim.sensors.materials import check_albedos, check_materials
 from sensorsim.sensors.measure import optional_fields, reflectivity_table
-from sensorsim.sensors.pose import Pose, TimedPose, Trajectory, trajectory_of
+from sensorsim.sensors.pose import Pose, TimedPose, Trajectory, motion_of, trajectory_of
 from sensorsim.sensors.scan import weather_physics
 from sensorsim.sensors.sensor_models import sensor_model
 from sensorsim.sensors.weather import Weather, as_weather
@@ -87,6 +94,15 @@ class SensorEntry(_Model):
     name: str | None = Field(default=None, min_length=1, description="what {sensor} stands for")
 
 
+class ActorEntry(_Model):
+    """An actor: a mesh file or a scene (builtin:NAME or a file), and how it moves."""
+
+    mesh: str | None = Field(default=None, min_length=1, description="a mesh file")
+    scene: str | None = Field(default=None, min_length=1, description="builtin:NAME or a scene file")
+    name: str | None = Field(default=None, min_length=1, description="its geometry name")
+    trajectory: list[TimedPose] = Field(min_length=1, description="timed poses, or one pose without time_s")
+
+
 class JobFile(_Model):
     """The job file's schema (after :func:`_normalise`: sensors and poses as mappings)."""
 
@@ -107,6 +123,7 @@ class JobFile(_Model):
     layout: str = Field(default=DEFAULT_LAYOUT, description="point layout: sensorsim, or a driver's")
     depth_encoding: Literal["32FC1", "16UC1"] = Field(default="32FC1", description="a bag's depth images")
     cluster: str | None = Field(default=None, description="local, local:N, tcp://HOST:PORT or none")
+    actors: list[ActorEntry] = Field(default_factory=list)
 
 
 # ---------------------------------------------------------------- the resolved job
@@ -120,6 +137,16 @@ class JobSensor:
     config: SensorConfig
     output: str
     key: str  # where it is in the file, "sensors[i]"
+
+
+@dataclass(frozen=True)
+class JobActor:
+    """One actor of a job: where its mesh comes from (a path or builtin:NAME), its motion."""
+
+    name: str
+    source: str
+    motion: Pose | Trajectory
+    key: str  # where it is in the file, "actors[i]"
 
 
 @dataclass(frozen=True)
@@ -147,6 +174,7 @@ class Job:
     layout: PointLayout | None = None  # a driver's point record (None: sensorsim's own)
     depth_encoding: str = "32FC1"
     bag: Path | None = None  # the ROS 2 bag every frame goes to (None: a file per frame)
+    actors: tuple[JobActor, ...] = ()
 
 
 def load_job(source: Any, *, base_dir: str | Path | None = None) -> Job:
@@ -221,7 +249,8 @@ def _resolve(model: JobFile, base: Path, path: Path | None) -> Job:
     scene = scene_path(model.scene, base)
     check_scene_spec(scene, "scene")
     layout = point_layout(model.layout, "layout")
-    fields = fields_for(layout, optional_fields(model.fields, key="fields"), "fields")
+    measured, actor_fields = split_fields(model.fields)  # actor_id, velocity: sensors.actor_points
+    fields = fields_for(layout, optional_fields(measured, key="fields"), "fields") + actor_fields
     if isinstance(model.reflectivity, Mapping):  # names are resolved against the scene when it is open
         reflectivity_table(
             {(k if not isinstance(k, str) or k == "default" else 0): v for k, v in model.reflectivity.items()}
@@ -296,6 +325,7 @@ def _resolve(model: JobFile, base: Path, path: Path | None) -> Job:
         period = model.trajectory.frame_period_s
         max_frames = model.trajectory.max_frames
     return Job(
+        actors=_actors(model.actors, base),
         scene=scene,
         sensors=tuple(sensors),
         poses=poses,
@@ -316,6 +346,34 @@ def _resolve(model: JobFile, base: Path, path: Path | None) -> Job:
         depth_encoding=model.depth_encoding,
         cluster=model.cluster,
     )
+
+
+def _actors(entries: list[ActorEntry], base: Path) -> tuple[JobActor, ...]:
+    actors = []
+    for index, entry in enumerate(entries):
+        key = f"actors[{index}]"
+        if (entry.mesh is None) == (entry.scene is None):
+            raise InvalidInputError(
+                key, "give either mesh: (a mesh file) or scene: (builtin:NAME or a file), one of them"
+            )
+        source_key = f"{key}.mesh" if entry.mesh is not None else f"{key}.scene"
+        source = scene_path(entry.mesh or entry.scene or "", base)
+        if entry.mesh is not None and source.startswith("builtin:"):
+            raise InvalidInputError(
+                source_key, f"is a mesh file; a built-in scene goes under scene:, got {entry.mesh!r}"
+            )
+        check_scene_spec(source, source_key)
+        try:
+            motion = motion_of(entry.trajectory, field=f"{key}.trajectory")
+        except InvalidInputError as error:
+            if error.field and error.field.startswith(key):
+                raise  # names the pose already
+            numbered = re.fullmatch(r"trajectory\.times_s\[(\d+)\]", error.field or "")
+            where = f"{key}.trajectory[{numbered.group(1)}].time_s" if numbered else f"{key}.trajectory"
+            raise InvalidInputError(where, error.message) from None
+        name = entry.name or Path(source.removeprefix("builtin:")).stem
+        actors.append(JobActor(name=name, source=source, motion=motion, key=key))
+    return tuple(actors)
 
 
 def _check_pattern(pattern: str, key: str) -> None:

@@ -182,7 +182,7 @@ FrameRuns = Generator[tuple[Frame, Written], None, None]
 
 def in_process(job: Job, frames: Sequence[Frame], sink: FrameSink) -> FrameRuns:
     """Scans ``frames`` one after the other in this process, the scene opened once."""
-    scene = open_scene(job.scene, threads=job.threads)
+    scene = open_scene(job.scene, threads=job.threads, actors=job.actors)
     for frame in frames:
         yield frame, sink(frame, scan_frame(scene, job, frame))
 
@@ -273,7 +273,7 @@ def _run_bag(job: Job, progress: Progress | None, on_frame: Callable[[Frame, Wri
     all, so a rerun scans every frame again and no manifest records it."""
     bag = open_bag(job)
     assert bag is not None, "job.bag is set"
-    scene = open_scene(job.scene, threads=job.threads)
+    scene = open_scene(job.scene, threads=job.threads, actors=job.actors)
     files = []
     try:
         for frame in job.frames:

@@ -36,6 +36,7 @@ from sensorsim.errors import InvalidInputError
 from sensorsim.geometry.hits import RayHits
 from sensorsim.io.cloud import FRAMES, CloudMeta
 from sensorsim.io.image import DepthImage, RangeImage
+from sensorsim.sensors.actor_points import add_actor_fields, moves, split_fields
 from sensorsim.sensors.beams import BeamSet
 from sensorsim.sensors.config import DepthCameraConfig, PatternLidarConfig, SpinningLidarConfig
 from sensorsim.sensors.depth_models import DepthView, apply_principle, needs_surface
@@ -304,6 +305,7 @@ class ScanPipeline:
         explain: bool = False,
         weather: object = None,
     ):
+        fields, self.actor_fields = split_fields(fields)
         self.explain = bool(explain)
         if self.explain:
             organized = True
@@ -334,6 +336,12 @@ class ScanPipeline:
         self.weather_model: WeatherModel | None = None
         if self.weather is not None and isinstance(measurement, RangeReturns):
             self._weather_on(measurement)
+
+        if self.actor_fields and self.physics is not None:
+            raise InvalidInputError(
+                "fields",
+                f"{', '.join(self.actor_fields)} with the sensor's physics on (echoes) are not made yet: set ideal",
+            )
 
     def _weather_on(self, measurement: RangeReturns) -> None:
         """Weather acts through the detection model (:func:`weather_physics`); its particles draw
@@ -369,9 +377,24 @@ class ScanPipeline:
         run = self.model.firing_run
         return about if run > about else max(1, about // run) * run
 
+    def _times(self, index: np.ndarray | None) -> np.ndarray | None:
+        """The firing times (trajectory clock) of BeamSet rays ``index`` (None: all, in BeamSet
+        order) when the scene moves (:mod:`sensorsim.sensors.actor_points`), else None."""
+        if not moves(self.scene):
+            return None
+        time_s = self.beams.time_s if index is None else self.beams.time_s[index]
+        return self.start_time_s + np.asarray(time_s, dtype=np.float64)
+
     def _cast(self, block: FiringBlock, outputs: list[str]) -> RayHits:
         return cast_runs(
-            self.scene, block.origins, block.directions, block.run, float(self.beams.range_max_m), outputs, self.threads
+            self.scene,
+            block.origins,
+            block.directions,
+            block.run,
+            float(self.beams.range_max_m),
+            outputs,
+            self.threads,
+            self._times(block.index),
         )
 
     def cast_blocks(self, rays_per_block: int, proceed: Callable[[], bool] | None = None) -> Iterator[CastBlock]:
@@ -453,6 +476,7 @@ class ScanPipeline:
         self, block: FiringBlock, physics: LidarPhysics, origins: np.ndarray, directions: np.ndarray
     ) -> RayHits:
         outputs = subray_outputs(optional_fields(self.fields), self.reflectivity, self.surfaces)
+        times = self._times(block.index)  # each ray's firing time, for a scene whose actors move
         return cast_runs(
             self.scene,
             origins,
@@ -461,6 +485,7 @@ class ScanPipeline:
             float(self.beams.range_max_m),
             outputs,
             self.threads,
+            None if times is None else np.repeat(times, physics.subrays),
         )
 
     def _echo_block(
@@ -512,7 +537,11 @@ class ScanPipeline:
         )
         if cast.returns.explanation is not None:
             cloud = with_explanation(cloud, cast.returns.explanation)
-        return cloud
+        if not self.actor_fields:
+            return cloud
+        valid = cast.returns.valid
+        rows = np.arange(valid.shape[0]) if self.organized else np.flatnonzero(valid)
+        return add_actor_fields(cloud, self.actor_fields, self.scene, cast.hits, rays, self._times(block.index), rows)
 
     def record_blocks(self, rays_per_block: int, proceed: Callable[[], bool] | None = None) -> Iterator[ScanBlock]:
         """The cloud, block by block, each block cast and measured when it is asked for."""
@@ -596,7 +625,14 @@ class ScanPipeline:
             block = next(firing_blocks(beams, beams.ray_count, self.threads))
             return self._image(self._cast(block, outputs), block.index)
         hits = cast_runs(
-            self.scene, beams.origins, beams.directions, beams.shape[1], float(beams.range_max_m), outputs, self.threads
+            self.scene,
+            beams.origins,
+            beams.directions,
+            beams.shape[1],
+            float(beams.range_max_m),
+            outputs,
+            self.threads,
+            self._times(None),
         )
         return self._image(hits, None)
 

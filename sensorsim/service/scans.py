@@ -47,6 +47,7 @@ from sensorsim.io.cloud import CloudMeta, cloud_dtype
 from sensorsim.io.formats import CLOUD_FORMATS, IMAGE_FORMATS, FileFormat
 from sensorsim.io.layouts import PointLayout, fields_for, point_layout
 from sensorsim.io.ros2 import frame_name
+from sensorsim.sensors.actor_points import split_fields, with_actor_fields
 from sensorsim.sensors.config import SensorConfig
 from sensorsim.sensors.explain import REASON_NAMES, explained_dtype, explained_fields, reason_counts
 from sensorsim.sensors.firing import RayCaster
@@ -64,6 +65,7 @@ from sensorsim.sensors.scan import (
 from sensorsim.sensors.sensor_models import SensorModel, sensor_model
 from sensorsim.sensors.weather import REASON_WEATHER_RETURN, Weather, as_weather
 from sensorsim.service import framing, sensors
+from sensorsim.service.actors import ActorRequest, actor_scene
 from sensorsim.service.store import SceneStore
 
 #: rays per block (rounded to whole columns)
@@ -186,8 +188,11 @@ def _pose_field(poses: Sequence[TimedPose]) -> str:
 def cloud_dtype_for(fields: Sequence[str] | None, frame: str) -> np.dtype:
     """The record dtype of a scan (what the sensor layer's ``measure`` makes): the required fields
     (x, y, z, intensity, ring, time) and the optional ones asked for; x, y, z float64 in the world
-    frame (float32 loses centimetres there). InvalidInputError ``fields[i]`` for an unknown name."""
-    return cloud_dtype(optional_fields(fields), xyz=np.float64 if frame == "world" else np.float32)
+    frame (float32 loses centimetres there); the actor fields last (sensors.actor_points).
+    InvalidInputError ``fields[i]`` for an unknown name."""
+    measured, actor_fields = split_fields(fields)
+    base = cloud_dtype(optional_fields(measured), xyz=np.float64 if frame == "world" else np.float32)
+    return with_actor_fields(base, actor_fields)
 
 
 def plan_scan(
@@ -208,8 +213,10 @@ def plan_scan(
     explain: bool = False,
     weather: object = None,
     layout: str | None = None,
+    actors: Sequence[ActorRequest] = (),
 ) -> ScanPlan:
-    """Check a scan request completely and get its scene (built now if it is not cached).
+    """Check a scan request completely and get its scene (built now if it is not cached; with
+    ``actors``, the stored scene plus those actors, see :func:`actor_scene`).
 
     The ray limit counts what is cast: every beam's footprint sub-rays with physics on.
     Blocking: call it off the event loop."""
@@ -260,6 +267,8 @@ def plan_scan(
         raise InvalidInputError("layout", f"{format.upper()} holds sensorsim's fields only, not {point_record.name!r}")
     sweeps = _motion(poses, model, _pose_field(poses), check_count)
     scene = store.scene(record.id)
+    if actors:
+        scene = actor_scene(store, scene, record.name, actors)
     plan = ScanPlan(
         scene=scene,
         config=model.config,

@@ -153,6 +153,7 @@ async def scan(
         materials=body.materials,
         explain=body.explain,
         weather=body.weather,
+        actors=body.actors,
     )
     stop = threading.Event()
     chunks = scans.scan_chunks(plan, stop, on_rays=metrics.rays_cast.inc)
