@@ -9,8 +9,8 @@ from pydantic.json_schema import JsonDict
 
 from sensorsim.sensors.config import SensorConfig
 from sensorsim.sensors.pose import TimedPose
-from sensorsim.service.sensors import PRESET_NAME
 from sensorsim.service.actors import ActorRequest
+from sensorsim.service.sensors import PRESET_NAME
 
 
 class ErrorOut(BaseModel):
