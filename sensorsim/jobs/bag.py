@@ -36,6 +36,7 @@ import yaml
 
 from sensorsim.errors import InvalidInputError
 from sensorsim.io import ros2
+from sensorsim.io.formats import Product
 from sensorsim.io.image import DepthImage
 from sensorsim.io.layouts import PointLayout
 from sensorsim.sensors.scan import ScanResult
@@ -98,7 +99,7 @@ class BagSensor:
 
     topic: str  # "/NAME"
     frame_id: str
-    product: str  # "cloud" (a LiDAR) or "image" (a depth camera)
+    product: Product  # "cloud" (a LiDAR) or "image" (a depth camera)
     rows: int
     layout: PointLayout | None
 

@@ -40,6 +40,7 @@ from typing import TYPE_CHECKING
 
 from sensorsim.allocator import tune_allocator
 from sensorsim.errors import FieldError, InvalidInputError, SensorsimError
+from sensorsim.geometry.actors import ActorScene
 from sensorsim.geometry.scene import Scene
 from sensorsim.jobs import storage
 from sensorsim.jobs.outputs import EXTENSIONS, Written, write_frame_file
@@ -232,7 +233,7 @@ def _task_key(frame: Frame) -> str:
 
 # ---------------------------------------------------------------- on a worker
 
-_scenes: OrderedDict[str, Scene] = OrderedDict()  # scene digest -> the open scene, in this process
+_scenes: OrderedDict[str, Scene | ActorScene] = OrderedDict()  # scene digest -> the open scene, in this process
 _scenes_lock = threading.Lock()
 #: the variable Dask's nanny sets for its workers (distributed.nanny.pre-spawn-environ)
 DASK_TRIM_VARIABLE = "MALLOC_TRIM_THRESHOLD_"
@@ -252,7 +253,7 @@ def tune_worker_allocator() -> bool:
     return tune_allocator()
 
 
-def worker_scene(source: SceneSource, threads: int | None) -> Scene:
+def worker_scene(source: SceneSource, threads: int | None) -> Scene | ActorScene:
     """The scene of ``source``, opened in this process on first use and kept under its digest."""
     with _scenes_lock:
         scene = _scenes.get(source.digest)

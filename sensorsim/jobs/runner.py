@@ -25,6 +25,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Protocol
 
 from sensorsim.errors import InvalidInputError
+from sensorsim.geometry.actors import ActorScene
 from sensorsim.geometry.scene import Scene
 from sensorsim.io.formats import Product
 from sensorsim.jobs import storage
@@ -129,7 +130,7 @@ def scene_source(spec: str, *, with_data: bool = False) -> SceneSource:
     return SceneSource(spec, hashlib.sha256(data).hexdigest(), Path(spec).name, data if with_data else None)
 
 
-def scan_frame(scene: Scene, job: Job, frame: Frame, product: Product | None = None) -> ScanResult:
+def scan_frame(scene: Scene | ActorScene, job: Job, frame: Frame, product: Product | None = None) -> ScanResult:
     """The scan of one frame of ``job``: the same on every process, its noise from
     ``default_rng([seed, sensor index, frame index])``; ``product``: what to make (default: what
     the frame's file holds)."""
