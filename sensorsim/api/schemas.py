@@ -7,8 +7,10 @@ from typing import Annotated, Any, Literal
 from pydantic import BaseModel, ConfigDict, Field, TypeAdapter, field_validator, model_validator
 from pydantic.json_schema import JsonDict
 
+from sensorsim.io.layouts import LAYOUT_NAMES
 from sensorsim.sensors.config import SensorConfig
 from sensorsim.sensors.pose import TimedPose
+from sensorsim.sensors.weather import Weather
 from sensorsim.service.actors import ActorRequest
 from sensorsim.service.sensors import PRESET_NAME
 
@@ -223,8 +225,16 @@ def document_sensor_configs(openapi: dict[str, Any]) -> None:
     components.update(configs.pop("$defs"))
     components["SensorConfig"] = configs
     for request in ("ScanRequest", "DepthRequest"):
-        sensor = components[request]["properties"]["sensor"]
-        sensor["anyOf"] = [
-            branch if branch.get("type") != "object" else {"$ref": "#/components/schemas/SensorConfig"}
-            for branch in sensor["anyOf"]
-        ]
+        _refer(components[request]["properties"]["sensor"], "SensorConfig")
+    # the weather, as the sensor layer's model says it (validated there too, naming weather.KEY)
+    components["Weather"] = Weather.model_json_schema(ref_template="#/components/schemas/{model}")
+    _refer(components["ScanRequest"]["properties"]["weather"], "Weather")
+    components["ScanRequest"]["properties"]["layout"]["enum"] = list(LAYOUT_NAMES)
+
+
+def _refer(schema: dict[str, Any], name: str) -> None:
+    """``schema``'s JSON-object branch replaced by a reference to the component ``name``."""
+    schema["anyOf"] = [
+        branch if branch.get("type") != "object" else {"$ref": f"#/components/schemas/{name}"}
+        for branch in schema["anyOf"]
+    ]

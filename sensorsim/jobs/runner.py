@@ -29,7 +29,7 @@ from sensorsim.geometry.actors import ActorScene
 from sensorsim.geometry.scene import Scene
 from sensorsim.io.formats import Product
 from sensorsim.jobs import storage
-from sensorsim.jobs.bag import bag_frame_id, open_bag
+from sensorsim.jobs.bag import bag_frame_id, is_bag, open_bag
 from sensorsim.jobs.manifest import Manifests, frame_key
 from sensorsim.jobs.outputs import Written, product_of, write_frame_file
 from sensorsim.jobs.scenes import BUILTIN_PREFIX, BUILTIN_SCENES, check_scene_spec, open_scene
@@ -93,7 +93,7 @@ def plan_frames(job: Job) -> list[Frame]:
             start = trajectory.start_s + index * period
             frames.append(Frame(sensor_index, index, start, trajectory, _fill(sensor, index, start)))
     frames.sort(key=lambda f: (f.start_time_s, f.index, f.sensor_index))
-    repeated = [path for path, n in Counter(f.path for f in frames).items() if n > 1]
+    repeated = [path for path, n in Counter(f.path for f in frames if not is_bag(f.path)).items() if n > 1]
     if repeated:
         hint = "{frame}" if len({f.index for f in frames}) > 1 else "{sensor}"
         raise InvalidInputError("output", f"several frames would write {repeated[0]!r}; put {hint} in the pattern")

@@ -140,7 +140,7 @@ def test_a_job_with_actors_runs_and_its_points_carry_the_actor(tmp_path):
     job = load_job(_job(tmp_path, [moving, still]), base_dir=tmp_path)
     assert [a.name for a in job.actors] == ["car", "box"] and isinstance(job.actors[1].motion, Pose)
     written = run_job(job)
-    points = np.load(written[0][0])["points"]
+    points = np.load(written.files[0].path)["points"]
     assert set(np.unique(points["actor_id"]).tolist()) >= {-1, 0, 1}
     assert set(np.unique(points["geometry_id"][points["actor_id"] >= 0]).tolist()) == {1, 2}  # street 0, actors 1, 2
 

@@ -7,7 +7,9 @@ left out, in every phase:
 - a pose's quaternion is a rotation: not (close to) zero, whatever its scale;
 - the cross-field rules of an inline sensor config (a maximum range above the minimum, a whole
   number of columns, a scan's ray count under the limit, a firing offset inside its column...):
-  the sensor layer's own validator is asked, and a config it refuses is left out.
+  the sensor layer's own validator is asked, and a config it refuses is left out;
+- weather needs some fog, rain or snow, a LiDAR with a detection model, and noise on (not ideal):
+  the scan pipeline's own check is asked.
 
 Every field-level constraint (types, ranges, enums, lengths, required keys) is in the document,
 generated from the same pydantic models that validate, and stays checked. The rules left out here
@@ -21,9 +23,12 @@ from typing import Any
 
 import schemathesis
 
-from sensorsim.errors import InvalidInputError
-from sensorsim.sensors.config import validate_sensor
+from sensorsim.errors import InvalidInputError, NotFoundError
+from sensorsim.sensors.config import load_sensor, validate_sensor
 from sensorsim.sensors.pose import MIN_QUATERNION_NORM
+from sensorsim.sensors.scan import weather_physics
+from sensorsim.sensors.sensor_models import sensor_model
+from sensorsim.sensors.weather import as_weather
 
 
 @schemathesis.hook
@@ -41,6 +46,7 @@ def filter_case(context: Any, case: Any) -> bool:
         _times_increase(body.get("trajectory"))
         and all(_is_rotation(pose) for pose in poses)
         and _config_rules_hold(body.get("sensor"))
+        and _weather_rules_hold(body)
     )
 
 
@@ -65,6 +71,24 @@ def _config_rules_hold(sensor: Any) -> bool:
         return True
     try:
         validate_sensor(sensor)
+    except InvalidInputError:
+        return False
+    return True
+
+
+def _weather_rules_hold(body: dict) -> bool:
+    if not isinstance(body.get("weather"), dict):
+        return True
+    try:
+        weather = as_weather(body["weather"])
+        sensor = body.get("sensor")
+        config = load_sensor(sensor) if isinstance(sensor, (str, dict)) else None
+    except (InvalidInputError, NotFoundError):
+        return False
+    if config is None:
+        return True
+    try:
+        weather_physics(sensor_model(config), weather, bool(body.get("ideal")))
     except InvalidInputError:
         return False
     return True
