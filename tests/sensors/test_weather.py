@@ -21,6 +21,7 @@ from sensorsim.cli import main
 from sensorsim.errors import InvalidInputError
 from sensorsim.sensors import Pose, load_sensor
 from sensorsim.sensors.detection import DetectionModel
+from sensorsim.sensors.explain import Reason
 from sensorsim.sensors.scan import scan, scan_blocks
 from sensorsim.sensors.weather import (
     Weather,
@@ -352,3 +353,17 @@ def test_fog_of_alpha_006_through_the_os1_detection_model(distance_m, share, tol
         cloud = scan(wall, sensor, Pose([0.0, 0.0, 0.0]), seed=seed, reflectivity=1.0, weather=weather).cloud
         seen += int(np.count_nonzero(cloud["weather_return"] == 0))
     assert seen / 100_000 == pytest.approx(share, abs=tolerance)
+
+
+def test_explained_beams_in_fog_carry_the_weather_reason(wall_40m):
+    # the explanation (sensors.explain) and the weather's echoes meet in the echo stage: a point
+    # the fog made is explained as weather, every other point as a return
+    cloud = scan(wall_40m, "ouster_os1_64", Pose([0.0, 0.0, 0.0]), seed=1, explain=True,
+                 weather={"fog_visibility_m": 50.0}).cloud  # fmt: skip
+    assert cloud is not None
+    from_fog = cloud["weather_return"] == 1
+    assert from_fog.any()
+    assert np.all(cloud["reason"][from_fog] == Reason.WEATHER)
+    points = np.isfinite(cloud["x"])
+    assert np.all(cloud["reason"][points & ~from_fog] == Reason.RETURN)
+    assert np.all(np.isnan(cloud["surface_reflectivity"][from_fog]))
