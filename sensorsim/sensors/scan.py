@@ -336,7 +336,6 @@ class ScanPipeline:
         self.weather_model: WeatherModel | None = None
         if self.weather is not None and isinstance(measurement, RangeReturns):
             self._weather_on(measurement)
-
         if self.actor_fields and self.physics is not None:
             raise InvalidInputError(
                 "fields",
