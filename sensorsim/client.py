@@ -55,8 +55,7 @@ class Scan:
     @property
     def cloud(self) -> np.ndarray:
         """All points of all sweeps, concatenated."""
-        dtype = np.dtype([tuple(item) for item in self.header["dtype"]])
-        return np.concatenate(self.points) if self.points else np.zeros(0, dtype=dtype)
+        return np.concatenate(self.points) if self.points else np.zeros(0, dtype=_records_dtype(self.header["dtype"]))
 
 
 def decode_scan(frames: Iterable[tuple[bytes, bytes]]) -> Scan:
@@ -117,12 +116,15 @@ def _json_object(payload: bytes, kind: str) -> dict:
 
 
 #: a record field's format in a header: a plain number, with its byte order (what NumPy's ``str``
-#: of such a dtype gives: ``<f4``, ``<u2``, ``|u1``); nothing else reaches NumPy's dtype parser
+#: of such a dtype gives: ``<f4``, ``<u2``, ``|u1``), or unnamed padding (``|V4``: a driver layout's,
+#: see sensorsim.io.layouts); nothing else reaches NumPy's dtype parser
 _NUMBER_FORMAT = re.compile(r"[<>|=]?(?:[iu][1248]|f[248]|b1)")
+_PADDING_FORMAT = re.compile(r"\|V([1-9][0-9]{0,3})")
 
 
 def _records_dtype(fields: Any) -> np.dtype:
-    """The records' NumPy dtype from the header's ``[[name, format], ...]``: plain numbers only."""
+    """The records' NumPy dtype from the header's ``[[name, format], ...]`` (NumPy's ``descr``):
+    named plain numbers, and unnamed padding between them."""
     shown = str(fields)[:80]
     if not isinstance(fields, list) or not fields:
         raise _malformed(f"the H frame's dtype {shown!r} is not a list of [name, format]")
@@ -131,11 +133,13 @@ def _records_dtype(fields: Any) -> np.dtype:
         if not (isinstance(field, list) and len(field) == 2 and all(isinstance(part, str) for part in field)):
             raise _malformed(f"the H frame's dtype {shown!r} is not a list of [name, format]")
         name, code = field
-        if not name or not _NUMBER_FORMAT.fullmatch(code):
-            raise _malformed(f"the H frame's dtype field {field!r} is not a named number")
+        if not (name and _NUMBER_FORMAT.fullmatch(code)) and not (not name and _PADDING_FORMAT.fullmatch(code)):
+            raise _malformed(f"the H frame's dtype field {field!r} is not a named number or padding")
         items.append((name, code))
+    if all(not name for name, _ in items):
+        raise _malformed(f"the H frame's dtype {shown!r} holds no field")
     try:
-        return np.dtype(items)
+        return np.lib.format.descr_to_dtype(items)
     except (TypeError, ValueError):  # a name given twice
         raise _malformed(f"the H frame's dtype {shown!r} is not a record of named numbers") from None
 

@@ -10,8 +10,10 @@ import pytest
 from api_support import assert_error, decode_frames, make_client, room_obj, upload
 
 from sensorsim.api import Settings, create_app
+from sensorsim.client import decode_scan
 from sensorsim.io.layouts import LAYOUTS
 from sensorsim.sensors import load_sensor
+from sensorsim.service import framing
 
 typesys = pytest.importorskip("rosbags.typesys")
 STORE = typesys.get_typestore(typesys.Stores.ROS2_HUMBLE)
@@ -49,6 +51,11 @@ def test_pointcloud2_in_ouster_original_equals_the_frames_stream(served):
     assert message.width == len(records) == len(streamed) == 64 * 2048  # a closed room: every beam returns
     for field in records.dtype.names:
         np.testing.assert_array_equal(records[field], streamed[field])
+    # the client's decoder reads the padded record as the server sent it (padding entries unnamed)
+    scan = decode_scan(framing.read_frames(io.BytesIO(frames.content)))
+    assert scan.cloud.dtype.names == records.dtype.names  # (NumPy's concatenation packs the record)
+    for field in records.dtype.names:
+        np.testing.assert_array_equal(scan.cloud[field], records[field])
     # Ouster numbers rings top-down and ranges in millimetres: the room's walls are 10..17.3 m away
     assert set(np.unique(records["ring"])) == set(range(64))
     assert 10_000 <= int(records["range"].min()) and int(records["range"].max()) <= 17_321
