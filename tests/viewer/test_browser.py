@@ -298,6 +298,8 @@ def test_an_upload_and_an_edited_preset_scan_as_the_api_does(server, browser, tm
     config["range_max_m"] = 14.0  # the room's corners are farther: fewer points than the preset gives
     page.select_option("#sensor", SENSOR)
     page.click("#edit-preset")
+    # the page asks the server for the preset first: wait until it has switched to the inline config
+    page.wait_for_selector('#sensor option[value="(inline)"]:checked', state="attached")
     assert page.input_value("#sensor") == "(inline)"
     edited = json.loads(page.input_value("#config"))
     assert edited == client._json("GET", f"/v1/sensors/{SENSOR}")["config"]
