@@ -33,6 +33,7 @@ import numpy as np
 from sensorsim.errors import InvalidInputError
 from sensorsim.geometry import validation
 from sensorsim.geometry.hits import OUTPUTS, RayHits
+from sensorsim.geometry.rotations import slerp
 from sensorsim.geometry.scene import Scene, native, thread_count
 
 #: The longest time span one core call moves the actors over: the top level's bounds are swept
@@ -423,23 +424,13 @@ def _interpolate(
     """Positions (A, T, 3) and unit quaternions (A, T, 4) of A trajectories with the same pose
     times ``knots`` (N,) (positions (A, N, 3), unit orientations (A, N, 4)) at ``times`` (T,)
     within them: positions linearly, orientations by slerp along the shorter arc, with
-    sensorsim.sensors.pose's formulas (its near-equal fallback to normalised linear interpolation)."""
+    the sensor's own slerp (sensorsim.geometry.rotations)."""
     t = np.clip(times, knots[0], knots[-1])
     index = np.clip(np.searchsorted(knots, t, side="right") - 1, 0, knots.shape[0] - 2)
     weight = ((t - knots[index]) / (knots[index + 1] - knots[index]))[None, :, None]
     p0, p1 = positions[:, index], positions[:, index + 1]
-    q0, q1 = orientations[:, index], orientations[:, index + 1]
-    dot = np.sum(q0 * q1, axis=-1, keepdims=True)
-    q1 = np.where(dot < 0.0, -q1, q1)
-    dot = np.minimum(np.abs(dot), 1.0)
-    theta = np.arccos(dot)
-    sin_theta = np.sin(theta)
-    near = sin_theta < 1e-3
-    safe = np.where(near, 1.0, sin_theta)
-    a = np.where(near, 1.0 - weight, np.sin((1.0 - weight) * theta) / safe)
-    b = np.where(near, weight, np.sin(weight * theta) / safe)
-    q = a * q0 + b * q1
-    return p0 + weight * (p1 - p0), q / np.linalg.norm(q, axis=-1, keepdims=True)
+    q = slerp(orientations[:, index], orientations[:, index + 1], weight[..., 0])
+    return p0 + weight * (p1 - p0), q
 
 
 class _Still:

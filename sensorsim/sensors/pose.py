@@ -26,6 +26,7 @@ import numpy as np
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, field_validator
 
 from sensorsim.errors import InvalidInputError
+from sensorsim.geometry.rotations import slerp
 
 #: A quaternion shorter than this cannot be normalised meaningfully (it is rejected, not guessed).
 MIN_QUATERNION_NORM = 1e-9
@@ -72,29 +73,6 @@ def rotate(q: np.ndarray, v: np.ndarray) -> np.ndarray:
     u, w = q[..., :3], q[..., 3:4]
     uv = np.cross(u, v)
     return v + 2.0 * (w * uv + np.cross(u, uv))
-
-
-def slerp(q0: np.ndarray, q1: np.ndarray, weight: np.ndarray) -> np.ndarray:
-    """Spherical interpolation of unit quaternions ``(N, 4)`` at ``weight (N,)`` in [0, 1], shorter arc.
-
-    Nearly equal quaternions (half-angle between them below 1e-3 rad, where the sine ratio loses
-    digits) fall back to normalised linear interpolation, which differs from slerp there by an
-    angle of order theta**3 (about 1e-10 rad).
-    """
-    q0 = np.asarray(q0, dtype=np.float64)
-    q1 = np.asarray(q1, dtype=np.float64)
-    weight = np.asarray(weight, dtype=np.float64)[..., None]
-    dot = np.sum(q0 * q1, axis=-1, keepdims=True)
-    q1 = np.where(dot < 0.0, -q1, q1)
-    dot = np.minimum(np.abs(dot), 1.0)
-    theta = np.arccos(dot)
-    sin_theta = np.sin(theta)
-    near = sin_theta < 1e-3
-    safe = np.where(near, 1.0, sin_theta)
-    a = np.where(near, 1.0 - weight, np.sin((1.0 - weight) * theta) / safe)
-    b = np.where(near, weight, np.sin(weight * theta) / safe)
-    q = a * q0 + b * q1
-    return q / np.linalg.norm(q, axis=-1, keepdims=True)
 
 
 class Pose:
